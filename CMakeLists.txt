@@ -1,0 +1,82 @@
+# Semistructured_mesh_3: hybrid prism/tetrahedral meshes for viscous CFD, on CGAL.
+cmake_minimum_required(VERSION 3.16)
+project(Semistructured_mesh_3 VERSION 0.1.0 LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(SSM3_BUILD_TESTING "Build the tests" ON)
+option(SSM3_BUILD_EXAMPLES "Build the examples" ON)
+option(SSM3_BUILD_TOOLS "Build the ssmesh command-line program" ON)
+option(SSM3_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
+option(SSM3_SANITIZE "Build with AddressSanitizer and UBSan (tests: the sanitizer subset only)" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(SSM3_CCACHE ccache)
+if(SSM3_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SSM3_CCACHE})
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+if(CGAL_VERSION VERSION_LESS 5.5)
+  message(FATAL_ERROR "Semistructured_mesh_3 needs CGAL 5.5 or newer (found ${CGAL_VERSION})")
+endif()
+find_package(Eigen3 3.1.0 QUIET)
+include(CGAL_Eigen3_support)
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+
+# ---- the package: header-only, like CGAL -------------------------------------
+add_library(Semistructured_mesh_3 INTERFACE)
+add_library(CGAL::Semistructured_mesh_3 ALIAS Semistructured_mesh_3)
+target_include_directories(Semistructured_mesh_3 INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Semistructured_mesh_3/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(Semistructured_mesh_3 INTERFACE CGAL::CGAL)
+target_compile_features(Semistructured_mesh_3 INTERFACE cxx_std_17)
+
+install(DIRECTORY Semistructured_mesh_3/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Semistructured_mesh_3 EXPORT Semistructured_mesh_3Targets)
+set(SSM3_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Semistructured_mesh_3)
+install(EXPORT Semistructured_mesh_3Targets NAMESPACE CGAL:: DESTINATION ${SSM3_CMAKE_DIR})
+configure_package_config_file(cmake/Semistructured_mesh_3Config.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Semistructured_mesh_3Config.cmake INSTALL_DESTINATION ${SSM3_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Semistructured_mesh_3ConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Semistructured_mesh_3Config.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Semistructured_mesh_3ConfigVersion.cmake
+        DESTINATION ${SSM3_CMAKE_DIR})
+
+# ---- settings for the programs built here (not for consumers) ---------------
+add_library(ssm3_build_settings INTERFACE)
+target_compile_options(ssm3_build_settings INTERFACE -Wall -Wextra)
+if(SSM3_SANITIZE)
+  target_compile_options(ssm3_build_settings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                       -fno-sanitize-recover=undefined)
+  target_link_options(ssm3_build_settings INTERFACE -fsanitize=address,undefined)
+endif()
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(ssm3_build_settings INTERFACE CGAL::TBB_support)
+endif()
+if(TARGET CGAL::Eigen3_support)
+  target_link_libraries(ssm3_build_settings INTERFACE CGAL::Eigen3_support)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+if(SSM3_BUILD_TOOLS)
+  add_subdirectory(tools/ssmesh)
+endif()
+if(SSM3_BUILD_EXAMPLES AND NOT SSM3_SANITIZE)
+  add_subdirectory(examples/Semistructured_mesh_3)
+endif()
+if(SSM3_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(test/Semistructured_mesh_3)
+endif()
+if(SSM3_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+add_subdirectory(doc/Semistructured_mesh_3)
