@@ -94,3 +94,23 @@ TEST(HybridMesh, LayeredBoxRejectsNonsense)
   o.cells_x = 0;
   EXPECT_THROW(SSM::make_layered_box_mesh(o), SSM::Input_error);
 }
+
+#include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
+
+TEST(TaggedSurfaceMesh, FacesKeepTheirPatchAndCopiesStayIndependent)
+{
+  SSM::Tagged_surface_mesh<> s;
+  const auto wall = s.add_patch("wall"), inlet = s.add_patch("inlet");
+  auto a = s.add_vertex(Point(0, 0, 0)), b = s.add_vertex(Point(1, 0, 0)), c = s.add_vertex(Point(0, 1, 0)),
+       d = s.add_vertex(Point(0, 0, 1));
+  const auto f0 = s.add_face(a, c, b, wall);
+  const auto f1 = s.add_face(a, b, d, inlet);
+  EXPECT_EQ(s.patch(f0), wall);
+  EXPECT_EQ(s.patch(f1), inlet);
+  SSM::Tagged_surface_mesh<> copy = s;
+  put(copy.patch_map(), f0, inlet);
+  EXPECT_EQ(s.patch(f0), wall);
+  EXPECT_EQ(copy.patch(f0), inlet);
+  // a third face on edge (a,b) in the same direction is non-manifold
+  EXPECT_THROW(s.add_face(a, b, c, wall), SSM::Input_error);
+}
