@@ -7,8 +7,9 @@
 #include <iostream>
 
 namespace ssmesh {
+namespace {
 
-int run_demo(const std::vector<std::string>& args)
+int run_demo(const Arguments& args)
 {
   (void)args;
   const auto mesh = CGAL::Semistructured_mesh_3::make_layered_box_mesh();
@@ -17,4 +18,10 @@ int run_demo(const std::vector<std::string>& args)
   return 0;
 }
 
+const Registration registration("demo", {"demo -o OUT",
+                                         "build a box with prism layers on its floor and tetrahedra above, "
+                                         "check it exactly and write it (.vtu .msh .su2 .mesh)",
+                                         &run_demo});
+
+} // namespace
 } // namespace ssmesh

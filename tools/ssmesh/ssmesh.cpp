@@ -5,24 +5,21 @@
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
 
-#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
 
 namespace {
 
-const char* usage = R"(usage: ssmesh COMMAND [options]
-
-commands:
-  demo -o OUT        build a box with prism layers on its floor and tetrahedra
-                     above, check it and write it (.vtu .msh .su2 .mesh)
-  check MESH         check a mesh (Gmsh .msh 2.2 or 4.1) exactly and print its
-                     quality report; exit 0 valid, 1 invalid
-  help               this text
-
-Exit codes: 0 success, 1 invalid mesh, 2 bad input or usage.
-)";
+void print_usage(std::ostream& out)
+{
+  out << "usage: ssmesh COMMAND [options]\n\ncommands:\n";
+  for(const auto& [name, command] : ssmesh::commands()) {
+    out << "  " << command.usage << "\n";
+    out << "      " << command.summary << "\n";
+  }
+  out << "  help\n      this text\n\nExit codes: 0 success, 1 invalid mesh or failed check, 2 bad input or usage.\n";
+}
 
 } // namespace
 
@@ -30,26 +27,27 @@ int main(int argc, char** argv)
 {
   std::vector<std::string> args(argv + 1, argv + argc);
   if(args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
-    std::cout << usage;
+    print_usage(args.empty() ? std::cerr : std::cout);
     return args.empty() ? 2 : 0;
   }
-  const std::string command = args[0];
+  const std::string name = args[0];
   args.erase(args.begin());
-  try {
-    if(command == "demo")
-      return ssmesh::run_demo(args);
-    if(command == "check")
-      return ssmesh::run_check(args);
-    std::cerr << "ssmesh: unknown command '" << command << "'\n" << usage;
+  const auto found = ssmesh::commands().find(name);
+  if(found == ssmesh::commands().end()) {
+    std::cerr << "ssmesh: unknown command '" << name << "'\n";
+    print_usage(std::cerr);
     return 2;
+  }
+  try {
+    return found->second.run(args);
   } catch(const CGAL::Semistructured_mesh_3::Input_error& e) {
-    std::cerr << "ssmesh " << command << ": error: " << e.what() << "\n";
+    std::cerr << "ssmesh " << name << ": error: " << e.what() << "\n";
     return 2;
   } catch(const CGAL::Semistructured_mesh_3::Error& e) {
-    std::cerr << "ssmesh " << command << ": error: " << e.what() << "\n";
+    std::cerr << "ssmesh " << name << ": error: " << e.what() << "\n";
     return 1;
   } catch(const std::exception& e) {
-    std::cerr << "ssmesh " << command << ": internal error: " << e.what() << "\n";
+    std::cerr << "ssmesh " << name << ": internal error: " << e.what() << "\n";
     return 1;
   }
 }
