@@ -47,3 +47,23 @@ foreach(source ${SSM3_TEST_SOURCES})
     ssm3_add_test(${name})
   endif()
 endforeach()
+
+# The installed package, used from a project outside this tree.
+if(NOT SSM3_SANITIZE)
+  add_test(NAME downstream_project_links_installed_package
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                   -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/downstream
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run_downstream.cmake)
+  set_tests_properties(downstream_project_links_installed_package PROPERTIES LABELS "install" TIMEOUT 600)
+endif()
+
+# The user manual builds with Debian's doxygen, without warnings about our pages.
+if(TARGET doc AND NOT SSM3_SANITIZE)
+  add_test(NAME user_manual_builds
+           COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE}
+                   -DDOXYFILE=${PROJECT_BINARY_DIR}/doc/Semistructured_mesh_3/Doxyfile
+                   -DWORK_DIR=${PROJECT_BINARY_DIR}/doc/Semistructured_mesh_3
+                   -P ${PROJECT_SOURCE_DIR}/doc/Semistructured_mesh_3/build_manual.cmake)
+  set_tests_properties(user_manual_builds PROPERTIES LABELS "doc" TIMEOUT 600)
+endif()
