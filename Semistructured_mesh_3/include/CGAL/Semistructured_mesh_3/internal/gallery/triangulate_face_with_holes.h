@@ -1,0 +1,283 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A face bounded by closed loops of existing vertices (an outer boundary and
+// holes, e.g. the floor around a cylinder's footprint), triangulated in a 2D
+// parameter plane by a constrained Delaunay triangulation. The loops' vertices
+// are the ones the neighbouring patches already use, so the face conforms to
+// them; inside, a grid of Steiner points keeps the triangles small (a fine
+// reference surface on a curved face, reasonable shapes on a planar one).
+// Inside/outside is decided by the triangulation (nesting of constraints),
+// exactly.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_GALLERY_TRIANGULATE_FACE_WITH_HOLES_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_GALLERY_TRIANGULATE_FACE_WITH_HOLES_H
+
+#include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/Surface_builder.h>
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <list>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+namespace gallery {
+
+/// A vertex of a face boundary: its index in the builder and its position in
+/// the face's parameter plane.
+struct Loop_vertex
+{
+  std::size_t vertex;
+  double u, v;
+};
+
+/// A closed loop (the last vertex connects to the first).
+using Loop = std::vector<Loop_vertex>;
+
+struct Cdt_face_info
+{
+  int nesting_level = -1;
+  bool in_domain() const { return nesting_level % 2 == 1; }
+};
+
+template <class GeomTraits>
+struct Face_cdt
+{
+  using Vb = Triangulation_vertex_base_with_info_2<std::size_t, GeomTraits>;
+  using Fbb = Triangulation_face_base_with_info_2<Cdt_face_info, GeomTraits>;
+  using Fb = Constrained_triangulation_face_base_2<GeomTraits, Fbb>;
+  using Tds = Triangulation_data_structure_2<Vb, Fb>;
+  // Constraints never cross in a valid face; if they do, refuse rather than
+  // construct an intersection point.
+  using Tag = No_constraint_intersection_requiring_constructions_tag;
+  using Type = Constrained_Delaunay_triangulation_2<GeomTraits, Tds, Tag>;
+};
+
+/// Marks the faces of `cdt` with their nesting level: 0 outside, 1 inside the
+/// outer loop, 2 in a hole, ... (the classic CGAL polygon-with-holes marking).
+template <class Cdt>
+void mark_nesting_levels(Cdt& cdt)
+{
+  for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
+    f->info().nesting_level = -1;
+  std::list<typename Cdt::Edge> border;
+  auto flood = [&](typename Cdt::Face_handle start, int level) {
+    if(start->info().nesting_level != -1)
+      return;
+    std::list<typename Cdt::Face_handle> queue{start};
+    while(!queue.empty()) {
+      const auto f = queue.front();
+      queue.pop_front();
+      if(f->info().nesting_level != -1)
+        continue;
+      f->info().nesting_level = level;
+      for(int i = 0; i < 3; ++i) {
+        const auto n = f->neighbor(i);
+        if(n->info().nesting_level != -1)
+          continue;
+        if(cdt.is_constrained(typename Cdt::Edge(f, i)))
+          border.push_back(typename Cdt::Edge(f, i));
+        else
+          queue.push_back(n);
+      }
+    }
+  };
+  flood(cdt.infinite_face(), 0);
+  while(!border.empty()) {
+    const auto e = border.front();
+    border.pop_front();
+    const auto n = e.first->neighbor(e.second);
+    if(n->info().nesting_level == -1)
+      flood(n, e.first->info().nesting_level + 1);
+  }
+}
+
+/// Triangulates the face bounded by `loops` (outer boundary and holes, in any
+/// order and orientation) into `builder` on patch `patch`. `map(u, v)` places
+/// a Steiner point of the parameter plane on the surface. Triangles are
+/// counterclockwise in the parameter plane, or clockwise with `reverse`.
+/// Steiner points form a grid of step `spacing` (none if `spacing <= 0`),
+/// each at least half a step from the loops, so no sliver is made against a
+/// boundary segment no longer than a step.
+template <class GeomTraits, class Map>
+void add_face_with_holes(Surface_builder<GeomTraits>& builder, const std::vector<Loop>& loops, const Map& map,
+                         double spacing, bool reverse, Patch_id patch, const std::string& face_name)
+{
+  using Cdt = typename Face_cdt<GeomTraits>::Type;
+  using Point_2 = typename GeomTraits::Point_2;
+  const std::string where = "gallery case " + builder.case_name() + ", face " + face_name;
+
+  Cdt cdt;
+  double umin = std::numeric_limits<double>::max(), vmin = umin, umax = -umin, vmax = -umin;
+  try {
+    for(const Loop& loop : loops) {
+      std::vector<typename Cdt::Vertex_handle> handles;
+      for(const Loop_vertex& lv : loop) {
+        const std::size_t before = cdt.number_of_vertices();
+        const auto vh = cdt.insert(Point_2(lv.u, lv.v));
+        if(cdt.number_of_vertices() == before && vh->info() != lv.vertex)
+          throw Error(where + ": two boundary vertices at the same parameter point (internal error)");
+        vh->info() = lv.vertex;
+        handles.push_back(vh);
+        umin = std::min(umin, lv.u), umax = std::max(umax, lv.u);
+        vmin = std::min(vmin, lv.v), vmax = std::max(vmax, lv.v);
+      }
+      for(std::size_t i = 0; i < handles.size(); ++i)
+        cdt.insert_constraint(handles[i], handles[(i + 1) % handles.size()]);
+    }
+  } catch(const typename Cdt::Intersection_of_constraints_exception&) {
+    throw Error(where + ": its boundary loops cross (internal error)");
+  }
+  mark_nesting_levels(cdt);
+
+  if(spacing > 0) {
+    // Boundary segments bucketed on the Steiner grid, to find the ones near a
+    // candidate point quickly (a spacing choice, not a validity decision:
+    // validity comes from the triangulation).
+    struct Segment
+    {
+      double au, av, bu, bv;
+    };
+    std::vector<Segment> segments;
+    for(const Loop& loop : loops)
+      for(std::size_t i = 0; i < loop.size(); ++i) {
+        const Loop_vertex& a = loop[i];
+        const Loop_vertex& b = loop[(i + 1) % loop.size()];
+        segments.push_back({a.u, a.v, b.u, b.v});
+      }
+    const int nu = std::max(1, int(std::floor((umax - umin) / spacing)));
+    const int nv = std::max(1, int(std::floor((vmax - vmin) / spacing)));
+    const double step_u = (umax - umin) / nu, step_v = (vmax - vmin) / nv;
+    std::vector<std::vector<std::size_t>> buckets(std::size_t(nu) * nv);
+    auto bucket_of = [&](double u, double v) {
+      const int i = std::clamp(int((u - umin) / step_u), 0, nu - 1);
+      const int j = std::clamp(int((v - vmin) / step_v), 0, nv - 1);
+      return std::make_pair(i, j);
+    };
+    const double clearance = 0.5 * std::min(step_u, step_v);
+    for(std::size_t s = 0; s < segments.size(); ++s) {
+      const Segment& g = segments[s];
+      const auto lo = bucket_of(std::min(g.au, g.bu) - clearance, std::min(g.av, g.bv) - clearance);
+      const auto hi = bucket_of(std::max(g.au, g.bu) + clearance, std::max(g.av, g.bv) + clearance);
+      for(int i = lo.first; i <= hi.first; ++i)
+        for(int j = lo.second; j <= hi.second; ++j)
+          buckets[std::size_t(i) * nv + j].push_back(s);
+    }
+    auto distance_to_segment = [](const Segment& g, double u, double v) {
+      const double du = g.bu - g.au, dv = g.bv - g.av;
+      const double length2 = du * du + dv * dv;
+      double t = length2 > 0 ? ((u - g.au) * du + (v - g.av) * dv) / length2 : 0.;
+      t = std::clamp(t, 0., 1.);
+      const double eu = g.au + t * du - u, ev = g.av + t * dv - v;
+      return std::sqrt(eu * eu + ev * ev);
+    };
+
+    std::vector<Point_2> steiner;
+    typename Cdt::Face_handle hint;
+    for(int i = 0; i < nu; ++i)
+      for(int j = 0; j < nv; ++j) {
+        const double u = umin + (i + 0.5) * step_u, v = vmin + (j + 0.5) * step_v;
+        bool clear = true;
+        for(std::size_t s : buckets[std::size_t(i) * nv + j])
+          if(distance_to_segment(segments[s], u, v) < clearance) {
+            clear = false;
+            break;
+          }
+        if(!clear)
+          continue;
+        typename Cdt::Locate_type type;
+        int index;
+        hint = cdt.locate(Point_2(u, v), type, index, hint);
+        if(type == Cdt::FACE && hint->info().in_domain())
+          steiner.push_back(Point_2(u, v));
+      }
+    typename Cdt::Vertex_handle last;
+    for(const Point_2& p : steiner) {
+      last = cdt.insert(p, last == typename Cdt::Vertex_handle() ? typename Cdt::Face_handle() : last->face());
+      last->info() = builder.add_point(map(p.x(), p.y()));
+    }
+    if(!steiner.empty())
+      mark_nesting_levels(cdt);
+  }
+
+  for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if(!f->info().in_domain())
+      continue;
+    const std::size_t a = f->vertex(0)->info(), b = f->vertex(1)->info(), c = f->vertex(2)->info();
+    if(reverse)
+      builder.add_triangle(a, c, b, patch);
+    else
+      builder.add_triangle(a, b, c, patch);
+  }
+}
+
+/// The loop vertex of builder vertex `i` in a plane with origin `origin` and
+/// orthonormal axes `axis_u`, `axis_v`.
+template <class GeomTraits>
+Loop_vertex plane_loop_vertex(const Surface_builder<GeomTraits>& builder, std::size_t i,
+                              const typename GeomTraits::Point_3& origin, const typename GeomTraits::Vector_3& axis_u,
+                              const typename GeomTraits::Vector_3& axis_v)
+{
+  const auto d = builder.point(i) - origin;
+  return {i, CGAL::to_double(d * axis_u), CGAL::to_double(d * axis_v)};
+}
+
+/// A planar face: each loop is a polyline of builder vertices (closed, the
+/// last vertex not repeated), triangulated in the plane through `origin`
+/// spanned by the orthonormal `axis_u`, `axis_v`; triangles point along
+/// `axis_u x axis_v`, or against it with `reverse`.
+template <class GeomTraits>
+void add_planar_face(Surface_builder<GeomTraits>& builder, const std::vector<Polyline>& loops,
+                     const typename GeomTraits::Point_3& origin, const typename GeomTraits::Vector_3& axis_u,
+                     const typename GeomTraits::Vector_3& axis_v, double spacing, bool reverse, Patch_id patch,
+                     const std::string& face_name)
+{
+  std::vector<Loop> param_loops;
+  for(const Polyline& polyline : loops) {
+    Loop loop;
+    for(std::size_t i : polyline)
+      loop.push_back(plane_loop_vertex(builder, i, origin, axis_u, axis_v));
+    param_loops.push_back(loop);
+  }
+  auto map = [&](double u, double v) { return origin + axis_u * u + axis_v * v; };
+  add_face_with_holes(builder, param_loops, map, spacing, reverse, patch, face_name);
+}
+
+/// Joins polylines that follow each other (the last vertex of each is the
+/// first of the next, and the last of the last is the first of the first)
+/// into one closed loop without repeated vertices.
+inline Polyline join_loop(const std::vector<Polyline>& pieces, const std::string& where)
+{
+  Polyline loop;
+  for(const Polyline& piece : pieces) {
+    if(!loop.empty() && loop.back() != piece.front())
+      throw Error(where + ": boundary pieces do not join (internal error)");
+    loop.insert(loop.end(), piece.begin() + (loop.empty() ? 0 : 1), piece.end());
+  }
+  if(loop.size() < 3 || loop.back() != loop.front())
+    throw Error(where + ": boundary pieces do not close (internal error)");
+  loop.pop_back();
+  return loop;
+}
+
+inline Polyline reversed(Polyline line)
+{
+  std::reverse(line.begin(), line.end());
+  return line;
+}
+
+} // namespace gallery
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_GALLERY_TRIANGULATE_FACE_WITH_HOLES_H

@@ -1,0 +1,328 @@
+// Tests of the geometry gallery: every case, at its defaults and at parameter
+// extremes, is a closed, manifold, outward-oriented surface without
+// self-intersections or degenerate triangles, with exactly the documented
+// patches; its enclosed volume matches the analytic volume within the
+// tessellation error; its vertices lie on the analytic geometry; its sharp
+// features are found by PMP::detect_sharp_edges. Bad specifications raise
+// Input_error naming the fault.
+#include <CGAL/Semistructured_mesh_3/gallery.h>
+
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace SSM = CGAL::Semistructured_mesh_3;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Surface = SSM::Tagged_surface_mesh<K>;
+using Mesh = Surface::Mesh;
+using Point = K::Point_3;
+
+namespace {
+
+const double pi = CGAL_PI;
+
+const SSM::Gallery_case& find_case(const std::string& name)
+{
+  for(const auto& c : SSM::gallery_cases())
+    if(c.name == name)
+      return c;
+  throw std::runtime_error("no case " + name);
+}
+
+// What a case must satisfy besides the common checks.
+struct Expected
+{
+  std::vector<std::string> patch_names;
+  double volume = 0;           // of the analytic domain
+  double volume_tolerance = 0; // the tessellation error bound (derived for each case)
+  // Patch pairs whose every common edge must be sharp (normals more than 60 degrees apart).
+  std::vector<std::pair<std::string, std::string>> sharp_between;
+  // For patches with sharp lines inside them (a sharp trailing edge inside a
+  // blade patch, ...): the number of connected sharp polylines; other patches: none.
+  std::map<std::string, int> sharp_lines_inside;
+  // Residual of "vertex lies on the analytic surface of its patch", per patch
+  // (a vertex shared by patches must satisfy each of them).
+  std::map<std::string, std::function<double(const Point&)>> on_surface;
+  double on_surface_tolerance = 1e-12;
+};
+
+const double sharp_angle = 60;
+
+int patch_of(const Surface& s, const std::string& name)
+{
+  const int id = s.find_patch(name);
+  EXPECT_GE(id, 0) << "no patch " << name;
+  return id;
+}
+
+// Connected components of the sharp edges whose two faces are in patch `patch`.
+int sharp_lines_inside(const Mesh& mesh, const Surface& s, int patch,
+                       const Mesh::Property_map<Mesh::Edge_index, bool>& sharp)
+{
+  std::map<Mesh::Vertex_index, Mesh::Vertex_index> parent;
+  std::function<Mesh::Vertex_index(Mesh::Vertex_index)> root = [&](Mesh::Vertex_index v) {
+    while(parent[v] != v)
+      v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for(auto e : edges(mesh)) {
+    const auto h = halfedge(e, mesh);
+    if(!get(sharp, e) || s.patch(face(h, mesh)) != patch || s.patch(face(opposite(h, mesh), mesh)) != patch)
+      continue;
+    for(auto v : {source(h, mesh), target(h, mesh)})
+      if(!parent.count(v))
+        parent[v] = v;
+    parent[root(source(h, mesh))] = root(target(h, mesh));
+  }
+  std::set<Mesh::Vertex_index> roots;
+  for(auto& [v, p] : parent)
+    roots.insert(root(v));
+  return int(roots.size());
+}
+
+void check_surface(const std::string& spec, const Expected& expected)
+{
+  SCOPED_TRACE(spec);
+  const Surface s = SSM::make_gallery_surface(spec);
+  const Mesh& mesh = s.mesh();
+  ASSERT_GT(mesh.number_of_faces(), 0u);
+
+  // Topology: closed, valid, 2-manifold.
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(mesh));
+  EXPECT_TRUE(CGAL::is_closed(mesh));
+  // A vertex is manifold if one circulation around it meets all the
+  // halfedges pointing to it (one umbrella).
+  std::vector<std::size_t> incoming(mesh.number_of_vertices(), 0);
+  for(auto h : halfedges(mesh))
+    ++incoming[target(h, mesh)];
+  std::size_t non_manifold = 0;
+  for(auto v : vertices(mesh)) {
+    std::size_t around = 0;
+    for(auto h : CGAL::halfedges_around_target(v, mesh)) {
+      (void)h;
+      ++around;
+    }
+    non_manifold += around == incoming[v] ? 0 : 1;
+  }
+  EXPECT_EQ(non_manifold, 0u);
+
+  // Geometry, by exact predicates: no degenerate triangle, no self-intersection, outward.
+  std::size_t degenerate = 0;
+  for(auto f : faces(mesh))
+    degenerate += PMP::is_degenerate_triangle_face(f, mesh) ? 1 : 0;
+  EXPECT_EQ(degenerate, 0u);
+  EXPECT_FALSE(PMP::does_self_intersect(mesh));
+  EXPECT_TRUE(PMP::is_outward_oriented(mesh));
+
+  // Patches: exactly the documented names, each used; the viscous ones among them.
+  EXPECT_EQ(s.patch_names(), expected.patch_names);
+  std::vector<std::size_t> faces_per_patch(s.number_of_patches(), 0);
+  for(auto f : faces(mesh)) {
+    const int p = s.patch(f);
+    ASSERT_TRUE(p >= 0 && p < int(s.number_of_patches()));
+    ++faces_per_patch[p];
+  }
+  for(std::size_t p = 0; p < faces_per_patch.size(); ++p)
+    EXPECT_GT(faces_per_patch[p], 0u) << "patch " << s.patch_names()[p] << " is empty";
+  std::string name = spec.substr(0, spec.find('?'));
+  if(name.rfind("gallery:", 0) == 0)
+    name = name.substr(8);
+  for(const std::string& viscous : find_case(name).viscous_patches)
+    EXPECT_GE(s.find_patch(viscous), 0) << "viscous patch " << viscous << " missing";
+
+  // Volume. PMP::volume is positive for an outward-oriented surface.
+  const double volume = CGAL::to_double(PMP::volume(mesh));
+  EXPECT_NEAR(volume, expected.volume, expected.volume_tolerance)
+    << "analytic " << expected.volume << ", tolerance " << expected.volume_tolerance;
+
+  // Vertices on the analytic geometry.
+  for(const auto& [patch_name, residual] : expected.on_surface) {
+    const int patch = patch_of(s, patch_name);
+    double worst = 0;
+    for(auto f : faces(mesh)) {
+      if(s.patch(f) != patch)
+        continue;
+      for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
+        worst = std::max(worst, std::abs(residual(mesh.point(v))));
+    }
+    EXPECT_LE(worst, expected.on_surface_tolerance) << "vertices off the surface of patch " << patch_name;
+  }
+
+  // Sharp features.
+  Mesh copy = mesh; // detect_sharp_edges adds a property map
+  auto sharp = copy.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
+  PMP::detect_sharp_edges(copy, sharp_angle, sharp);
+  for(const auto& [first, second] : expected.sharp_between) {
+    const int a = patch_of(s, first), b = patch_of(s, second);
+    std::size_t common = 0, found = 0;
+    for(auto e : edges(copy)) {
+      const auto h = halfedge(e, copy);
+      const int pa = s.patch(face(h, copy)), pb = s.patch(face(opposite(h, copy), copy));
+      if((pa == a && pb == b) || (pa == b && pb == a)) {
+        ++common;
+        found += get(sharp, e) ? 1 : 0;
+      }
+    }
+    EXPECT_GT(common, 0u) << first << " and " << second << " do not meet";
+    EXPECT_EQ(found, common) << "edges between " << first << " and " << second << " not all sharp";
+  }
+  for(std::size_t p = 0; p < s.number_of_patches(); ++p) {
+    const auto inside = expected.sharp_lines_inside.find(s.patch_names()[p]);
+    const int lines = inside == expected.sharp_lines_inside.end() ? 0 : inside->second;
+    EXPECT_EQ(sharp_lines_inside(copy, s, int(p), sharp), lines) << "sharp lines inside patch " << s.patch_names()[p];
+  }
+}
+
+// The box patches of box_cylinder-like cases: every pair of box faces that
+// meet along a box edge.
+std::vector<std::pair<std::string, std::string>> box_edges(const std::string& floor, const std::string& ceiling,
+                                                           const std::string& inlet, const std::string& outlet,
+                                                           const std::string& low_y, const std::string& high_y)
+{
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for(const std::string& z : {floor, ceiling})
+    for(const std::string& other : {inlet, outlet, low_y, high_y})
+      pairs.emplace_back(z, other);
+  for(const std::string& x : {inlet, outlet})
+    for(const std::string& y : {low_y, high_y})
+      pairs.emplace_back(x, y);
+  return pairs;
+}
+
+// box_cylinder and leaned_cylinder. Horizontal sections of the wall are
+// polygons inscribed in the section ellipse (semi-axes r / sin a and r) with
+// vertices at equal steps of the angle around the axis: an affine image of a
+// regular polygon inscribed in the circle, so the tessellated hole has volume
+// (H / sin a) (n/2) r^2 sin(2 pi / n) exactly (half: the half polygon,
+// (H / sin a) (m/2) r^2 sin(pi / m)), and the tessellation error is the
+// difference to the exact (H / sin a) pi r^2 (resp. half of it).
+Expected box_cylinder_expected(double angle, double radius, double length, double width, double height, bool half,
+                               int resolution)
+{
+  Expected e;
+  const double a = angle * pi / 180, sin_a = angle == 90 ? 1 : std::sin(a), cos_a = angle == 90 ? 0 : std::cos(a);
+  const double box = length * (half ? width / 2 : width) * height;
+  const double exact_hole = (half ? 0.5 : 1) * pi * radius * radius * height / sin_a;
+  const int m = half ? (resolution + 1) / 2 : resolution;
+  const double polygon_hole = (half ? m / 2. * std::sin(pi / m) : m / 2. * std::sin(2 * pi / m)) * radius * radius *
+                              height / sin_a;
+  e.volume = box - exact_hole;
+  e.volume_tolerance = (exact_hole - polygon_hole) + 1e-10 * box;
+  e.patch_names = {"floor", "ceiling", "inlet", "outlet", half ? "symmetry" : "side_left", "side_right", "cylinder"};
+  e.sharp_between =
+    box_edges("floor", "ceiling", "inlet", "outlet", half ? "symmetry" : "side_left", "side_right");
+  if(angle == 90) {
+    e.sharp_between.emplace_back("floor", "cylinder");
+    e.sharp_between.emplace_back("ceiling", "cylinder");
+  }
+  if(half)
+    e.sharp_between.emplace_back("symmetry", "cylinder");
+  // The axis meets the floor at (5r + r / sin a, width / 2, 0), direction (cos a, 0, sin a).
+  const double xc = 5 * radius + radius / sin_a, yc = width / 2;
+  e.on_surface["cylinder"] = [=](const Point& p) {
+    const double dx = p.x() - xc, dy = p.y() - yc, dz = p.z();
+    const double along = dx * cos_a + dz * sin_a;
+    return std::sqrt(std::max(0., dx * dx + dy * dy + dz * dz - along * along)) - radius;
+  };
+  e.on_surface["floor"] = [](const Point& p) { return p.z(); };
+  e.on_surface["ceiling"] = [=](const Point& p) { return p.z() - height; };
+  e.on_surface["inlet"] = [](const Point& p) { return p.x(); };
+  e.on_surface["outlet"] = [=](const Point& p) { return p.x() - length; };
+  e.on_surface[half ? "symmetry" : "side_left"] = [=](const Point& p) { return p.y() - (half ? width / 2 : 0); };
+  e.on_surface["side_right"] = [=](const Point& p) { return p.y() - width; };
+  return e;
+}
+
+double leaned_length(double angle, double radius, double height)
+{
+  // 2.5 diameters upstream, the two footprints' half-lengths r / sin a, the
+  // lean's shift H / tan a, 4.5 diameters downstream
+  const double a = angle * pi / 180;
+  return angle == 90 ? 16 * radius : 14 * radius + 2 * radius / std::sin(a) + height / std::tan(a);
+}
+
+} // namespace
+
+TEST(Gallery, CasesAreDocumented)
+{
+  std::set<std::string> names;
+  for(const auto& c : SSM::gallery_cases()) {
+    EXPECT_TRUE(names.insert(c.name).second) << "case " << c.name << " listed twice";
+    EXPECT_FALSE(c.description.empty()) << c.name;
+    EXPECT_FALSE(c.viscous_patches.empty()) << c.name;
+    for(const auto& v : c.viscous_patches)
+      EXPECT_NE(std::find(c.patch_names.begin(), c.patch_names.end(), v), c.patch_names.end())
+        << c.name << ": viscous patch " << v << " is not one of its patches";
+    bool has_resolution = false;
+    for(const auto& p : c.parameters) {
+      EXPECT_LE(p.min_value, p.default_value) << c.name << "." << p.name;
+      EXPECT_LE(p.default_value, p.max_value) << c.name << "." << p.name;
+      EXPECT_FALSE(p.description.empty()) << c.name << "." << p.name;
+      has_resolution = has_resolution || p.name == "resolution";
+    }
+    EXPECT_TRUE(has_resolution) << c.name;
+    // The documented patch names are those of the default surface.
+    EXPECT_EQ(SSM::make_gallery_surface(c.name).patch_names(), c.patch_names) << c.name;
+  }
+}
+
+TEST(Gallery, BoxCylinderUpright)
+{
+  check_surface("box_cylinder", box_cylinder_expected(90, 0.25, 4, 2, 1, false, 192));
+  check_surface("gallery:box_cylinder?half=1", box_cylinder_expected(90, 0.25, 4, 2, 1, true, 192));
+  check_surface("box_cylinder?resolution=24&radius=0.9", box_cylinder_expected(90, 0.9, 14.4, 2, 1, false, 24));
+}
+
+TEST(Gallery, BoxCylinderLeaned)
+{
+  for(double angle : {45., 20., 10.})
+    for(bool half : {false, true}) {
+      const std::string spec =
+        "box_cylinder?angle=" + std::to_string(int(angle)) + "&half=" + std::to_string(int(half));
+      check_surface(spec, box_cylinder_expected(angle, 0.25, leaned_length(angle, 0.25, 1), 2, 1, half, 192));
+    }
+  check_surface("leaned_cylinder", box_cylinder_expected(45, 0.25, leaned_length(45, 0.25, 1), 2, 1, true, 192));
+  check_surface("leaned_cylinder?angle=10&length=12&height=0.5",
+                box_cylinder_expected(10, 0.25, 12, 2, 0.5, true, 192));
+}
+
+TEST(Gallery, BadSpecificationsNameTheFault)
+{
+  auto expect_error = [](const std::string& spec, const std::vector<std::string>& words) {
+    try {
+      SSM::make_gallery_surface(spec);
+      ADD_FAILURE() << spec << " was accepted";
+    } catch(const SSM::Input_error& e) {
+      const std::string what = e.what();
+      for(const std::string& w : words)
+        EXPECT_NE(what.find(w), std::string::npos) << "'" << what << "' does not mention " << w;
+    }
+  };
+  expect_error("no_such_case", {"no_such_case", "box_cylinder", "leaned_cylinder"});
+  expect_error("gallery:box_cylinder?colour=3", {"colour", "angle", "resolution"});
+  expect_error("box_cylinder?angle=abc", {"angle", "abc", "not a finite number"});
+  expect_error("box_cylinder?angle=", {"angle", "not a finite number"});
+  expect_error("box_cylinder?angle=nan", {"angle", "nan"});
+  expect_error("box_cylinder?angle=5", {"angle", "5", "[10, 90]"});
+  expect_error("box_cylinder?angle=45&angle=50", {"angle", "twice"});
+  expect_error("box_cylinder?half=0.5", {"half", "whole number"});
+  expect_error("box_cylinder?resolution=100.5", {"resolution", "whole number"});
+  expect_error("box_cylinder?angle=45&", {"parameter=value"});
+  expect_error("box_cylinder?angle", {"angle", "parameter=value"});
+  expect_error("box_cylinder?=3", {"parameter=value"});
+  expect_error("box_cylinder?angle=10&length=4", {"length", "too short"});
+  expect_error("box_cylinder?radius=1", {"radius", "width"});
+}
