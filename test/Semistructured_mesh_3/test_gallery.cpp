@@ -5,6 +5,7 @@
 // tessellation error; its vertices lie on the analytic geometry; its sharp
 // features are found by PMP::detect_sharp_edges. Bad specifications raise
 // Input_error naming the fault.
+#include <CGAL/Semistructured_mesh_3/IO/write_tagged_stl.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
@@ -16,8 +17,15 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <functional>
+#include <iterator>
+#include <sstream>
+#include <sys/wait.h>
 #include <map>
 #include <set>
 #include <string>
@@ -326,3 +334,79 @@ TEST(Gallery, BadSpecificationsNameTheFault)
   expect_error("box_cylinder?angle=10&length=4", {"length", "too short"});
   expect_error("box_cylinder?radius=1", {"radius", "width"});
 }
+
+TEST(Gallery, TaggedStlRoundTripsPatchesAndCoordinates)
+{
+  const Surface s = SSM::make_gallery_surface("leaned_cylinder?resolution=24");
+  std::stringstream stl;
+  SSM::write_tagged_stl(stl, s);
+  // Read it back by hand: solids in patch order, one facet per face of the
+  // patch, coordinates exactly the doubles of the mesh.
+  std::vector<std::string> solids;
+  std::map<std::string, std::size_t> facets;
+  std::multiset<std::array<double, 3>> written, expected;
+  std::string word, current;
+  while(stl >> word) {
+    if(word == "solid") {
+      stl >> current;
+      solids.push_back(current);
+    } else if(word == "facet") {
+      ++facets[current];
+    } else if(word == "vertex") {
+      std::array<double, 3> p;
+      stl >> p[0] >> p[1] >> p[2];
+      written.insert(p);
+    } else if(word == "endsolid") {
+      std::string name;
+      stl >> name;
+      EXPECT_EQ(name, current);
+    }
+  }
+  EXPECT_EQ(solids, s.patch_names());
+  const Mesh& mesh = s.mesh();
+  std::map<std::string, std::size_t> faces_per_patch;
+  for(auto f : faces(mesh)) {
+    ++faces_per_patch[s.patch_names()[s.patch(f)]];
+    for(auto v : vertices_around_face(halfedge(f, mesh), mesh))
+      expected.insert({mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()});
+  }
+  EXPECT_EQ(facets, faces_per_patch);
+  EXPECT_TRUE(written == expected);
+
+  Surface bad = s;
+  bad.patch_names()[0] = "two words";
+  std::stringstream sink;
+  EXPECT_THROW(SSM::write_tagged_stl(sink, bad), SSM::Input_error);
+  EXPECT_THROW(SSM::write_tagged_stl("/nonexistent-folder/x.stl", s), SSM::Input_error);
+}
+
+#ifdef SSM3_SSMESH
+namespace {
+int run(const std::string& command) { return WEXITSTATUS(std::system((command + " > /dev/null 2>&1").c_str())); }
+} // namespace
+
+TEST(Gallery, CommandLineListsAndWrites)
+{
+  const std::string ssmesh = SSM3_SSMESH;
+  const std::string listing = std::string(SSM3_TEST_OUTPUT_DIR) + "/gallery_listing.txt";
+  ASSERT_EQ(WEXITSTATUS(std::system((ssmesh + " gallery > " + listing).c_str())), 0);
+  std::ifstream in(listing);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for(const auto& c : SSM::gallery_cases()) {
+    EXPECT_NE(text.find(c.name + "\n"), std::string::npos) << c.name << " not listed";
+    for(const auto& p : c.parameters)
+      EXPECT_NE(text.find(p.name + " = "), std::string::npos) << c.name << "." << p.name << " not listed";
+  }
+  const std::string stl = std::string(SSM3_TEST_OUTPUT_DIR) + "/gallery_box_cylinder.stl";
+  std::remove(stl.c_str());
+  EXPECT_EQ(run(ssmesh + " gallery 'box_cylinder?resolution=32' -o " + stl), 0);
+  std::ifstream written(stl);
+  std::string first;
+  written >> first;
+  EXPECT_EQ(first, "solid");
+  EXPECT_EQ(run(ssmesh + " gallery no_such_case"), 2);
+  EXPECT_EQ(run(ssmesh + " gallery 'box_cylinder?angle=1'"), 2);
+  EXPECT_EQ(run(ssmesh + " gallery box_cylinder -o " + stl + ".vtu"), 2);
+  EXPECT_EQ(run(ssmesh + " gallery box_cylinder --bogus"), 2);
+}
+#endif

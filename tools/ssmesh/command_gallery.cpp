@@ -1,0 +1,101 @@
+// ssmesh gallery: lists the built-in geometries, describes one, or writes its
+// reference surface as a multi-solid STL (one solid per patch).
+#include "commands.h"
+
+#include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_tagged_stl.h>
+#include <CGAL/Semistructured_mesh_3/gallery.h>
+
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ssmesh {
+namespace {
+
+namespace SSM = CGAL::Semistructured_mesh_3;
+
+std::string number(double value)
+{
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+std::string joined(const std::vector<std::string>& words)
+{
+  std::string all;
+  for(const std::string& w : words)
+    all += (all.empty() ? "" : ", ") + w;
+  return all;
+}
+
+void print_case(const SSM::Gallery_case& c, std::ostream& out)
+{
+  out << c.name << "\n    " << c.description << "\n";
+  out << "    patches: " << joined(c.patch_names) << "\n";
+  out << "    viscous: " << joined(c.viscous_patches) << "\n";
+  out << "    parameters:\n";
+  for(const SSM::Gallery_parameter& p : c.parameters)
+    out << "      " << p.name << " = " << number(p.default_value) << "  [" << number(p.min_value) << ", "
+        << number(p.max_value) << "]  " << p.description << "\n";
+}
+
+int run_gallery(const Arguments& args)
+{
+  std::string spec, output;
+  for(std::size_t i = 0; i < args.size(); ++i) {
+    if(args[i] == "-o" || args[i] == "--output") {
+      if(i + 1 >= args.size())
+        throw SSM::Input_error("option " + args[i] + " needs a file name");
+      output = args[++i];
+    } else if(!args[i].empty() && args[i][0] == '-') {
+      throw SSM::Input_error("unknown option '" + args[i] + "' (gallery takes -o FILE.stl)");
+    } else if(spec.empty()) {
+      spec = args[i];
+    } else {
+      throw SSM::Input_error("more than one case given: '" + spec + "' and '" + args[i] + "'");
+    }
+  }
+
+  if(spec.empty()) {
+    if(!output.empty())
+      throw SSM::Input_error("-o needs a case: ssmesh gallery NAME[?p=v&...] -o FILE.stl");
+    std::cout << "Built-in geometries (use as gallery:NAME or gallery:NAME?parameter=value&...):\n\n";
+    for(const SSM::Gallery_case& c : SSM::gallery_cases()) {
+      print_case(c, std::cout);
+      std::cout << "\n";
+    }
+    return 0;
+  }
+
+  const SSM::Tagged_surface_mesh<> surface = SSM::make_gallery_surface(spec);
+  std::vector<std::size_t> faces_per_patch(surface.number_of_patches(), 0);
+  for(auto f : faces(surface.mesh()))
+    ++faces_per_patch[surface.patch(f)];
+  std::cout << spec << ": " << surface.mesh().number_of_vertices() << " vertices, " << surface.number_of_faces()
+            << " triangles\n";
+  for(std::size_t p = 0; p < faces_per_patch.size(); ++p)
+    std::cout << "  " << surface.patch_names()[p] << ": " << faces_per_patch[p] << " triangles\n";
+
+  if(!output.empty()) {
+    const std::string extension = output.size() >= 4 ? output.substr(output.size() - 4) : "";
+    if(extension != ".stl" && extension != ".STL")
+      throw SSM::Input_error("cannot write '" + output +
+                             "': the gallery writes ASCII STL with one solid per patch (.stl)");
+    SSM::write_tagged_stl(output, surface);
+    std::cout << "wrote " << output << "\n";
+  }
+  return 0;
+}
+
+const Registration registration("gallery",
+                                {"gallery [NAME[?p=v&...]] [-o FILE.stl]",
+                                 "list the built-in geometries with their parameters, defaults, ranges and "
+                                 "viscous patches; with NAME, build it and report its patches; with -o, write "
+                                 "its reference surface as multi-solid ASCII STL (one solid per patch)",
+                                 &run_gallery});
+
+} // namespace
+} // namespace ssmesh
