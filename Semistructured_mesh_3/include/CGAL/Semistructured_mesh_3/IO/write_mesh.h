@@ -1,0 +1,78 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// write_mesh(): writes a Hybrid_mesh_3 in the format its file name's extension names.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_IO_WRITE_MESH_H
+#define CGAL_SEMISTRUCTURED_MESH_3_IO_WRITE_MESH_H
+
+#include <CGAL/Hybrid_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/IO/Point_data.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_SU2.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_VTU.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_gmsh.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_medit.h>
+
+#include <cctype>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace IO {
+
+/// \ingroup PkgSemistructuredMesh3IO
+/// Options of `write_mesh()`.
+struct Write_options
+{
+  /// The MSH version of a `.msh` file.
+  Gmsh_version gmsh_version = Gmsh_version::v4_1;
+  /// Per-vertex arrays stored in a `.vtu` file (ignored by the other formats).
+  std::vector<Point_data> point_data;
+};
+
+/// \ingroup PkgSemistructuredMesh3IO
+/// The extensions `write_mesh()` knows, for messages: `".vtu .msh .su2 .mesh"`.
+inline const char* supported_mesh_extensions() { return ".vtu .msh .su2 .mesh"; }
+
+/// \ingroup PkgSemistructuredMesh3IO
+/// Writes `mesh` to `filename` in the format its extension names (case
+/// ignored): `.vtu` `write_VTU()`, `.msh` `write_gmsh()` (version
+/// `options.gmsh_version`, 4.1 by default), `.su2` `write_SU2()`, `.mesh`
+/// `write_medit()`.
+///
+/// \throws Input_error naming the extension and the supported ones if the
+/// extension is unknown, and the errors of the writer it calls.
+template <class GT>
+void write_mesh(const std::string& filename, const Hybrid_mesh_3<GT>& mesh,
+                const Write_options& options = Write_options())
+{
+  const std::size_t dot = filename.find_last_of('.');
+  const std::size_t slash = filename.find_last_of("/\\");
+  std::string extension;
+  if(dot != std::string::npos && (slash == std::string::npos || dot > slash))
+    extension = filename.substr(dot);
+  std::string lower = extension;
+  for(char& c : lower)
+    c = char(std::tolower(static_cast<unsigned char>(c)));
+  if(lower == ".vtu")
+    write_VTU(filename, mesh, options.point_data);
+  else if(lower == ".msh")
+    write_gmsh(filename, mesh, options.gmsh_version);
+  else if(lower == ".su2")
+    write_SU2(filename, mesh);
+  else if(lower == ".mesh")
+    write_medit(filename, mesh);
+  else
+    throw Input_error("write_mesh: '" + filename + "': " +
+                      (extension.empty() ? std::string("no extension") : "unknown extension '" + extension + "'") +
+                      "; supported: " + supported_mesh_extensions());
+}
+
+} // namespace IO
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_IO_WRITE_MESH_H

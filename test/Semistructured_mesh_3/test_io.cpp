@@ -1,0 +1,713 @@
+// Tests of the mesh writers (VTU, Gmsh, SU2, Medit) and of the Gmsh reader:
+// exact round trips, outside readers (Gmsh's and meshio's Python modules) as
+// judges of our vertex orders, files written by Gmsh and meshio, and malformed
+// files, which must end in an Input_error naming the problem, never in a crash.
+#include <CGAL/Hybrid_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/IO/read_gmsh.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_mesh.h>
+#include <CGAL/Semistructured_mesh_3/make_layered_box_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <sys/wait.h>
+
+namespace SSM = CGAL::Semistructured_mesh_3;
+namespace SIO = CGAL::Semistructured_mesh_3::IO;
+using Mesh = CGAL::Hybrid_mesh_3<>;
+using Point = Mesh::Point_3;
+
+namespace {
+
+const std::string data_dir = SSM3_TEST_DATA_DIR;
+const std::string output_dir = SSM3_TEST_OUTPUT_DIR;
+const std::string scripts_dir = data_dir + "/../scripts";
+const double cube_side = 0.7;
+
+// The layered box (tetrahedra above prisms) and, beside it, a cube cut into six
+// pyramids around its centre: every cell type, both face types, known volume.
+Mesh make_mixed_mesh()
+{
+  SSM::Layered_box_options o;
+  o.cells_x = 4;
+  o.cells_y = 2;
+  o.cells_z = 2;
+  o.layers = 3;
+  Mesh mesh = SSM::make_layered_box_mesh(o);
+  const SSM::Patch_id cube = mesh.add_patch("cube");
+  std::vector<SSM::Vertex_index> corner(8);
+  for(int i = 0; i < 8; ++i)
+    corner[std::size_t(i)] = mesh.add_vertex(Point(3.1 + cube_side * (i & 1), 0.1 + cube_side * ((i >> 1) & 1),
+                                                   0.2 + cube_side * ((i >> 2) & 1)));
+  const SSM::Vertex_index centre =
+    mesh.add_vertex(Point(3.1 + cube_side / 2, 0.1 + cube_side / 2, 0.2 + cube_side / 2));
+  // The six sides, each counterclockwise seen from outside (corner i has bits x, y, z).
+  const int sides[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}};
+  for(const auto& s : sides) {
+    auto c = [&](int k) { return corner[std::size_t(s[k])]; };
+    mesh.add_pyramid(c(0), c(3), c(2), c(1), centre); // base counterclockwise seen from the apex
+    mesh.add_boundary_quadrilateral(c(0), c(1), c(2), c(3), cube);
+  }
+  return mesh;
+}
+
+double domain_volume() { return 2.0 * 1.0 * 1.0 + cube_side * cube_side * cube_side; }
+
+template <class Cells>
+std::multiset<std::vector<SSM::Vertex_index>> cell_set(const Cells& cells)
+{
+  std::multiset<std::vector<SSM::Vertex_index>> set;
+  for(const auto& c : cells)
+    set.insert(std::vector<SSM::Vertex_index>(c.vertices.begin(), c.vertices.end()));
+  return set;
+}
+
+template <class Faces>
+std::multiset<std::pair<std::vector<SSM::Vertex_index>, std::string>> face_set(const Mesh& mesh, const Faces& faces)
+{
+  std::multiset<std::pair<std::vector<SSM::Vertex_index>, std::string>> set;
+  for(const auto& f : faces)
+    set.insert({std::vector<SSM::Vertex_index>(f.vertices.begin(), f.vertices.end()), mesh.patch_name(f.patch)});
+  return set;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// What a Gmsh file can hold of `expected`: everything but the cell regions and layers.
+void expect_same_mesh(const Mesh& expected, const Mesh& read)
+{
+  ASSERT_EQ(read.number_of_vertices(), expected.number_of_vertices());
+  for(std::size_t v = 0; v < expected.number_of_vertices(); ++v) {
+    const Point &a = expected.point(SSM::Vertex_index(v)), &b = read.point(SSM::Vertex_index(v));
+    EXPECT_TRUE(same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z()))
+      << "vertex " << v << ": " << a << " read back as " << b;
+  }
+  EXPECT_EQ(cell_set(read.tetrahedra()), cell_set(expected.tetrahedra()));
+  EXPECT_EQ(cell_set(read.pyramids()), cell_set(expected.pyramids()));
+  EXPECT_EQ(cell_set(read.prisms()), cell_set(expected.prisms()));
+  EXPECT_EQ(face_set(read, read.boundary_triangles()), face_set(expected, expected.boundary_triangles()));
+  EXPECT_EQ(face_set(read, read.boundary_quadrilaterals()), face_set(expected, expected.boundary_quadrilaterals()));
+  EXPECT_EQ(read.patch_names(), expected.patch_names());
+  for(const auto& c : read.tetrahedra())
+    EXPECT_EQ(c.region, SSM::Cell_region::interior);
+  for(const auto& c : read.pyramids())
+    EXPECT_EQ(c.region, SSM::Cell_region::transition);
+  for(const auto& c : read.prisms()) {
+    EXPECT_EQ(c.region, SSM::Cell_region::boundary_layer);
+    EXPECT_EQ(c.layer, 0);
+  }
+}
+
+Mesh read_gmsh_text(const std::string& text, const std::string& name = "<test>")
+{
+  std::istringstream is(text);
+  Mesh mesh;
+  SIO::read_gmsh(is, mesh, name);
+  return mesh;
+}
+
+std::string file_contents(const std::string& filename)
+{
+  std::ifstream is(filename, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+}
+
+// The message of the Input_error that `f` throws ("" and a test failure if none).
+template <class F>
+std::string input_error_of(F f)
+{
+  try {
+    f();
+  } catch(const SSM::Input_error& e) {
+    return e.what();
+  } catch(const std::exception& e) {
+    ADD_FAILURE() << "not an Input_error: " << e.what();
+    return "";
+  }
+  ADD_FAILURE() << "no exception";
+  return "";
+}
+
+// Every volume cell of positive volume by the exact orientation predicate, in
+// the Hybrid_mesh_3 convention (a prism by its three tetrahedra around (0,4)).
+void expect_positive_cells(const Mesh& m)
+{
+  auto o = [&](SSM::Vertex_index a, SSM::Vertex_index b, SSM::Vertex_index c, SSM::Vertex_index d) {
+    return CGAL::orientation(m.point(a), m.point(b), m.point(c), m.point(d));
+  };
+  for(const auto& t : m.tetrahedra())
+    EXPECT_EQ(o(t.vertices[0], t.vertices[1], t.vertices[2], t.vertices[3]), CGAL::POSITIVE);
+  for(const auto& p : m.pyramids()) {
+    const auto& v = p.vertices;
+    EXPECT_EQ(o(v[0], v[1], v[2], v[4]), CGAL::POSITIVE);
+    EXPECT_EQ(o(v[0], v[2], v[3], v[4]), CGAL::POSITIVE);
+  }
+  for(const auto& p : m.prisms()) {
+    const auto& v = p.vertices;
+    EXPECT_EQ(o(v[0], v[1], v[2], v[5]), CGAL::POSITIVE);
+    EXPECT_EQ(o(v[0], v[1], v[5], v[4]), CGAL::POSITIVE);
+    EXPECT_EQ(o(v[0], v[4], v[5], v[3]), CGAL::POSITIVE);
+  }
+}
+
+// ---- outside tools ------------------------------------------------------------
+
+struct Script_output
+{
+  int exit_code = -1;
+  std::vector<std::vector<std::string>> lines; // whitespace-separated words
+  std::string text;
+};
+
+// Runs the Python helper `script` with `arguments`; the caller skips on exit code 3 (module missing).
+Script_output run_script(const std::string& script, const std::string& arguments, const std::string& log_name)
+{
+  Script_output out;
+  const std::string log = output_dir + "/" + log_name + ".log";
+  const std::string command =
+    std::string(SSM3_PYTHON) + " \"" + scripts_dir + "/" + script + "\" " + arguments + " > \"" + log + "\" 2>&1";
+  const int status = std::system(command.c_str());
+  out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  out.text = file_contents(log);
+  std::istringstream lines(out.text);
+  std::string line;
+  while(std::getline(lines, line)) {
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    std::string word;
+    while(words >> word)
+      w.push_back(word);
+    if(!w.empty())
+      out.lines.push_back(w);
+  }
+  return out;
+}
+
+#define SKIP_WITHOUT_PYTHON()                                                                                        \
+  if(std::string(SSM3_PYTHON).empty())                                                                               \
+  GTEST_SKIP() << "no python3 found at configure time: outside readers not run"
+
+#define RUN_OR_SKIP(result, script, arguments, log)                                                                 \
+  const Script_output result = run_script(script, arguments, log);                                                  \
+  if(result.exit_code == 3)                                                                                          \
+    GTEST_SKIP() << script << ": " << result.text;                                                                   \
+  ASSERT_EQ(result.exit_code, 0) << script << " " << arguments << " failed:\n" << result.text
+
+// "key a b value" lines -> map "a b" -> value (the last word).
+std::map<std::string, std::string> facts(const Script_output& out, const std::string& key)
+{
+  std::map<std::string, std::string> map;
+  for(const auto& w : out.lines)
+    if(w.size() >= 2 && w[0] == key) {
+      std::string middle;
+      for(std::size_t i = 1; i + 1 < w.size(); ++i)
+        middle += (i > 1 ? " " : "") + w[i];
+      map[middle] = w.back();
+    }
+  return map;
+}
+
+std::string count_of(const std::map<std::string, std::string>& counts, const std::string& type)
+{
+  const auto it = counts.find(type);
+  return it == counts.end() ? "0" : it->second;
+}
+
+} // namespace
+
+// ---- round trips -------------------------------------------------------------
+
+class GmshRoundTrip : public ::testing::TestWithParam<SIO::Gmsh_version>
+{};
+
+TEST_P(GmshRoundTrip, StreamRoundTripIsExact)
+{
+  const Mesh mesh = make_mixed_mesh();
+  expect_positive_cells(mesh);
+  std::ostringstream os;
+  SIO::write_gmsh(os, mesh, GetParam());
+  expect_same_mesh(mesh, read_gmsh_text(os.str()));
+}
+
+TEST_P(GmshRoundTrip, FileRoundTripThroughWriteMesh)
+{
+  const Mesh mesh = make_mixed_mesh();
+  SIO::Write_options options;
+  options.gmsh_version = GetParam();
+  const std::string file =
+    output_dir + (GetParam() == SIO::Gmsh_version::v2_2 ? "/round_trip_2.2.MSH" : "/round_trip_4.1.msh");
+  SIO::write_mesh(file, mesh, options);
+  EXPECT_EQ(file_contents(file).substr(0, 19),
+            GetParam() == SIO::Gmsh_version::v2_2 ? "$MeshFormat\n2.2 0 8" : "$MeshFormat\n4.1 0 8");
+  expect_same_mesh(mesh, SIO::read_gmsh(file));
+}
+
+TEST_P(GmshRoundTrip, PatchesWithoutFacesKeepTheirIds)
+{
+  Mesh mesh = make_mixed_mesh();
+  mesh.add_patch("unused wall");
+  mesh.add_patch("outlet 2");
+  std::ostringstream os;
+  SIO::write_gmsh(os, mesh, GetParam());
+  const Mesh read = read_gmsh_text(os.str());
+  EXPECT_EQ(read.patch_names(), mesh.patch_names());
+}
+
+INSTANTIATE_TEST_SUITE_P(Versions, GmshRoundTrip, ::testing::Values(SIO::Gmsh_version::v4_1, SIO::Gmsh_version::v2_2));
+
+TEST(GmshReader, RenumbersSparseNodeTagsAndTurnsFacesOutward)
+{
+  // One tetrahedron; node tags 40, 7, 12, 3 in no order; its floor triangle
+  // given inward (counterclockwise seen from the tetrahedron).
+  const std::string text = "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n40 0 0 0\n7 1 0 0\n12 0 1 0\n"
+                           "3 0 0 1\n$EndNodes\n$Elements\n3\n1 15 2 0 1 40\n2 2 2 5 1 40 7 12\n"
+                           "3 4 2 9 1 40 7 12 3\n$EndElements\n";
+  const Mesh m = read_gmsh_text(text);
+  ASSERT_EQ(m.number_of_vertices(), 4u);
+  ASSERT_EQ(m.tetrahedra().size(), 1u);
+  ASSERT_EQ(m.boundary_triangles().size(), 1u);
+  EXPECT_EQ(m.point(m.tetrahedra()[0].vertices[1]), Point(1, 0, 0)); // node 7
+  EXPECT_EQ(m.point(m.tetrahedra()[0].vertices[3]), Point(0, 0, 1)); // node 3
+  const auto& f = m.boundary_triangles()[0].vertices;
+  EXPECT_EQ(CGAL::orientation(m.point(f[0]), m.point(f[1]), m.point(f[2]), Point(0, 0, 1)), CGAL::NEGATIVE);
+  EXPECT_EQ(m.patch_names(), std::vector<std::string>{"physical_5"});
+  expect_positive_cells(m);
+}
+
+TEST(GmshReader, NamesUnnamedGroupsAfterTheirTags)
+{
+  // 4.1, no $PhysicalNames: surface 8 is in physical group 6, surface 9 in none.
+  const std::string text = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 2 1\n"
+                           "8 0 0 0 1 1 0 1 6 0\n9 0 0 0 1 0 1 0 0\n1 0 0 0 1 1 1 0 2 8 9\n$EndEntities\n"
+                           "$Nodes\n2 4 1 4\n2 8 1 3\n1\n2\n3\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 1 0 1\n4\n0 0 1\n"
+                           "$EndNodes\n$Elements\n3 3 1 3\n2 8 2 1\n1 1 3 2\n2 9 2 1\n2 1 2 4\n3 1 4 1\n3 1 2 3 4\n"
+                           "$EndElements\n";
+  const Mesh m = read_gmsh_text(text);
+  EXPECT_EQ(m.patch_names(), (std::vector<std::string>{"physical_6", "surface_9"}));
+  ASSERT_EQ(m.number_of_vertices(), 4u);
+  EXPECT_EQ(m.point(2), Point(0, 1, 0)); // the parametric coordinates (u v) were skipped
+  expect_positive_cells(m);
+}
+
+// ---- the other writers ---------------------------------------------------------
+
+TEST(WriteMesh, DispatchesOnTheExtension)
+{
+  const Mesh mesh = make_mixed_mesh();
+  const std::pair<const char*, const char*> cases[] = {{"dispatch.vtu", "<?xml"},
+                                                       {"dispatch.MSH", "$MeshFormat\n4.1"},
+                                                       {"dispatch.su2", "% Semistructured_mesh_3"},
+                                                       {"dispatch.mesh", "MeshVersionFormatted 2"}};
+  for(const auto& [name, start] : cases) {
+    const std::string file = output_dir + "/" + name;
+    std::remove(file.c_str());
+    SIO::write_mesh(file, mesh);
+    EXPECT_EQ(file_contents(file).substr(0, std::strlen(start)), start) << name;
+  }
+  const std::string unknown = input_error_of([&] { SIO::write_mesh(output_dir + "/mesh.xyz", mesh); });
+  EXPECT_NE(unknown.find("'.xyz'"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find(".vtu .msh .su2 .mesh"), std::string::npos) << unknown;
+  const std::string none = input_error_of([&] { SIO::write_mesh(output_dir + "/mesh", mesh); });
+  EXPECT_NE(none.find("no extension"), std::string::npos) << none;
+  const std::string missing_folder = output_dir + "/no_such_folder/mesh.vtu";
+  const std::string unopenable = input_error_of([&] { SIO::write_mesh(missing_folder, mesh); });
+  EXPECT_NE(unopenable.find(missing_folder), std::string::npos) << unopenable;
+}
+
+TEST(Writers, RefuseBrokenMeshesAndUnstorableNames)
+{
+  Mesh bad_patch = make_mixed_mesh();
+  bad_patch.boundary_triangles()[3].patch = 99;
+  Mesh bad_vertex = make_mixed_mesh();
+  bad_vertex.prisms()[2].vertices[4] = SSM::Vertex_index(bad_vertex.number_of_vertices() + 5);
+  Mesh bad_point = make_mixed_mesh();
+  bad_point.point(7) = Point(std::nan(""), 0, 0);
+  Mesh spaced = make_mixed_mesh();
+  spaced.patch_names()[1] = "upper wall";
+  Mesh quoted = make_mixed_mesh();
+  quoted.patch_names()[1] = "the \"wall\"";
+  std::ostringstream os;
+  for(auto write : {+[](std::ostream& s, const Mesh& m) { SIO::write_VTU(s, m); },
+                    +[](std::ostream& s, const Mesh& m) { SIO::write_gmsh(s, m); },
+                    +[](std::ostream& s, const Mesh& m) { SIO::write_SU2(s, m); },
+                    +[](std::ostream& s, const Mesh& m) { SIO::write_medit(s, m); }}) {
+    EXPECT_NE(input_error_of([&] { write(os, bad_patch); }).find("boundary triangle 3 is on patch 99"),
+              std::string::npos);
+    EXPECT_NE(input_error_of([&] { write(os, bad_vertex); }).find("prism 2 uses vertex"), std::string::npos);
+    EXPECT_NE(input_error_of([&] { write(os, bad_point); }).find("vertex 7 has a non-finite"), std::string::npos);
+  }
+  EXPECT_NE(input_error_of([&] { SIO::write_SU2(os, spaced); }).find("upper wall"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { SIO::write_gmsh(os, quoted); }).find("patch 1"), std::string::npos);
+  // The names the other formats can store are written.
+  SIO::write_gmsh(os, spaced);
+  SIO::write_VTU(os, quoted);
+
+  const Mesh mesh = make_mixed_mesh();
+  SIO::Point_data short_data{"normal", 3, std::vector<double>(3 * mesh.number_of_vertices() - 1, 0.0)};
+  EXPECT_NE(input_error_of([&] { SIO::write_VTU(os, mesh, {short_data}); }).find("'normal'"), std::string::npos);
+  SIO::Point_data no_components{"height", 0, {}};
+  EXPECT_NE(input_error_of([&] { SIO::write_VTU(os, mesh, {no_components}); }).find("'height'"), std::string::npos);
+}
+
+TEST(Writers, StreamFailureIsAnInputError)
+{
+  std::ostringstream os;
+  os.setstate(std::ios::badbit);
+  EXPECT_THROW(SIO::write_gmsh(os, make_mixed_mesh()), SSM::Input_error);
+  EXPECT_THROW(SIO::write_VTU(os, make_mixed_mesh()), SSM::Input_error);
+}
+
+// ---- outside readers --------------------------------------------------------
+
+class GmshReadsOurFiles : public ::testing::TestWithParam<SIO::Gmsh_version>
+{};
+
+TEST_P(GmshReadsOurFiles, CountsNamesAndPositiveJacobians)
+{
+  SKIP_WITHOUT_PYTHON();
+  const Mesh mesh = make_mixed_mesh();
+  const bool v22 = GetParam() == SIO::Gmsh_version::v2_2;
+  const std::string file = output_dir + (v22 ? "/for_gmsh_2.2.msh" : "/for_gmsh_4.1.msh");
+  SIO::write_gmsh(file, mesh, GetParam());
+  RUN_OR_SKIP(out, "read_with_gmsh.py", "\"" + file + "\"", v22 ? "gmsh_reads_2.2" : "gmsh_reads_4.1");
+  const auto counts = facts(out, "count");
+  EXPECT_EQ(count_of(counts, "4"), std::to_string(mesh.tetrahedra().size()));
+  EXPECT_EQ(count_of(counts, "7"), std::to_string(mesh.pyramids().size()));
+  EXPECT_EQ(count_of(counts, "6"), std::to_string(mesh.prisms().size()));
+  EXPECT_EQ(count_of(counts, "2"), std::to_string(mesh.boundary_triangles().size()));
+  EXPECT_EQ(count_of(counts, "3"), std::to_string(mesh.boundary_quadrilaterals().size()));
+  const auto jacobians = facts(out, "min_jacobian");
+  for(const char* type : {"4", "6", "7"}) {
+    ASSERT_TRUE(jacobians.count(type)) << "no Jacobian for type " << type << ":\n" << out.text;
+    EXPECT_GT(std::stod(jacobians.at(type)), 0.0) << "element type " << type << " is inverted for Gmsh";
+  }
+  const auto physicals = facts(out, "physical");
+  for(std::size_t p = 0; p < mesh.number_of_patches(); ++p)
+    EXPECT_EQ(physicals.count("2 " + std::to_string(p + 1)) ? physicals.at("2 " + std::to_string(p + 1)) : "",
+              mesh.patch_names()[p]);
+  EXPECT_EQ(physicals.at("3 " + std::to_string(mesh.number_of_patches() + 1)), "fluid");
+}
+
+INSTANTIATE_TEST_SUITE_P(Versions, GmshReadsOurFiles,
+                         ::testing::Values(SIO::Gmsh_version::v4_1, SIO::Gmsh_version::v2_2));
+
+class MeshioReadsOurFiles : public ::testing::TestWithParam<std::pair<const char*, const char*>>
+{};
+
+TEST_P(MeshioReadsOurFiles, CountsAndPositiveVolumes)
+{
+  SKIP_WITHOUT_PYTHON();
+  const auto [extension, format] = GetParam();
+  const Mesh mesh = make_mixed_mesh();
+  const std::string file = output_dir + "/for_meshio." + extension;
+  SIO::Write_options options;
+  std::vector<double> heights;
+  for(const auto& p : mesh.points())
+    heights.push_back(p.z());
+  options.point_data.push_back({"height", 1, heights});
+  SIO::write_mesh(file, mesh, options);
+  RUN_OR_SKIP(out, "read_with_meshio.py", "\"" + file + "\" " + format, std::string("meshio_reads_") + extension);
+  const auto counts = facts(out, "count");
+  EXPECT_EQ(count_of(counts, "tetra"), std::to_string(mesh.tetrahedra().size()));
+  EXPECT_EQ(count_of(counts, "pyramid"), std::to_string(mesh.pyramids().size()));
+  EXPECT_EQ(count_of(counts, "wedge"), std::to_string(mesh.prisms().size()));
+  EXPECT_EQ(count_of(counts, "triangle"), std::to_string(mesh.boundary_triangles().size()));
+  EXPECT_EQ(count_of(counts, "quad"), std::to_string(mesh.boundary_quadrilaterals().size()));
+  const auto volumes = facts(out, "min_volume");
+  for(const char* type : {"tetra", "pyramid", "wedge"}) {
+    ASSERT_TRUE(volumes.count(type)) << out.text;
+    EXPECT_GT(std::stod(volumes.at(type)), 0.0) << type << " cells are inverted in " << extension;
+  }
+  const auto total = facts(out, "total_volume");
+  ASSERT_TRUE(total.count(""));
+  EXPECT_NEAR(std::stod(total.at("")), domain_volume(), 1e-12 * domain_volume());
+  if(std::string(extension) == "vtu") {
+    std::set<std::string> fields, cell_data;
+    for(const auto& w : out.lines) {
+      if(w[0] == "field" && w.size() == 2)
+        fields.insert(w[1]);
+      if(w[0] == "cell_data" && w.size() == 2)
+        cell_data.insert(w[1]);
+    }
+    EXPECT_EQ(fields, std::set<std::string>(mesh.patch_names().begin(), mesh.patch_names().end()));
+    EXPECT_EQ(cell_data, (std::set<std::string>{"patch", "region", "layer", "dimension"}));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, MeshioReadsOurFiles,
+                         ::testing::Values(std::make_pair("vtu", "vtu"), std::make_pair("su2", "su2"),
+                                           std::make_pair("mesh", "medit"), std::make_pair("msh", "gmsh")));
+
+// ---- files written by others -------------------------------------------------
+
+namespace {
+
+// Checks a mesh of the Gmsh-made unit cube: named patches, every cell type,
+// positive cells, every boundary face pointing out of the (convex) cube.
+void expect_gmsh_hybrid_box(const Mesh& m, const std::string& file)
+{
+  SCOPED_TRACE(file);
+  EXPECT_EQ(m.patch_names(), (std::vector<std::string>{"wall", "top", "sides"}));
+  EXPECT_GT(m.tetrahedra().size(), 0u);
+  EXPECT_GT(m.pyramids().size(), 0u);
+  EXPECT_GT(m.prisms().size(), 0u);
+  EXPECT_GT(m.boundary_quadrilaterals().size(), 0u);
+  expect_positive_cells(m);
+  const Point centre(0.5, 0.5, 0.5);
+  std::map<std::string, int> faces;
+  for(const auto& f : m.boundary_triangles()) {
+    EXPECT_EQ(CGAL::orientation(m.point(f.vertices[0]), m.point(f.vertices[1]), m.point(f.vertices[2]), centre),
+              CGAL::NEGATIVE);
+    ++faces[m.patch_name(f.patch)];
+  }
+  for(const auto& f : m.boundary_quadrilaterals()) {
+    EXPECT_EQ(CGAL::orientation(m.point(f.vertices[0]), m.point(f.vertices[1]), m.point(f.vertices[2]), centre),
+              CGAL::NEGATIVE);
+    ++faces[m.patch_name(f.patch)];
+  }
+  EXPECT_GT(faces["wall"], 0);
+  EXPECT_GT(faces["top"], 0);
+  EXPECT_GT(faces["sides"], 0);
+}
+
+// Same cells and faces; coordinates equal up to the digits Gmsh prints in ASCII (%.16g).
+void expect_same_up_to_ascii_digits(const Mesh& a, const Mesh& b)
+{
+  ASSERT_EQ(a.number_of_vertices(), b.number_of_vertices());
+  for(std::size_t v = 0; v < a.number_of_vertices(); ++v)
+    EXPECT_LE(CGAL::squared_distance(a.point(SSM::Vertex_index(v)), b.point(SSM::Vertex_index(v))), 1e-28);
+  EXPECT_EQ(cell_set(a.tetrahedra()), cell_set(b.tetrahedra()));
+  EXPECT_EQ(cell_set(a.pyramids()), cell_set(b.pyramids()));
+  EXPECT_EQ(cell_set(a.prisms()), cell_set(b.prisms()));
+  EXPECT_EQ(face_set(a, a.boundary_triangles()), face_set(b, b.boundary_triangles()));
+  EXPECT_EQ(face_set(a, a.boundary_quadrilaterals()), face_set(b, b.boundary_quadrilaterals()));
+}
+
+} // namespace
+
+TEST(GmshReader, ReadsCommittedGmshFiles)
+{
+  const std::string dir = data_dir + "/meshes/";
+  const Mesh ascii_41 = SIO::read_gmsh(dir + "gmsh_hybrid_box_4.1.msh");
+  const Mesh binary_41 = SIO::read_gmsh(dir + "gmsh_hybrid_box_4.1_binary.msh");
+  const Mesh ascii_22 = SIO::read_gmsh(dir + "gmsh_hybrid_box_2.2.msh");
+  const Mesh binary_22 = SIO::read_gmsh(dir + "gmsh_hybrid_box_2.2_binary.msh");
+  expect_gmsh_hybrid_box(ascii_41, "4.1 ASCII");
+  expect_gmsh_hybrid_box(binary_41, "4.1 binary");
+  expect_gmsh_hybrid_box(ascii_22, "2.2 ASCII");
+  expect_gmsh_hybrid_box(binary_22, "2.2 binary");
+  expect_same_up_to_ascii_digits(ascii_41, binary_41);
+  expect_same_up_to_ascii_digits(ascii_22, binary_22);
+  EXPECT_EQ(binary_41.tetrahedra().size(), binary_22.tetrahedra().size());
+}
+
+class GmshWrites : public ::testing::TestWithParam<const char*>
+{};
+
+TEST_P(GmshWrites, OurReaderSeesWhatGmshSees)
+{
+  SKIP_WITHOUT_PYTHON();
+  std::string arguments = GetParam(), tag = arguments;
+  for(char& c : tag)
+    if(c == ' ' || c == '=')
+      c = '_';
+  const std::string file = output_dir + "/gmsh_made_" + tag + ".msh";
+  std::remove(file.c_str());
+  RUN_OR_SKIP(made, "make_gmsh_hybrid_box.py", "\"" + file + "\" " + arguments, "gmsh_makes_" + tag);
+  RUN_OR_SKIP(seen, "read_with_gmsh.py", "\"" + file + "\"", "gmsh_reads_made_" + tag);
+  const Mesh m = SIO::read_gmsh(file);
+  const auto counts = facts(seen, "count");
+  EXPECT_EQ(count_of(counts, "4"), std::to_string(m.tetrahedra().size()));
+  EXPECT_EQ(count_of(counts, "7"), std::to_string(m.pyramids().size()));
+  EXPECT_EQ(count_of(counts, "6"), std::to_string(m.prisms().size()));
+  EXPECT_EQ(count_of(counts, "2"), std::to_string(m.boundary_triangles().size()));
+  EXPECT_EQ(count_of(counts, "3"), std::to_string(m.boundary_quadrilaterals().size()));
+  expect_positive_cells(m);
+  if(arguments.find("SaveAll") == std::string::npos)
+    expect_gmsh_hybrid_box(m, file);
+  else
+    // every entity saved: the unnamed ones become "surface_<tag>" patches
+    EXPECT_GT(std::count_if(m.patch_names().begin(), m.patch_names().end(),
+                            [](const std::string& n) { return n.rfind("surface_", 0) == 0; }),
+              0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Options, GmshWrites,
+                         ::testing::Values("4.1 0", "4.1 1", "2.2 0", "2.2 1", "4.1 0 SaveParametric=1",
+                                           "4.1 1 SaveParametric=1", "4.1 1 SaveAll=1", "2.2 0 SaveAll=1"));
+
+class MeshioWrites : public ::testing::TestWithParam<std::pair<const char*, const char*>>
+{};
+
+TEST_P(MeshioWrites, OurReaderReadsMeshioFiles)
+{
+  SKIP_WITHOUT_PYTHON();
+  const auto [format, binary] = GetParam();
+  const Mesh mesh = make_mixed_mesh();
+  const std::string vtu = output_dir + "/for_meshio_conversion.vtu";
+  SIO::write_VTU(vtu, mesh);
+  const std::string tag = std::string(format) + "_" + binary;
+  const std::string file = output_dir + "/meshio_made_" + tag + ".msh";
+  RUN_OR_SKIP(out, "convert_with_meshio.py", "\"" + vtu + "\" \"" + file + "\" " + format + " " + binary,
+              "meshio_makes_" + tag);
+  const Mesh m = SIO::read_gmsh(file);
+  EXPECT_EQ(cell_set(m.tetrahedra()), cell_set(mesh.tetrahedra()));
+  EXPECT_EQ(cell_set(m.pyramids()), cell_set(mesh.pyramids()));
+  EXPECT_EQ(cell_set(m.prisms()), cell_set(mesh.prisms()));
+  if(std::string(format) == "gmsh22") {
+    EXPECT_EQ(face_set(m, m.boundary_triangles()), face_set(mesh, mesh.boundary_triangles()));
+    EXPECT_EQ(face_set(m, m.boundary_quadrilaterals()), face_set(mesh, mesh.boundary_quadrilaterals()));
+  }
+  else {
+    // meshio's MSH 4.1 writer lists no surface entity in $Entities, so the
+    // faces lose their physical group: they come back on "surface_<entity>".
+    EXPECT_EQ(cell_set(m.boundary_triangles()), cell_set(mesh.boundary_triangles()));
+    EXPECT_EQ(cell_set(m.boundary_quadrilaterals()), cell_set(mesh.boundary_quadrilaterals()));
+  }
+  expect_positive_cells(m);
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, MeshioWrites,
+                         ::testing::Values(std::make_pair("gmsh", "0"), std::make_pair("gmsh", "1"),
+                                           std::make_pair("gmsh22", "0"), std::make_pair("gmsh22", "1")));
+
+// ---- malformed files ------------------------------------------------------------
+
+TEST(GmshReader, MalformedFilesNameTheProblem)
+{
+  const std::map<std::string, std::string> expected = {
+    {"bad_number.msh", "'1.5x' is not a valid x coordinate"},
+    {"big_data_size.msh", "data size 4 is not supported"},
+    {"duplicate_node_tag.msh", "node tag 2 is defined twice"},
+    {"empty.msh", "empty file"},
+    {"garbage_header.msh", "not a Gmsh mesh"},
+    {"hexahedron.msh", "8-node hexahedron"},
+    {"infinite_coordinate.msh", "'1e999' (y coordinate) is out of range"},
+    {"missing_elements.msh", "no $Elements section"},
+    {"missing_node.msh", "uses node 9, which is not in $Nodes"},
+    {"missing_nodes.msh", "$Elements comes before $Nodes"},
+    {"nan_coordinate.msh", "node 3 has a non-finite coordinate"},
+    {"negative_count.msh", "'-1' is not a valid number of physical names"},
+    {"second_order_tetrahedron.msh", "10-node second-order tetrahedron"},
+    {"stray_end.msh", "$EndNodes closes no open section"},
+    {"truncated.msh", "the file ends where"},
+    {"truncated_2.2.msh", "the section holds 2 elements but announces 3"},
+    {"unclosed_section.msh", "$Comments is not closed by $EndComments"},
+    {"unknown_element_type.msh", "unknown element type 99"},
+    {"unsupported_version.msh", "unsupported MSH version '3.0'"},
+    {"unterminated_name.msh", "no closing double quote"},
+    {"version_4_0.msh", "MSH 4.0 is not supported"},
+    {"wrong_element_count.msh", "announces 3 elements but the blocks hold 2"},
+    {"wrong_end_marker.msh", "expected $EndNodes but found '$EndNode'"},
+    {"wrong_node_count.msh", "announces 5 nodes but the blocks hold 4"},
+  };
+  for(const auto& [name, substring] : expected) {
+    const std::string file = data_dir + "/bad_msh/" + name;
+    const std::string message = input_error_of([&] { SIO::read_gmsh(file); });
+    EXPECT_NE(message.find(substring), std::string::npos) << name << ": " << message;
+    EXPECT_NE(message.find(name), std::string::npos) << name << ": the message does not name the file";
+  }
+  // A line number where there is one to give.
+  EXPECT_NE(input_error_of([&] { SIO::read_gmsh(data_dir + "/bad_msh/missing_node.msh"); }).find("line 30"),
+            std::string::npos);
+  EXPECT_NE(input_error_of([&] { SIO::read_gmsh(data_dir + "/no_such_file.msh"); }).find("cannot open"),
+            std::string::npos);
+  // The tiny file the bad ones are made from is fine.
+  const Mesh tiny = SIO::read_gmsh(data_dir + "/meshes/tiny_tetrahedron_4.1.msh");
+  EXPECT_EQ(tiny.tetrahedra().size(), 1u);
+  EXPECT_EQ(tiny.patch_names(), std::vector<std::string>{"wall"});
+}
+
+TEST(GmshReader, BinaryDefectsAreNamed)
+{
+  const std::string binary = file_contents(data_dir + "/meshes/gmsh_hybrid_box_4.1_binary.msh");
+  const std::size_t marker = binary.find("4.1 1 8\n") + 8;
+  std::string big_endian = binary;
+  const std::int32_t swapped = 0x01000000;
+  std::memcpy(&big_endian[marker], &swapped, 4);
+  EXPECT_NE(input_error_of([&] { read_gmsh_text(big_endian); }).find("big-endian"), std::string::npos);
+
+  const std::size_t nodes = binary.find("$Nodes\n") + 7;
+  std::string cut = binary.substr(0, nodes + 100);
+  const std::string message = input_error_of([&] { read_gmsh_text(cut); });
+  EXPECT_NE(message.find("the file ends inside binary data"), std::string::npos) << message;
+  EXPECT_NE(message.find("$Nodes"), std::string::npos) << message;
+  EXPECT_NE(message.find("byte"), std::string::npos) << message;
+}
+
+// Cut valid files at many places: each piece must be refused with an
+// Input_error (no crash, no read past the end: this test runs under ASan).
+TEST(GmshReader, TruncatedFilesAreRefusedCleanly)
+{
+  std::ostringstream ours_41, ours_22;
+  SIO::write_gmsh(ours_41, make_mixed_mesh(), SIO::Gmsh_version::v4_1);
+  SIO::write_gmsh(ours_22, make_mixed_mesh(), SIO::Gmsh_version::v2_2);
+  const std::string files[] = {ours_41.str(), ours_22.str(),
+                               file_contents(data_dir + "/meshes/gmsh_hybrid_box_4.1_binary.msh"),
+                               file_contents(data_dir + "/meshes/gmsh_hybrid_box_2.2_binary.msh"),
+                               file_contents(data_dir + "/meshes/gmsh_hybrid_box_4.1.msh")};
+  for(const std::string& file : files) {
+    ASSERT_GT(file.size(), 1000u);
+    const std::size_t complete = file.rfind("$EndElements") + std::strlen("$EndElements");
+    std::vector<std::size_t> cuts;
+    for(std::size_t c = 0; c < 400; ++c)
+      cuts.push_back(c);
+    for(std::size_t c = 400; c < complete; c += std::max<std::size_t>(1, complete / 400))
+      cuts.push_back(c);
+    for(std::size_t c = complete - 30; c < complete; ++c)
+      cuts.push_back(c);
+    for(std::size_t c : cuts) {
+      try {
+        read_gmsh_text(file.substr(0, c));
+        ADD_FAILURE() << "a file cut at byte " << c << " of " << file.size() << " was accepted";
+      } catch(const SSM::Input_error&) {
+      }
+    }
+    EXPECT_NO_THROW(read_gmsh_text(file.substr(0, complete)));
+  }
+}
+
+// Overwrite bytes of valid files at random (a fixed seed): the reader either
+// reads the result or refuses it with an Input_error, never anything else.
+TEST(GmshReader, CorruptedBytesNeverCrash)
+{
+  const std::string files[] = {file_contents(data_dir + "/meshes/gmsh_hybrid_box_4.1_binary.msh"),
+                               file_contents(data_dir + "/meshes/gmsh_hybrid_box_2.2_binary.msh"),
+                               file_contents(data_dir + "/meshes/gmsh_hybrid_box_4.1.msh")};
+  std::uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return state >> 33;
+  };
+  int refused = 0, read = 0;
+  for(const std::string& file : files)
+    for(int trial = 0; trial < 300; ++trial) {
+      std::string corrupt = file;
+      const int bytes = 1 + int(next() % 4);
+      for(int b = 0; b < bytes; ++b)
+        corrupt[next() % corrupt.size()] = char(next() % 256);
+      try {
+        read_gmsh_text(corrupt);
+        ++read;
+      } catch(const SSM::Input_error&) {
+        ++refused;
+      } catch(const std::exception& e) {
+        ADD_FAILURE() << "trial " << trial << ": not an Input_error: " << e.what();
+      }
+    }
+  EXPECT_GT(refused, 0);
+  EXPECT_EQ(refused + read, 900);
+}
