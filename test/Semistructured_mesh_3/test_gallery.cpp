@@ -307,6 +307,56 @@ TEST(Gallery, BoxCylinderLeaned)
                 box_cylinder_expected(10, 0.25, 12, 2, 0.5, true, 192));
 }
 
+TEST(Gallery, FlatPlate)
+{
+  auto expected = [](double plate, double upstream, double height, double thickness) {
+    Expected e;
+    e.patch_names = {"back", "front", "inlet", "outlet", "symmetry", "plate", "farfield"};
+    e.volume = (plate + upstream) * height * thickness; // planar faces only: no tessellation error
+    e.volume_tolerance = 1e-10 * e.volume;
+    for(const char* side : {"back", "front"})
+      for(const char* other : {"inlet", "outlet", "symmetry", "plate", "farfield"})
+        e.sharp_between.emplace_back(side, other);
+    e.sharp_between.insert(e.sharp_between.end(),
+                           {{"inlet", "symmetry"}, {"inlet", "farfield"}, {"outlet", "plate"}, {"outlet", "farfield"}});
+    e.on_surface["back"] = [](const Point& p) { return p.z(); };
+    e.on_surface["front"] = [=](const Point& p) { return p.z() - thickness; };
+    e.on_surface["symmetry"] = [](const Point& p) { return p.y() + std::max(0., p.x()); }; // y = 0 and x <= 0
+    e.on_surface["plate"] = [](const Point& p) { return p.y() + std::max(0., -p.x()); };   // y = 0 and x >= 0
+    e.on_surface["farfield"] = [=](const Point& p) { return p.y() - height; };
+    e.on_surface["inlet"] = [=](const Point& p) { return p.x() + upstream; };
+    e.on_surface["outlet"] = [=](const Point& p) { return p.x() - plate; };
+    return e;
+  };
+  check_surface("flat_plate", expected(1, 0.5, 0.5, 0.05));
+  check_surface("flat_plate?resolution=4&thickness=2&upstream=0.01", expected(1, 0.01, 0.5, 2));
+}
+
+TEST(Gallery, CylinderSlab)
+{
+  auto expected = [](double radius, double upstream, double downstream, double half_height, double thickness,
+                     int resolution) {
+    Expected e;
+    e.patch_names = {"back", "front", "inlet", "outlet", "farfield", "cylinder"};
+    // the hole is a prism on the regular polygon inscribed in the circle
+    const double exact_hole = pi * radius * radius * thickness;
+    const double polygon_hole = resolution / 2. * std::sin(2 * pi / resolution) * radius * radius * thickness;
+    const double box = (upstream + downstream) * 2 * half_height * thickness;
+    e.volume = box - exact_hole;
+    e.volume_tolerance = exact_hole - polygon_hole + 1e-10 * box;
+    e.sharp_between = box_edges("back", "front", "inlet", "outlet", "farfield", "farfield");
+    e.sharp_between.insert(e.sharp_between.end(), {{"back", "cylinder"}, {"front", "cylinder"}});
+    e.on_surface["cylinder"] = [=](const Point& p) { return std::hypot(p.x(), p.y()) - radius; };
+    e.on_surface["back"] = [](const Point& p) { return p.z(); };
+    e.on_surface["front"] = [=](const Point& p) { return p.z() - thickness; };
+    e.on_surface["farfield"] = [=](const Point& p) { return std::abs(p.y()) - half_height; };
+    return e;
+  };
+  check_surface("cylinder_slab", expected(0.5, 5, 15, 5, 0.5, 192));
+  check_surface("cylinder_slab?radius=1&upstream=1.2&downstream=1.2&half_height=1.2&resolution=24&thickness=0.001",
+                expected(1, 1.2, 1.2, 1.2, 0.001, 24));
+}
+
 TEST(Gallery, BadSpecificationsNameTheFault)
 {
   auto expect_error = [](const std::string& spec, const std::vector<std::string>& words) {
@@ -333,6 +383,7 @@ TEST(Gallery, BadSpecificationsNameTheFault)
   expect_error("box_cylinder?=3", {"parameter=value"});
   expect_error("box_cylinder?angle=10&length=4", {"length", "too short"});
   expect_error("box_cylinder?radius=1", {"radius", "width"});
+  expect_error("cylinder_slab?upstream=0.5", {"upstream", "radius"});
 }
 
 TEST(Gallery, TaggedStlRoundTripsPatchesAndCoordinates)

@@ -14,6 +14,8 @@
 #include <CGAL/Semistructured_mesh_3/Gallery_case.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/box_cylinder.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_slab.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/flat_plate.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/parse_gallery_spec.h>
 
 #include <string>
@@ -30,6 +32,8 @@ inline const std::vector<Gallery_case>& gallery_cases()
   static const std::vector<Gallery_case> cases = {
     internal::gallery::box_cylinder_case("box_cylinder", 90, 0),
     internal::gallery::box_cylinder_case("leaned_cylinder", 45, 1),
+    internal::gallery::flat_plate_case(),
+    internal::gallery::cylinder_slab_case(),
   };
   return cases;
 }
@@ -60,6 +64,10 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
   const std::string& name = values.gallery_case().name;
   if(name == "box_cylinder" || name == "leaned_cylinder")
     return G::make_box_cylinder<GeomTraits>(values);
+  if(name == "flat_plate")
+    return G::make_flat_plate<GeomTraits>(values);
+  if(name == "cylinder_slab")
+    return G::make_cylinder_slab<GeomTraits>(values);
   throw Error("gallery case " + name + " has no builder (internal error)");
 }
 
