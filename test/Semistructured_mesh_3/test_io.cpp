@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -31,6 +32,31 @@ using Mesh = CGAL::Hybrid_mesh_3<>;
 using Point = Mesh::Point_3;
 
 namespace {
+
+// Test names and parameter values that print the same from build to build
+// (ctest shows both), not as pointer values.
+struct Format_pair
+{
+  const char* first;
+  const char* second;
+  friend void PrintTo(const Format_pair& p, std::ostream* os) { *os << p.first << ' ' << p.second; }
+};
+std::string name_of(const ::testing::TestParamInfo<SIO::Gmsh_version>& info)
+{
+  return info.param == SIO::Gmsh_version::v2_2 ? "v2_2" : "v4_1";
+}
+std::string identifier(std::string text)
+{
+  for(char& c : text)
+    if(!std::isalnum(static_cast<unsigned char>(c)))
+      c = '_';
+  return text;
+}
+std::string name_of_pair(const ::testing::TestParamInfo<Format_pair>& info)
+{
+  return identifier(std::string(info.param.first) + "_" + info.param.second);
+}
+std::string name_of_text(const ::testing::TestParamInfo<const char*>& info) { return identifier(info.param); }
 
 const std::string data_dir = SSM3_TEST_DATA_DIR;
 const std::string output_dir = SSM3_TEST_OUTPUT_DIR;
@@ -176,7 +202,7 @@ struct Script_output
 Script_output run_script(const std::string& script, const std::string& arguments, const std::string& log_name)
 {
   Script_output out;
-  const std::string log = output_dir + "/" + log_name + ".log";
+  const std::string log = output_dir + "/io_" + log_name + ".log";
   const std::string command =
     std::string(SSM3_PYTHON) + " \"" + scripts_dir + "/" + script + "\" " + arguments + " > \"" + log + "\" 2>&1";
   const int status = std::system(command.c_str());
@@ -228,6 +254,14 @@ std::string count_of(const std::map<std::string, std::string>& counts, const std
 
 } // namespace
 
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace IO {
+void PrintTo(Gmsh_version v, std::ostream* os) { *os << (v == Gmsh_version::v2_2 ? "MSH 2.2" : "MSH 4.1"); }
+} // namespace IO
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
 // ---- round trips -------------------------------------------------------------
 
 class GmshRoundTrip : public ::testing::TestWithParam<SIO::Gmsh_version>
@@ -248,7 +282,7 @@ TEST_P(GmshRoundTrip, FileRoundTripThroughWriteMesh)
   SIO::Write_options options;
   options.gmsh_version = GetParam();
   const std::string file =
-    output_dir + (GetParam() == SIO::Gmsh_version::v2_2 ? "/round_trip_2.2.MSH" : "/round_trip_4.1.msh");
+    output_dir + (GetParam() == SIO::Gmsh_version::v2_2 ? "/io_round_trip_2.2.MSH" : "/io_round_trip_4.1.msh");
   SIO::write_mesh(file, mesh, options);
   EXPECT_EQ(file_contents(file).substr(0, 19),
             GetParam() == SIO::Gmsh_version::v2_2 ? "$MeshFormat\n2.2 0 8" : "$MeshFormat\n4.1 0 8");
@@ -266,7 +300,8 @@ TEST_P(GmshRoundTrip, PatchesWithoutFacesKeepTheirIds)
   EXPECT_EQ(read.patch_names(), mesh.patch_names());
 }
 
-INSTANTIATE_TEST_SUITE_P(Versions, GmshRoundTrip, ::testing::Values(SIO::Gmsh_version::v4_1, SIO::Gmsh_version::v2_2));
+INSTANTIATE_TEST_SUITE_P(Versions, GmshRoundTrip, ::testing::Values(SIO::Gmsh_version::v4_1, SIO::Gmsh_version::v2_2),
+                         name_of);
 
 TEST(GmshReader, RenumbersSparseNodeTagsAndTurnsFacesOutward)
 {
@@ -307,22 +342,22 @@ TEST(GmshReader, NamesUnnamedGroupsAfterTheirTags)
 TEST(WriteMesh, DispatchesOnTheExtension)
 {
   const Mesh mesh = make_mixed_mesh();
-  const std::pair<const char*, const char*> cases[] = {{"dispatch.vtu", "<?xml"},
-                                                       {"dispatch.MSH", "$MeshFormat\n4.1"},
-                                                       {"dispatch.su2", "% Semistructured_mesh_3"},
-                                                       {"dispatch.mesh", "MeshVersionFormatted 2"}};
+  const std::pair<const char*, const char*> cases[] = {{"io_dispatch.vtu", "<?xml"},
+                                                       {"io_dispatch.MSH", "$MeshFormat\n4.1"},
+                                                       {"io_dispatch.su2", "% Semistructured_mesh_3"},
+                                                       {"io_dispatch.mesh", "MeshVersionFormatted 2"}};
   for(const auto& [name, start] : cases) {
     const std::string file = output_dir + "/" + name;
     std::remove(file.c_str());
     SIO::write_mesh(file, mesh);
     EXPECT_EQ(file_contents(file).substr(0, std::strlen(start)), start) << name;
   }
-  const std::string unknown = input_error_of([&] { SIO::write_mesh(output_dir + "/mesh.xyz", mesh); });
+  const std::string unknown = input_error_of([&] { SIO::write_mesh(output_dir + "/io_mesh.xyz", mesh); });
   EXPECT_NE(unknown.find("'.xyz'"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find(".vtu .msh .su2 .mesh"), std::string::npos) << unknown;
-  const std::string none = input_error_of([&] { SIO::write_mesh(output_dir + "/mesh", mesh); });
+  const std::string none = input_error_of([&] { SIO::write_mesh(output_dir + "/io_mesh", mesh); });
   EXPECT_NE(none.find("no extension"), std::string::npos) << none;
-  const std::string missing_folder = output_dir + "/no_such_folder/mesh.vtu";
+  const std::string missing_folder = output_dir + "/io_no_such_folder/mesh.vtu";
   const std::string unopenable = input_error_of([&] { SIO::write_mesh(missing_folder, mesh); });
   EXPECT_NE(unopenable.find(missing_folder), std::string::npos) << unopenable;
 }
@@ -380,7 +415,7 @@ TEST_P(GmshReadsOurFiles, CountsNamesAndPositiveJacobians)
   SKIP_WITHOUT_PYTHON();
   const Mesh mesh = make_mixed_mesh();
   const bool v22 = GetParam() == SIO::Gmsh_version::v2_2;
-  const std::string file = output_dir + (v22 ? "/for_gmsh_2.2.msh" : "/for_gmsh_4.1.msh");
+  const std::string file = output_dir + (v22 ? "/io_for_gmsh_2.2.msh" : "/io_for_gmsh_4.1.msh");
   SIO::write_gmsh(file, mesh, GetParam());
   RUN_OR_SKIP(out, "read_with_gmsh.py", "\"" + file + "\"", v22 ? "gmsh_reads_2.2" : "gmsh_reads_4.1");
   const auto counts = facts(out, "count");
@@ -402,9 +437,9 @@ TEST_P(GmshReadsOurFiles, CountsNamesAndPositiveJacobians)
 }
 
 INSTANTIATE_TEST_SUITE_P(Versions, GmshReadsOurFiles,
-                         ::testing::Values(SIO::Gmsh_version::v4_1, SIO::Gmsh_version::v2_2));
+                         ::testing::Values(SIO::Gmsh_version::v4_1, SIO::Gmsh_version::v2_2), name_of);
 
-class MeshioReadsOurFiles : public ::testing::TestWithParam<std::pair<const char*, const char*>>
+class MeshioReadsOurFiles : public ::testing::TestWithParam<Format_pair>
 {};
 
 TEST_P(MeshioReadsOurFiles, CountsAndPositiveVolumes)
@@ -412,7 +447,7 @@ TEST_P(MeshioReadsOurFiles, CountsAndPositiveVolumes)
   SKIP_WITHOUT_PYTHON();
   const auto [extension, format] = GetParam();
   const Mesh mesh = make_mixed_mesh();
-  const std::string file = output_dir + "/for_meshio." + extension;
+  const std::string file = output_dir + "/io_for_meshio." + extension;
   SIO::Write_options options;
   std::vector<double> heights;
   for(const auto& p : mesh.points())
@@ -448,8 +483,9 @@ TEST_P(MeshioReadsOurFiles, CountsAndPositiveVolumes)
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, MeshioReadsOurFiles,
-                         ::testing::Values(std::make_pair("vtu", "vtu"), std::make_pair("su2", "su2"),
-                                           std::make_pair("mesh", "medit"), std::make_pair("msh", "gmsh")));
+                         ::testing::Values(Format_pair{"vtu", "vtu"}, Format_pair{"su2", "su2"},
+                                           Format_pair{"mesh", "medit"}, Format_pair{"msh", "gmsh"}),
+                         name_of_pair);
 
 // ---- files written by others -------------------------------------------------
 
@@ -524,7 +560,7 @@ TEST_P(GmshWrites, OurReaderSeesWhatGmshSees)
   for(char& c : tag)
     if(c == ' ' || c == '=')
       c = '_';
-  const std::string file = output_dir + "/gmsh_made_" + tag + ".msh";
+  const std::string file = output_dir + "/io_gmsh_made_" + tag + ".msh";
   std::remove(file.c_str());
   RUN_OR_SKIP(made, "make_gmsh_hybrid_box.py", "\"" + file + "\" " + arguments, "gmsh_makes_" + tag);
   RUN_OR_SKIP(seen, "read_with_gmsh.py", "\"" + file + "\"", "gmsh_reads_made_" + tag);
@@ -547,9 +583,10 @@ TEST_P(GmshWrites, OurReaderSeesWhatGmshSees)
 
 INSTANTIATE_TEST_SUITE_P(Options, GmshWrites,
                          ::testing::Values("4.1 0", "4.1 1", "2.2 0", "2.2 1", "4.1 0 SaveParametric=1",
-                                           "4.1 1 SaveParametric=1", "4.1 1 SaveAll=1", "2.2 0 SaveAll=1"));
+                                           "4.1 1 SaveParametric=1", "4.1 1 SaveAll=1", "2.2 0 SaveAll=1"),
+                         name_of_text);
 
-class MeshioWrites : public ::testing::TestWithParam<std::pair<const char*, const char*>>
+class MeshioWrites : public ::testing::TestWithParam<Format_pair>
 {};
 
 TEST_P(MeshioWrites, OurReaderReadsMeshioFiles)
@@ -557,10 +594,10 @@ TEST_P(MeshioWrites, OurReaderReadsMeshioFiles)
   SKIP_WITHOUT_PYTHON();
   const auto [format, binary] = GetParam();
   const Mesh mesh = make_mixed_mesh();
-  const std::string vtu = output_dir + "/for_meshio_conversion.vtu";
-  SIO::write_VTU(vtu, mesh);
   const std::string tag = std::string(format) + "_" + binary;
-  const std::string file = output_dir + "/meshio_made_" + tag + ".msh";
+  const std::string vtu = output_dir + "/io_for_meshio_" + tag + ".vtu";
+  SIO::write_VTU(vtu, mesh);
+  const std::string file = output_dir + "/io_meshio_made_" + tag + ".msh";
   RUN_OR_SKIP(out, "convert_with_meshio.py", "\"" + vtu + "\" \"" + file + "\" " + format + " " + binary,
               "meshio_makes_" + tag);
   const Mesh m = SIO::read_gmsh(file);
@@ -581,8 +618,9 @@ TEST_P(MeshioWrites, OurReaderReadsMeshioFiles)
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, MeshioWrites,
-                         ::testing::Values(std::make_pair("gmsh", "0"), std::make_pair("gmsh", "1"),
-                                           std::make_pair("gmsh22", "0"), std::make_pair("gmsh22", "1")));
+                         ::testing::Values(Format_pair{"gmsh", "0"}, Format_pair{"gmsh", "1"},
+                                           Format_pair{"gmsh22", "0"}, Format_pair{"gmsh22", "1"}),
+                         name_of_pair);
 
 // ---- malformed files ------------------------------------------------------------
 
