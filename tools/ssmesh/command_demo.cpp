@@ -1,24 +1,66 @@
-// ssmesh demo: the layered box made in code, checked and written.
+// ssmesh demo: the layered box made in code, checked exactly and written.
 #include "commands.h"
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_mesh.h>
 #include <CGAL/Semistructured_mesh_3/make_layered_box_mesh.h>
 
 #include <iostream>
+#include <string>
 
 namespace ssmesh {
 namespace {
 
+namespace SSM = CGAL::Semistructured_mesh_3;
+
+double number_option(const Arguments& args, std::size_t& i)
+{
+  if(i + 1 >= args.size())
+    throw SSM::Input_error("option " + args[i] + " needs a value");
+  const std::string& text = args[++i];
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(text, &used);
+    if(used == text.size())
+      return value;
+  } catch(const std::exception&) {
+  }
+  throw SSM::Input_error("option " + args[i - 1] + ": '" + text + "' is not a number");
+}
+
 int run_demo(const Arguments& args)
 {
-  (void)args;
-  const auto mesh = CGAL::Semistructured_mesh_3::make_layered_box_mesh();
-  std::cout << "layered box: " << mesh.number_of_vertices() << " vertices, " << mesh.prisms().size()
-            << " prisms, " << mesh.tetrahedra().size() << " tetrahedra\n";
+  std::string output = "layered_box.vtu";
+  SSM::Layered_box_options box;
+  for(std::size_t i = 0; i < args.size(); ++i) {
+    if(args[i] == "-o" || args[i] == "--output") {
+      if(i + 1 >= args.size())
+        throw SSM::Input_error("option " + args[i] + " needs a file name");
+      output = args[++i];
+    } else if(args[i] == "--layers") {
+      const double n = number_option(args, i);
+      if(n != int(n) || n < 0 || n > 100)
+        throw SSM::Input_error("option --layers: must be a whole number in [0, 100]");
+      box.layers = int(n);
+    } else if(args[i] == "--first-height") {
+      box.first_layer_height = number_option(args, i);
+    } else if(args[i] == "--growth") {
+      box.growth_ratio = number_option(args, i);
+    } else {
+      throw SSM::Input_error("unknown option '" + args[i] + "' (demo takes -o OUT, --layers N, --first-height H, --growth R)");
+    }
+  }
+  const auto mesh = SSM::make_layered_box_mesh(box);
+  SSM::IO::write_mesh(output, mesh);
+  std::cout << "layered box " << box.length_x << " x " << box.length_y << " x " << box.length_z << ": "
+            << mesh.number_of_vertices() << " vertices, " << mesh.prisms().size() << " prisms in " << box.layers
+            << " layers, " << mesh.tetrahedra().size() << " tetrahedra, " << mesh.number_of_boundary_faces()
+            << " boundary faces on " << mesh.number_of_patches() << " patches\n";
+  std::cout << "wrote " << output << "\n";
   return 0;
 }
 
-const Registration registration("demo", {"demo -o OUT",
+const Registration registration("demo", {"demo [-o OUT] [--layers N] [--first-height H] [--growth R]",
                                          "build a box with prism layers on its floor and tetrahedra above, "
                                          "check it exactly and write it (.vtu .msh .su2 .mesh)",
                                          &run_demo});
