@@ -194,6 +194,41 @@ void check_surface(const std::string& spec, const Expected& expected)
   }
 }
 
+// Tessellation error of the enclosed volume. A triangle whose vertices lie on
+// a smooth surface with normal curvatures at most kappa deviates from it by
+// at most (M/2) rho^2, where rho is the radius of the triangle's smallest
+// enclosing circle and M bounds the second derivatives of the surface seen
+// as a graph over the triangle's plane (the error bound of linear
+// interpolation); M <= kappa / cos^3(theta), theta the largest angle between
+// the surface normal over the triangle and the triangle's normal, at most
+// kappa * (longest edge). The volume between the triangle and the surface is
+// at most its area times that deviation. `curvature` gives kappa per curved
+// patch; planar patches have none.
+double tessellation_bound(const Surface& s, const std::map<std::string, double>& curvature)
+{
+  const Mesh& mesh = s.mesh();
+  double bound = 0;
+  for(auto f : faces(mesh)) {
+    const auto found = curvature.find(s.patch_names()[s.patch(f)]);
+    if(found == curvature.end())
+      continue;
+    const double kappa = found->second;
+    const auto h = halfedge(f, mesh);
+    const Point a = mesh.point(source(h, mesh)), b = mesh.point(target(h, mesh)),
+                c = mesh.point(target(next(h, mesh), mesh));
+    const double ab = std::sqrt(CGAL::squared_distance(a, b)), bc = std::sqrt(CGAL::squared_distance(b, c)),
+                 ca = std::sqrt(CGAL::squared_distance(c, a));
+    const double longest = std::max({ab, bc, ca});
+    const double area = std::sqrt(CGAL::to_double(CGAL::squared_area(a, b, c)));
+    const bool obtuse = CGAL::angle(a, b, c) == CGAL::OBTUSE || CGAL::angle(b, c, a) == CGAL::OBTUSE ||
+                        CGAL::angle(c, a, b) == CGAL::OBTUSE;
+    const double rho = obtuse ? longest / 2 : ab * bc * ca / (4 * area);
+    const double theta = std::min(kappa * longest, 1.0);
+    bound += area * kappa * rho * rho / (2 * std::pow(std::cos(theta), 3));
+  }
+  return bound;
+}
+
 // The box patches of box_cylinder-like cases: every pair of box faces that
 // meet along a box edge.
 std::vector<std::pair<std::string, std::string>> box_edges(const std::string& floor, const std::string& ceiling,
@@ -357,6 +392,80 @@ TEST(Gallery, CylinderSlab)
                 expected(1, 1.2, 1.2, 1.2, 0.001, 24));
 }
 
+// annular_cascade: the sector between the cylinders minus the blade. The
+// blade spans the angle (A / r_mid) at every radius (A the area of its
+// section in the developed plane at mid span), so its volume is
+// (A / r_mid) (r_c^2 - r_h^2) / 2. A biconvex section is two circular
+// segments: A = R^2 (alpha - sin alpha), alpha = 2 asin(c / 2R).
+// Curvature of the blade X(s, r) = (x(s), r cos phi(s), r sin phi(s)),
+// phi = y / r_mid, s the arc length of the section (curvature k) at mid
+// span: with rho = r / r_mid, E = x'^2 + rho^2 y'^2 >= min(1, rho)^2, F = 0,
+// G = 1, L = rho k / sqrt(E), M = x' y' / (r_mid sqrt(E)), N = 0, so the
+// principal curvatures are at most |L| / E + |M| / sqrt(E)
+// <= rho k / E^1.5 + 1 / (2 r_mid E).
+struct Cascade
+{
+  int blades = 24;
+  double hub = 0.8, casing = 1, chord = 0.25, thickness = 0.1, stagger = 0, upstream = 0.4, downstream = 0.6;
+};
+
+Expected annular_cascade_expected(const Cascade& c, const Surface& s)
+{
+  Expected e;
+  e.patch_names = {"blade", "hub", "casing", "inlet", "outlet", "periodic_lower", "periodic_upper"};
+  const double pitch = 2 * pi / c.blades, r_mid = (c.hub + c.casing) / 2, t = c.thickness * c.chord;
+  const double R = (c.chord * c.chord / 4 + t * t / 4) / t, alpha = 2 * std::asin(c.chord / (2 * R));
+  const double section_area = R * R * (alpha - std::sin(alpha));
+  e.volume = (c.casing * c.casing - c.hub * c.hub) / 2 * (pitch * (c.upstream + c.downstream) - section_area / r_mid);
+  const double rho_min = c.hub / r_mid, rho_max = c.casing / r_mid, E = std::pow(std::min(1., rho_min), 2);
+  const double blade_curvature = rho_max / R / std::pow(E, 1.5) + 1 / (2 * r_mid * E);
+  e.volume_tolerance =
+    tessellation_bound(s, {{"hub", 1 / c.hub}, {"casing", 1 / c.casing}, {"blade", blade_curvature}}) +
+    1e-10 * e.volume;
+  for(const char* wall : {"hub", "casing"})
+    for(const char* other : {"inlet", "outlet", "periodic_lower", "periodic_upper", "blade"})
+      e.sharp_between.emplace_back(wall, other);
+  for(const char* end : {"inlet", "outlet"})
+    for(const char* side : {"periodic_lower", "periodic_upper"})
+      e.sharp_between.emplace_back(end, side);
+  e.sharp_lines_inside["blade"] = 2; // leading and trailing edges
+  e.on_surface["hub"] = [=](const Point& p) { return std::hypot(p.y(), p.z()) - c.hub; };
+  e.on_surface["casing"] = [=](const Point& p) { return std::hypot(p.y(), p.z()) - c.casing; };
+  e.on_surface["inlet"] = [=](const Point& p) { return p.x() + c.upstream; };
+  e.on_surface["outlet"] = [=](const Point& p) { return p.x() - c.downstream; };
+  e.on_surface["periodic_lower"] = [=](const Point& p) {
+    return p.y() * std::sin(-pitch / 2) - p.z() * std::cos(-pitch / 2);
+  };
+  e.on_surface["periodic_upper"] = [=](const Point& p) {
+    return p.y() * std::sin(pitch / 2) - p.z() * std::cos(pitch / 2);
+  };
+  // On the blade: the developed point (x, r_mid phi), un-staggered, lies on
+  // one of the arcs, centred at (0, -+(R - t/2)) from the mid chord.
+  const double g = c.stagger * pi / 180;
+  e.on_surface["blade"] = [=](const Point& p) {
+    const double y = r_mid * std::atan2(p.z(), p.y());
+    const double xi = std::cos(g) * p.x() + std::sin(g) * y, eta = -std::sin(g) * p.x() + std::cos(g) * y;
+    const double centre = eta >= 0 ? -(R - t / 2) : R - t / 2;
+    return std::hypot(xi, eta - centre) - R;
+  };
+  e.on_surface_tolerance = 1e-12;
+  return e;
+}
+
+TEST(Gallery, AnnularCascade)
+{
+  for(const std::string& parameters : {std::string(""), std::string("?stagger=40&blades=12&resolution=16"),
+                                       std::string("?stagger=-60&blades=6&thickness=0.3&hub_radius=0.3")}) {
+    Cascade c;
+    if(parameters.find("stagger=40") != std::string::npos)
+      c.stagger = 40, c.blades = 12;
+    if(parameters.find("stagger=-60") != std::string::npos)
+      c.stagger = -60, c.blades = 6, c.thickness = 0.3, c.hub = 0.3;
+    const std::string spec = "annular_cascade" + parameters;
+    check_surface(spec, annular_cascade_expected(c, SSM::make_gallery_surface(spec)));
+  }
+}
+
 TEST(Gallery, BadSpecificationsNameTheFault)
 {
   auto expect_error = [](const std::string& spec, const std::vector<std::string>& words) {
@@ -384,6 +493,9 @@ TEST(Gallery, BadSpecificationsNameTheFault)
   expect_error("box_cylinder?angle=10&length=4", {"length", "too short"});
   expect_error("box_cylinder?radius=1", {"radius", "width"});
   expect_error("cylinder_slab?upstream=0.5", {"upstream", "radius"});
+  expect_error("annular_cascade?blades=100", {"wider than the passage"});
+  expect_error("annular_cascade?upstream=0.1", {"upstream", "inlet"});
+  expect_error("annular_cascade?casing_radius=0.81", {"casing_radius", "hub_radius"});
 }
 
 TEST(Gallery, TaggedStlRoundTripsPatchesAndCoordinates)

@@ -13,6 +13,7 @@
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/Gallery_case.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/annular_cascade.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/box_cylinder.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_slab.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/flat_plate.h>
@@ -34,6 +35,7 @@ inline const std::vector<Gallery_case>& gallery_cases()
     internal::gallery::box_cylinder_case("leaned_cylinder", 45, 1),
     internal::gallery::flat_plate_case(),
     internal::gallery::cylinder_slab_case(),
+    internal::gallery::annular_cascade_case(),
   };
   return cases;
 }
@@ -68,6 +70,8 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
     return G::make_flat_plate<GeomTraits>(values);
   if(name == "cylinder_slab")
     return G::make_cylinder_slab<GeomTraits>(values);
+  if(name == "annular_cascade")
+    return G::make_annular_cascade<GeomTraits>(values);
   throw Error("gallery case " + name + " has no builder (internal error)");
 }
 

@@ -101,23 +101,51 @@ void mark_nesting_levels(Cdt& cdt)
   }
 }
 
+/// A Steiner point offered to a face: kept if it lies inside the face and at
+/// least `clearance` away from every boundary segment (so no sliver is made
+/// against a boundary segment no longer than about twice the clearance).
+struct Steiner_candidate
+{
+  double u, v, clearance;
+};
+
+/// Candidates on a grid of step about `spacing` over the bounding box of `loops`.
+inline std::vector<Steiner_candidate> steiner_grid(const std::vector<Loop>& loops, double spacing)
+{
+  std::vector<Steiner_candidate> candidates;
+  if(spacing <= 0)
+    return candidates;
+  double umin = std::numeric_limits<double>::max(), vmin = umin, umax = -umin, vmax = -umin;
+  for(const Loop& loop : loops)
+    for(const Loop_vertex& lv : loop) {
+      umin = std::min(umin, lv.u), umax = std::max(umax, lv.u);
+      vmin = std::min(vmin, lv.v), vmax = std::max(vmax, lv.v);
+    }
+  const int nu = std::max(1, int(std::floor((umax - umin) / spacing)));
+  const int nv = std::max(1, int(std::floor((vmax - vmin) / spacing)));
+  const double step_u = (umax - umin) / nu, step_v = (vmax - vmin) / nv;
+  const double clearance = 0.5 * std::min(step_u, step_v);
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j)
+      candidates.push_back({umin + (i + 0.5) * step_u, vmin + (j + 0.5) * step_v, clearance});
+  return candidates;
+}
+
 /// Triangulates the face bounded by `loops` (outer boundary and holes, in any
-/// order and orientation) into `builder` on patch `patch`. `map(u, v)` places
-/// a Steiner point of the parameter plane on the surface. Triangles are
+/// order and orientation) into `builder` on patch `patch`, with the Steiner
+/// points of `candidates` that pass their test; `map(u, v)` places a Steiner
+/// point of the parameter plane on the surface. Triangles are
 /// counterclockwise in the parameter plane, or clockwise with `reverse`.
-/// Steiner points form a grid of step `spacing` (none if `spacing <= 0`),
-/// each at least half a step from the loops, so no sliver is made against a
-/// boundary segment no longer than a step.
 template <class GeomTraits, class Map>
 void add_face_with_holes(Surface_builder<GeomTraits>& builder, const std::vector<Loop>& loops, const Map& map,
-                         double spacing, bool reverse, Patch_id patch, const std::string& face_name)
+                         const std::vector<Steiner_candidate>& candidates, bool reverse, Patch_id patch,
+                         const std::string& face_name)
 {
   using Cdt = typename Face_cdt<GeomTraits>::Type;
   using Point_2 = typename GeomTraits::Point_2;
   const std::string where = "gallery case " + builder.case_name() + ", face " + face_name;
 
   Cdt cdt;
-  double umin = std::numeric_limits<double>::max(), vmin = umin, umax = -umin, vmax = -umin;
   try {
     for(const Loop& loop : loops) {
       std::vector<typename Cdt::Vertex_handle> handles;
@@ -128,8 +156,6 @@ void add_face_with_holes(Surface_builder<GeomTraits>& builder, const std::vector
           throw Error(where + ": two boundary vertices at the same parameter point (internal error)");
         vh->info() = lv.vertex;
         handles.push_back(vh);
-        umin = std::min(umin, lv.u), umax = std::max(umax, lv.u);
-        vmin = std::min(vmin, lv.v), vmax = std::max(vmax, lv.v);
       }
       for(std::size_t i = 0; i < handles.size(); ++i)
         cdt.insert_constraint(handles[i], handles[(i + 1) % handles.size()]);
@@ -139,35 +165,37 @@ void add_face_with_holes(Surface_builder<GeomTraits>& builder, const std::vector
   }
   mark_nesting_levels(cdt);
 
-  if(spacing > 0) {
-    // Boundary segments bucketed on the Steiner grid, to find the ones near a
-    // candidate point quickly (a spacing choice, not a validity decision:
-    // validity comes from the triangulation).
+  if(!candidates.empty()) {
+    // Boundary segments bucketed, to find the ones near a candidate quickly
+    // (a spacing choice, not a validity decision: which points are inside
+    // the face is decided by the triangulation).
     struct Segment
     {
       double au, av, bu, bv;
     };
     std::vector<Segment> segments;
+    double umin = std::numeric_limits<double>::max(), vmin = umin, umax = -umin, vmax = -umin, reach = 0;
     for(const Loop& loop : loops)
       for(std::size_t i = 0; i < loop.size(); ++i) {
         const Loop_vertex& a = loop[i];
         const Loop_vertex& b = loop[(i + 1) % loop.size()];
         segments.push_back({a.u, a.v, b.u, b.v});
+        umin = std::min(umin, a.u), umax = std::max(umax, a.u);
+        vmin = std::min(vmin, a.v), vmax = std::max(vmax, a.v);
       }
-    const int nu = std::max(1, int(std::floor((umax - umin) / spacing)));
-    const int nv = std::max(1, int(std::floor((vmax - vmin) / spacing)));
-    const double step_u = (umax - umin) / nu, step_v = (vmax - vmin) / nv;
+    for(const Steiner_candidate& c : candidates)
+      reach = std::max(reach, c.clearance);
+    const double bucket = std::max({2 * reach, (umax - umin) / 512, (vmax - vmin) / 512, 1e-300});
+    const int nu = int((umax - umin) / bucket) + 1, nv = int((vmax - vmin) / bucket) + 1;
     std::vector<std::vector<std::size_t>> buckets(std::size_t(nu) * nv);
-    auto bucket_of = [&](double u, double v) {
-      const int i = std::clamp(int((u - umin) / step_u), 0, nu - 1);
-      const int j = std::clamp(int((v - vmin) / step_v), 0, nv - 1);
-      return std::make_pair(i, j);
+    auto bucket_index = [&](double u, double w) {
+      return std::make_pair(std::clamp(int(std::floor((u - umin) / bucket)), 0, nu - 1),
+                            std::clamp(int(std::floor((w - vmin) / bucket)), 0, nv - 1));
     };
-    const double clearance = 0.5 * std::min(step_u, step_v);
     for(std::size_t s = 0; s < segments.size(); ++s) {
       const Segment& g = segments[s];
-      const auto lo = bucket_of(std::min(g.au, g.bu) - clearance, std::min(g.av, g.bv) - clearance);
-      const auto hi = bucket_of(std::max(g.au, g.bu) + clearance, std::max(g.av, g.bv) + clearance);
+      const auto lo = bucket_index(std::min(g.au, g.bu) - reach, std::min(g.av, g.bv) - reach);
+      const auto hi = bucket_index(std::max(g.au, g.bu) + reach, std::max(g.av, g.bv) + reach);
       for(int i = lo.first; i <= hi.first; ++i)
         for(int j = lo.second; j <= hi.second; ++j)
           buckets[std::size_t(i) * nv + j].push_back(s);
@@ -183,27 +211,32 @@ void add_face_with_holes(Surface_builder<GeomTraits>& builder, const std::vector
 
     std::vector<Point_2> steiner;
     typename Cdt::Face_handle hint;
-    for(int i = 0; i < nu; ++i)
-      for(int j = 0; j < nv; ++j) {
-        const double u = umin + (i + 0.5) * step_u, v = vmin + (j + 0.5) * step_v;
-        bool clear = true;
-        for(std::size_t s : buckets[std::size_t(i) * nv + j])
-          if(distance_to_segment(segments[s], u, v) < clearance) {
-            clear = false;
-            break;
-          }
-        if(!clear)
-          continue;
-        typename Cdt::Locate_type type;
-        int index;
-        hint = cdt.locate(Point_2(u, v), type, index, hint);
-        if(type == Cdt::FACE && hint->info().in_domain())
-          steiner.push_back(Point_2(u, v));
-      }
-    typename Cdt::Vertex_handle last;
+    for(const Steiner_candidate& c : candidates) {
+      if(c.u < umin || c.u > umax || c.v < vmin || c.v > vmax)
+        continue;
+      const auto [i, j] = bucket_index(c.u, c.v);
+      bool clear = true;
+      for(std::size_t s : buckets[std::size_t(i) * nv + j])
+        if(distance_to_segment(segments[s], c.u, c.v) < c.clearance) {
+          clear = false;
+          break;
+        }
+      if(!clear)
+        continue;
+      typename Cdt::Locate_type type;
+      int index;
+      hint = cdt.locate(Point_2(c.u, c.v), type, index, hint);
+      if(type == Cdt::FACE && hint->info().in_domain())
+        steiner.push_back(Point_2(c.u, c.v));
+    }
+    typename Cdt::Face_handle near;
     for(const Point_2& p : steiner) {
-      last = cdt.insert(p, last == typename Cdt::Vertex_handle() ? typename Cdt::Face_handle() : last->face());
-      last->info() = builder.add_point(map(p.x(), p.y()));
+      const std::size_t before = cdt.number_of_vertices();
+      const auto vh = cdt.insert(p, near);
+      if(cdt.number_of_vertices() == before)
+        continue; // a repeated candidate
+      vh->info() = builder.add_point(map(p.x(), p.y()));
+      near = vh->face();
     }
     if(!steiner.empty())
       mark_nesting_levels(cdt);
@@ -218,6 +251,14 @@ void add_face_with_holes(Surface_builder<GeomTraits>& builder, const std::vector
     else
       builder.add_triangle(a, b, c, patch);
   }
+}
+
+/// The same with Steiner points on a grid of step `spacing` (none if `spacing <= 0`).
+template <class GeomTraits, class Map>
+void add_face_with_holes(Surface_builder<GeomTraits>& builder, const std::vector<Loop>& loops, const Map& map,
+                         double spacing, bool reverse, Patch_id patch, const std::string& face_name)
+{
+  add_face_with_holes(builder, loops, map, steiner_grid(loops, spacing), reverse, patch, face_name);
 }
 
 /// The loop vertex of builder vertex `i` in a plane with origin `origin` and
