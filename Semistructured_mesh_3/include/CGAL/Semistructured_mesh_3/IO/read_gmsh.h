@@ -14,7 +14,6 @@
 
 #include <fstream>
 #include <istream>
-#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -55,9 +54,12 @@ namespace IO {
 template <class GT>
 void read_gmsh(std::istream& is, Hybrid_mesh_3<GT>& mesh, const std::string& source_name = "<stream>")
 {
-  std::string data((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  std::ostringstream buffer;
+  if(is.peek() != std::char_traits<char>::eof())
+    buffer << is.rdbuf(); // in bulk, not character by character
   if(is.bad())
     throw Input_error(source_name + ": read error");
+  std::string data = std::move(buffer).str();
   if(data.empty())
     throw Input_error(source_name + ": empty file");
   mesh.clear();

@@ -39,19 +39,33 @@ namespace IO {
 namespace internal {
 
 /// Node tag -> vertex index. Tags 1..n in order (what most writers produce)
-/// cost nothing; any other tag goes to a hash map.
+/// cost nothing; tags up to a bound announced by the file (MSH 4.1 gives the
+/// largest tag) go to a table; any other tag goes to a hash map.
 class Gmsh_node_tags
 {
 public:
+  /// Prepares a table for tags up to `largest_tag` if that is not much more than `count`.
+  void expect(std::uint64_t count, std::uint64_t largest_tag)
+  {
+    if(contiguous_ == 0 && others_.empty() && largest_tag <= 4 * count + 1024)
+      table_.assign(std::size_t(largest_tag) + 1, none);
+  }
+
   /// False if `tag` was already given.
   bool insert(std::uint64_t tag, Vertex_index v)
   {
-    if(others_.empty() && tag == contiguous_ + 1 && v == contiguous_) {
+    if(table_.empty() && others_.empty() && tag == contiguous_ + 1 && v == contiguous_) {
       ++contiguous_;
       return true;
     }
     if(tag >= 1 && tag <= contiguous_)
       return false;
+    if(tag < table_.size()) {
+      if(table_[std::size_t(tag)] != none)
+        return false;
+      table_[std::size_t(tag)] = v;
+      return true;
+    }
     return others_.emplace(tag, v).second;
   }
 
@@ -59,6 +73,10 @@ public:
   {
     if(tag >= 1 && tag <= contiguous_) {
       v = Vertex_index(tag - 1);
+      return true;
+    }
+    if(tag < table_.size() && table_[std::size_t(tag)] != none) {
+      v = table_[std::size_t(tag)];
       return true;
     }
     const auto it = others_.find(tag);
@@ -69,7 +87,9 @@ public:
   }
 
 private:
+  static constexpr Vertex_index none = std::numeric_limits<Vertex_index>::max();
   std::uint64_t contiguous_ = 0;
+  std::vector<Vertex_index> table_;
   std::unordered_map<std::uint64_t, Vertex_index> others_;
 };
 
@@ -271,7 +291,10 @@ private:
     const std::uint64_t blocks = size_value<std::uint64_t>("number of node blocks");
     const std::uint64_t count = size_value<std::uint64_t>("number of nodes");
     size_value<std::uint64_t>("smallest node tag");
-    size_value<std::uint64_t>("largest node tag");
+    const std::uint64_t largest_tag = size_value<std::uint64_t>("largest node tag");
+    // The table is sized by the announced tag range only if the file is big enough to hold that many nodes.
+    if(count <= in_.remaining())
+      node_tags_.expect(count, largest_tag);
     std::uint64_t read = 0;
     std::vector<std::uint64_t> tags;
     for(std::uint64_t b = 0; b < blocks; ++b) {
