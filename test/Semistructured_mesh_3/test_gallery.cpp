@@ -493,7 +493,7 @@ TEST(Gallery, BadSpecificationsNameTheFault)
   expect_error("box_cylinder?angle=10&length=4", {"length", "too short"});
   expect_error("box_cylinder?radius=1", {"radius", "width"});
   expect_error("cylinder_slab?upstream=0.5", {"upstream", "radius"});
-  expect_error("annular_cascade?blades=100", {"wider than the passage"});
+  expect_error("annular_cascade?blades=400", {"wider than the passage"});
   expect_error("annular_cascade?upstream=0.1", {"upstream", "inlet"});
   expect_error("annular_cascade?casing_radius=0.81", {"casing_radius", "hub_radius"});
 }
