@@ -292,8 +292,10 @@ private:
     const std::uint64_t count = size_value<std::uint64_t>("number of nodes");
     size_value<std::uint64_t>("smallest node tag");
     const std::uint64_t largest_tag = size_value<std::uint64_t>("largest node tag");
-    // The table is sized by the announced tag range only if the file is big enough to hold that many nodes.
-    if(count <= in_.remaining())
+    // The table is sized by the announced tag range only if the rest of the
+    // file can hold that many nodes (8 bytes at least each), so that a corrupt
+    // header cannot make us allocate more than about twice the file size.
+    if(count <= in_.remaining() / 8)
       node_tags_.expect(count, largest_tag);
     std::uint64_t read = 0;
     std::vector<std::uint64_t> tags;
