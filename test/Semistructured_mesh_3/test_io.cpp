@@ -300,6 +300,25 @@ TEST_P(GmshRoundTrip, PatchesWithoutFacesKeepTheirIds)
   EXPECT_EQ(read.patch_names(), mesh.patch_names());
 }
 
+TEST_P(GmshRoundTrip, EmptyAndFacelessMeshesRoundTrip)
+{
+  const Mesh empty;
+  std::ostringstream os;
+  SIO::write_gmsh(os, empty, GetParam());
+  const Mesh read = read_gmsh_text(os.str());
+  EXPECT_EQ(read.number_of_vertices() + read.number_of_cells() + read.number_of_boundary_faces() +
+              read.number_of_patches(),
+            0u);
+  // Cells only, no patch: the "fluid" physical volume still gets a tag no surface uses.
+  Mesh cells_only;
+  for(const Point& p : {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1)})
+    cells_only.add_vertex(p);
+  cells_only.add_tetrahedron(0, 1, 2, 3);
+  std::ostringstream os2;
+  SIO::write_gmsh(os2, cells_only, GetParam());
+  expect_same_mesh(cells_only, read_gmsh_text(os2.str()));
+}
+
 INSTANTIATE_TEST_SUITE_P(Versions, GmshRoundTrip, ::testing::Values(SIO::Gmsh_version::v4_1, SIO::Gmsh_version::v2_2),
                          name_of);
 
