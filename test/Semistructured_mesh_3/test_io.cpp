@@ -56,7 +56,10 @@ std::string name_of_pair(const ::testing::TestParamInfo<Format_pair>& info)
 {
   return identifier(std::string(info.param.first) + "_" + info.param.second);
 }
-std::string name_of_text(const ::testing::TestParamInfo<const char*>& info) { return identifier(info.param); }
+std::string name_of_text(const ::testing::TestParamInfo<const char*>& info)
+{
+  return identifier(info.param);
+}
 
 const std::string data_dir = SSM3_TEST_DATA_DIR;
 const std::string output_dir = SSM3_TEST_OUTPUT_DIR;
@@ -76,10 +79,10 @@ Mesh make_mixed_mesh()
   const SSM::Patch_id cube = mesh.add_patch("cube");
   std::vector<SSM::Vertex_index> corner(8);
   for(int i = 0; i < 8; ++i)
-    corner[std::size_t(i)] = mesh.add_vertex(Point(3.1 + cube_side * (i & 1), 0.1 + cube_side * ((i >> 1) & 1),
-                                                   0.2 + cube_side * ((i >> 2) & 1)));
+    corner[std::size_t(i)] = mesh.add_vertex(
+        Point(3.1 + cube_side * (i & 1), 0.1 + cube_side * ((i >> 1) & 1), 0.2 + cube_side * ((i >> 2) & 1)));
   const SSM::Vertex_index centre =
-    mesh.add_vertex(Point(3.1 + cube_side / 2, 0.1 + cube_side / 2, 0.2 + cube_side / 2));
+      mesh.add_vertex(Point(3.1 + cube_side / 2, 0.1 + cube_side / 2, 0.2 + cube_side / 2));
   // The six sides, each counterclockwise seen from outside (corner i has bits x, y, z).
   const int sides[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}};
   for(const auto& s : sides) {
@@ -90,10 +93,12 @@ Mesh make_mixed_mesh()
   return mesh;
 }
 
-double domain_volume() { return 2.0 * 1.0 * 1.0 + cube_side * cube_side * cube_side; }
+double domain_volume()
+{
+  return 2.0 * 1.0 * 1.0 + cube_side * cube_side * cube_side;
+}
 
-template <class Cells>
-std::multiset<std::vector<SSM::Vertex_index>> cell_set(const Cells& cells)
+template <class Cells> std::multiset<std::vector<SSM::Vertex_index>> cell_set(const Cells& cells)
 {
   std::multiset<std::vector<SSM::Vertex_index>> set;
   for(const auto& c : cells)
@@ -110,7 +115,10 @@ std::multiset<std::pair<std::vector<SSM::Vertex_index>, std::string>> face_set(c
   return set;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+bool same_bits(double a, double b)
+{
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
 
 // What a Gmsh file can hold of `expected`: everything but the cell regions and layers.
 void expect_same_mesh(const Mesh& expected, const Mesh& read)
@@ -119,7 +127,7 @@ void expect_same_mesh(const Mesh& expected, const Mesh& read)
   for(std::size_t v = 0; v < expected.number_of_vertices(); ++v) {
     const Point &a = expected.point(SSM::Vertex_index(v)), &b = read.point(SSM::Vertex_index(v));
     EXPECT_TRUE(same_bits(a.x(), b.x()) && same_bits(a.y(), b.y()) && same_bits(a.z(), b.z()))
-      << "vertex " << v << ": " << a << " read back as " << b;
+        << "vertex " << v << ": " << a << " read back as " << b;
   }
   EXPECT_EQ(cell_set(read.tetrahedra()), cell_set(expected.tetrahedra()));
   EXPECT_EQ(cell_set(read.pyramids()), cell_set(expected.pyramids()));
@@ -152,8 +160,7 @@ std::string file_contents(const std::string& filename)
 }
 
 // The message of the Input_error that `f` throws ("" and a test failure if none).
-template <class F>
-std::string input_error_of(F f)
+template <class F> std::string input_error_of(F f)
 {
   try {
     f();
@@ -204,7 +211,7 @@ Script_output run_script(const std::string& script, const std::string& arguments
   Script_output out;
   const std::string log = output_dir + "/io_" + log_name + ".log";
   const std::string command =
-    std::string(SSM3_PYTHON) + " \"" + scripts_dir + "/" + script + "\" " + arguments + " > \"" + log + "\" 2>&1";
+      std::string(SSM3_PYTHON) + " \"" + scripts_dir + "/" + script + "\" " + arguments + " > \"" + log + "\" 2>&1";
   const int status = std::system(command.c_str());
   out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   out.text = file_contents(log);
@@ -222,14 +229,14 @@ Script_output run_script(const std::string& script, const std::string& arguments
   return out;
 }
 
-#define SKIP_WITHOUT_PYTHON()                                                                                        \
-  if(std::string(SSM3_PYTHON).empty())                                                                               \
+#define SKIP_WITHOUT_PYTHON()                                                                                          \
+  if(std::string(SSM3_PYTHON).empty())                                                                                 \
   GTEST_SKIP() << "no python3 found at configure time: outside readers not run"
 
-#define RUN_OR_SKIP(result, script, arguments, log)                                                                 \
-  const Script_output result = run_script(script, arguments, log);                                                  \
-  if(result.exit_code == 3)                                                                                          \
-    GTEST_SKIP() << script << ": " << result.text;                                                                   \
+#define RUN_OR_SKIP(result, script, arguments, log)                                                                    \
+  const Script_output result = run_script(script, arguments, log);                                                     \
+  if(result.exit_code == 3)                                                                                            \
+    GTEST_SKIP() << script << ": " << result.text;                                                                     \
   ASSERT_EQ(result.exit_code, 0) << script << " " << arguments << " failed:\n" << result.text
 
 // "key a b value" lines -> map "a b" -> value (the last word).
@@ -257,7 +264,10 @@ std::string count_of(const std::map<std::string, std::string>& counts, const std
 namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace IO {
-void PrintTo(Gmsh_version v, std::ostream* os) { *os << (v == Gmsh_version::v2_2 ? "MSH 2.2" : "MSH 4.1"); }
+void PrintTo(Gmsh_version v, std::ostream* os)
+{
+  *os << (v == Gmsh_version::v2_2 ? "MSH 2.2" : "MSH 4.1");
+}
 } // namespace IO
 } // namespace Semistructured_mesh_3
 } // namespace CGAL
@@ -265,7 +275,8 @@ void PrintTo(Gmsh_version v, std::ostream* os) { *os << (v == Gmsh_version::v2_2
 // ---- round trips -------------------------------------------------------------
 
 class GmshRoundTrip : public ::testing::TestWithParam<SIO::Gmsh_version>
-{};
+{
+};
 
 TEST_P(GmshRoundTrip, StreamRoundTripIsExact)
 {
@@ -282,7 +293,7 @@ TEST_P(GmshRoundTrip, FileRoundTripThroughWriteMesh)
   SIO::Write_options options;
   options.gmsh_version = GetParam();
   const std::string file =
-    output_dir + (GetParam() == SIO::Gmsh_version::v2_2 ? "/io_round_trip_2.2.MSH" : "/io_round_trip_4.1.msh");
+      output_dir + (GetParam() == SIO::Gmsh_version::v2_2 ? "/io_round_trip_2.2.MSH" : "/io_round_trip_4.1.msh");
   SIO::write_mesh(file, mesh, options);
   EXPECT_EQ(file_contents(file).substr(0, 19),
             GetParam() == SIO::Gmsh_version::v2_2 ? "$MeshFormat\n2.2 0 8" : "$MeshFormat\n4.1 0 8");
@@ -307,7 +318,7 @@ TEST_P(GmshRoundTrip, EmptyAndFacelessMeshesRoundTrip)
   SIO::write_gmsh(os, empty, GetParam());
   const Mesh read = read_gmsh_text(os.str());
   EXPECT_EQ(read.number_of_vertices() + read.number_of_cells() + read.number_of_boundary_faces() +
-              read.number_of_patches(),
+                read.number_of_patches(),
             0u);
   // Cells only, no patch: the "fluid" physical volume still gets a tag no surface uses.
   Mesh cells_only;
@@ -394,10 +405,10 @@ TEST(Writers, RefuseBrokenMeshesAndUnstorableNames)
   Mesh quoted = make_mixed_mesh();
   quoted.patch_names()[1] = "the \"wall\"";
   std::ostringstream os;
-  for(auto write : {+[](std::ostream& s, const Mesh& m) { SIO::write_VTU(s, m); },
-                    +[](std::ostream& s, const Mesh& m) { SIO::write_gmsh(s, m); },
-                    +[](std::ostream& s, const Mesh& m) { SIO::write_SU2(s, m); },
-                    +[](std::ostream& s, const Mesh& m) { SIO::write_medit(s, m); }}) {
+  for(auto write : {+[](std::ostream&s, const Mesh&m) { SIO::write_VTU(s, m); },
+                    +[](std::ostream&s, const Mesh&m) { SIO::write_gmsh(s, m); },
+                    +[](std::ostream&s, const Mesh&m) { SIO::write_SU2(s, m); },
+                    +[](std::ostream&s, const Mesh&m) { SIO::write_medit(s, m); }}) {
     EXPECT_NE(input_error_of([&] { write(os, bad_patch); }).find("boundary triangle 3 is on patch 99"),
               std::string::npos);
     EXPECT_NE(input_error_of([&] { write(os, bad_vertex); }).find("prism 2 uses vertex"), std::string::npos);
@@ -427,7 +438,8 @@ TEST(Writers, StreamFailureIsAnInputError)
 // ---- outside readers --------------------------------------------------------
 
 class GmshReadsOurFiles : public ::testing::TestWithParam<SIO::Gmsh_version>
-{};
+{
+};
 
 TEST_P(GmshReadsOurFiles, CountsNamesAndPositiveJacobians)
 {
@@ -459,7 +471,8 @@ INSTANTIATE_TEST_SUITE_P(Versions, GmshReadsOurFiles,
                          ::testing::Values(SIO::Gmsh_version::v4_1, SIO::Gmsh_version::v2_2), name_of);
 
 class MeshioReadsOurFiles : public ::testing::TestWithParam<Format_pair>
-{};
+{
+};
 
 TEST_P(MeshioReadsOurFiles, CountsAndPositiveVolumes)
 {
@@ -570,7 +583,8 @@ TEST(GmshReader, ReadsCommittedGmshFiles)
 }
 
 class GmshWrites : public ::testing::TestWithParam<const char*>
-{};
+{
+};
 
 TEST_P(GmshWrites, OurReaderSeesWhatGmshSees)
 {
@@ -606,7 +620,8 @@ INSTANTIATE_TEST_SUITE_P(Options, GmshWrites,
                          name_of_text);
 
 class MeshioWrites : public ::testing::TestWithParam<Format_pair>
-{};
+{
+};
 
 TEST_P(MeshioWrites, OurReaderReadsMeshioFiles)
 {
@@ -626,8 +641,7 @@ TEST_P(MeshioWrites, OurReaderReadsMeshioFiles)
   if(std::string(format) == "gmsh22") {
     EXPECT_EQ(face_set(m, m.boundary_triangles()), face_set(mesh, mesh.boundary_triangles()));
     EXPECT_EQ(face_set(m, m.boundary_quadrilaterals()), face_set(mesh, mesh.boundary_quadrilaterals()));
-  }
-  else {
+  } else {
     // meshio's MSH 4.1 writer lists no surface entity in $Entities, so the
     // faces lose their physical group: they come back on "surface_<entity>".
     EXPECT_EQ(cell_set(m.boundary_triangles()), cell_set(mesh.boundary_triangles()));
@@ -646,30 +660,30 @@ INSTANTIATE_TEST_SUITE_P(Formats, MeshioWrites,
 TEST(GmshReader, MalformedFilesNameTheProblem)
 {
   const std::map<std::string, std::string> expected = {
-    {"bad_number.msh", "'1.5x' is not a valid x coordinate"},
-    {"big_data_size.msh", "data size 4 is not supported"},
-    {"duplicate_node_tag.msh", "node tag 2 is defined twice"},
-    {"empty.msh", "empty file"},
-    {"garbage_header.msh", "not a Gmsh mesh"},
-    {"hexahedron.msh", "8-node hexahedron"},
-    {"infinite_coordinate.msh", "'1e999' (y coordinate) is out of range"},
-    {"missing_elements.msh", "no $Elements section"},
-    {"missing_node.msh", "uses node 9, which is not in $Nodes"},
-    {"missing_nodes.msh", "$Elements comes before $Nodes"},
-    {"nan_coordinate.msh", "node 3 has a non-finite coordinate"},
-    {"negative_count.msh", "'-1' is not a valid number of physical names"},
-    {"second_order_tetrahedron.msh", "10-node second-order tetrahedron"},
-    {"stray_end.msh", "$EndNodes closes no open section"},
-    {"truncated.msh", "the file ends where"},
-    {"truncated_2.2.msh", "the section holds 2 elements but announces 3"},
-    {"unclosed_section.msh", "$Comments is not closed by $EndComments"},
-    {"unknown_element_type.msh", "unknown element type 99"},
-    {"unsupported_version.msh", "unsupported MSH version '3.0'"},
-    {"unterminated_name.msh", "no closing double quote"},
-    {"version_4_0.msh", "MSH 4.0 is not supported"},
-    {"wrong_element_count.msh", "announces 3 elements but the blocks hold 2"},
-    {"wrong_end_marker.msh", "expected $EndNodes but found '$EndNode'"},
-    {"wrong_node_count.msh", "announces 5 nodes but the blocks hold 4"},
+      {"bad_number.msh", "'1.5x' is not a valid x coordinate"},
+      {"big_data_size.msh", "data size 4 is not supported"},
+      {"duplicate_node_tag.msh", "node tag 2 is defined twice"},
+      {"empty.msh", "empty file"},
+      {"garbage_header.msh", "not a Gmsh mesh"},
+      {"hexahedron.msh", "8-node hexahedron"},
+      {"infinite_coordinate.msh", "'1e999' (y coordinate) is out of range"},
+      {"missing_elements.msh", "no $Elements section"},
+      {"missing_node.msh", "uses node 9, which is not in $Nodes"},
+      {"missing_nodes.msh", "$Elements comes before $Nodes"},
+      {"nan_coordinate.msh", "node 3 has a non-finite coordinate"},
+      {"negative_count.msh", "'-1' is not a valid number of physical names"},
+      {"second_order_tetrahedron.msh", "10-node second-order tetrahedron"},
+      {"stray_end.msh", "$EndNodes closes no open section"},
+      {"truncated.msh", "the file ends where"},
+      {"truncated_2.2.msh", "the section holds 2 elements but announces 3"},
+      {"unclosed_section.msh", "$Comments is not closed by $EndComments"},
+      {"unknown_element_type.msh", "unknown element type 99"},
+      {"unsupported_version.msh", "unsupported MSH version '3.0'"},
+      {"unterminated_name.msh", "no closing double quote"},
+      {"version_4_0.msh", "MSH 4.0 is not supported"},
+      {"wrong_element_count.msh", "announces 3 elements but the blocks hold 2"},
+      {"wrong_end_marker.msh", "expected $EndNodes but found '$EndNode'"},
+      {"wrong_node_count.msh", "announces 5 nodes but the blocks hold 4"},
   };
   for(const auto& [name, substring] : expected) {
     const std::string file = data_dir + "/bad_msh/" + name;

@@ -21,9 +21,9 @@ namespace IO {
 /// its size must be `number_of_components * mesh.number_of_vertices()`.
 struct Point_data
 {
-  std::string name;              ///< the array name shown by the viewer
-  int number_of_components = 1;  ///< 1 for a scalar, 3 for a vector, ...
-  std::vector<double> values;    ///< vertex-major values
+  std::string name;             ///< the array name shown by the viewer
+  int number_of_components = 1; ///< 1 for a scalar, 3 for a vector, ...
+  std::vector<double> values;   ///< vertex-major values
 };
 
 } // namespace IO

@@ -29,8 +29,7 @@ namespace IO {
 /// is not finite, a patch name is empty or holds a blank, `=`, `,`, a
 /// parenthesis or a control character (SU2 could not match it in its
 /// configuration file), or the stream fails.
-template <class GT>
-void write_SU2(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
+template <class GT> void write_SU2(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
 {
   internal::write_SU2(os, mesh);
   internal::check_stream(os, "write_SU2", "the output stream");
@@ -39,8 +38,7 @@ void write_SU2(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
 /// \ingroup PkgSemistructuredMesh3IO
 /// Writes `mesh` to the file `filename` (see the stream overload).
 /// \throws Input_error naming the file if it cannot be opened or written.
-template <class GT>
-void write_SU2(const std::string& filename, const Hybrid_mesh_3<GT>& mesh)
+template <class GT> void write_SU2(const std::string& filename, const Hybrid_mesh_3<GT>& mesh)
 {
   internal::write_to_file(filename, "write_SU2", [&](std::ostream& os) { internal::write_SU2(os, mesh); });
 }

@@ -51,8 +51,7 @@ template <class GT>
 void write_VTU(const std::string& filename, const Hybrid_mesh_3<GT>& mesh,
                const std::vector<Point_data>& point_data = {})
 {
-  internal::write_to_file(filename, "write_VTU",
-                          [&](std::ostream& os) { internal::write_VTU(os, mesh, point_data); });
+  internal::write_to_file(filename, "write_VTU", [&](std::ostream& os) { internal::write_VTU(os, mesh, point_data); });
 }
 
 } // namespace IO

@@ -57,8 +57,7 @@ void write_gmsh(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, Gmsh_version ve
 /// Writes `mesh` to the file `filename` (see the stream overload).
 /// \throws Input_error naming the file if it cannot be opened or written.
 template <class GT>
-void write_gmsh(const std::string& filename, const Hybrid_mesh_3<GT>& mesh,
-                Gmsh_version version = Gmsh_version::v4_1)
+void write_gmsh(const std::string& filename, const Hybrid_mesh_3<GT>& mesh, Gmsh_version version = Gmsh_version::v4_1)
 {
   internal::write_to_file(filename, "write_gmsh", [&](std::ostream& os) { write_gmsh(os, mesh, version); });
 }

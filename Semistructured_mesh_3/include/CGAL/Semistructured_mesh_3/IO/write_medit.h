@@ -35,8 +35,7 @@ namespace IO {
 /// \throws Input_error if an element uses a missing vertex or patch, a point
 /// is not finite, a patch name is empty or holds a control character, or the
 /// stream fails.
-template <class GT>
-void write_medit(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
+template <class GT> void write_medit(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
 {
   internal::write_medit(os, mesh);
   internal::check_stream(os, "write_medit", "the output stream");
@@ -45,8 +44,7 @@ void write_medit(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
 /// \ingroup PkgSemistructuredMesh3IO
 /// Writes `mesh` to the file `filename` (see the stream overload).
 /// \throws Input_error naming the file if it cannot be opened or written.
-template <class GT>
-void write_medit(const std::string& filename, const Hybrid_mesh_3<GT>& mesh)
+template <class GT> void write_medit(const std::string& filename, const Hybrid_mesh_3<GT>& mesh)
 {
   internal::write_to_file(filename, "write_medit", [&](std::ostream& os) { internal::write_medit(os, mesh); });
 }

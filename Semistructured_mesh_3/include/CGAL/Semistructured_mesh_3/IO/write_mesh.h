@@ -35,7 +35,10 @@ struct Write_options
 
 /// \ingroup PkgSemistructuredMesh3IO
 /// The extensions `write_mesh()` knows, for messages: `".vtu .msh .su2 .mesh"`.
-inline const char* supported_mesh_extensions() { return ".vtu .msh .su2 .mesh"; }
+inline const char* supported_mesh_extensions()
+{
+  return ".vtu .msh .su2 .mesh";
+}
 
 /// \ingroup PkgSemistructuredMesh3IO
 /// Writes `mesh` to `filename` in the format its extension names (case

@@ -160,8 +160,7 @@ public:
   }
 
   /// A little-endian value of type T, copied from the bytes at the cursor.
-  template <class T>
-  T read_binary(const std::string& what)
+  template <class T> T read_binary(const std::string& what)
   {
     static_assert(std::is_trivially_copyable_v<T>);
     if(remaining() < sizeof(T))

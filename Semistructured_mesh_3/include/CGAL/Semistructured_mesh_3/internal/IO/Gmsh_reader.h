@@ -93,8 +93,7 @@ private:
   std::unordered_map<std::uint64_t, Vertex_index> others_;
 };
 
-template <class GT>
-class Gmsh_reader
+template <class GT> class Gmsh_reader
 {
 public:
   using Mesh = Hybrid_mesh_3<GT>;
@@ -126,8 +125,7 @@ public:
           in_.fail("a second $Nodes section");
         nodes_seen = true;
         version_ == 4 ? read_nodes_4() : read_nodes_2();
-      }
-      else if(name == "Elements") {
+      } else if(name == "Elements") {
         if(!nodes_seen)
           in_.fail("$Elements comes before $Nodes");
         if(elements_seen)
@@ -135,8 +133,7 @@ public:
         elements_seen = true;
         register_named_patches();
         version_ == 4 ? read_elements_4() : read_elements_2();
-      }
-      else
+      } else
         in_.skip_section(name); // $NodeData, $Periodic, $Comments, ...: not ours
     }
     in_.set_section("");
@@ -154,8 +151,7 @@ private:
   {
     const std::string first(in_.next_token("$MeshFormat"));
     if(first != "$MeshFormat")
-      in_.fail("not a Gmsh mesh: expected $MeshFormat at the start but found '" + File_cursor::shortened(first) +
-               "'");
+      in_.fail("not a Gmsh mesh: expected $MeshFormat at the start but found '" + File_cursor::shortened(first) + "'");
     in_.set_section("$MeshFormat");
     const std::string version(in_.next_token("the format version"));
     if(version == "2" || version == "2.0" || version == "2.1" || version == "2.2")
@@ -187,8 +183,7 @@ private:
   void check_list_goes_on(std::uint64_t read, std::uint64_t count, const std::string& what)
   {
     if(!binary_ && in_.section_marker_next())
-      in_.fail("the section holds " + std::to_string(read) + " " + what + " but announces " +
-               std::to_string(count));
+      in_.fail("the section holds " + std::to_string(read) + " " + what + " but announces " + std::to_string(count));
   }
 
   // ---- names and entities ----------------------------------------------------
@@ -208,8 +203,7 @@ private:
     in_.expect("$EndPhysicalNames");
   }
 
-  template <class Size>
-  std::uint64_t size_value(const std::string& what)
+  template <class Size> std::uint64_t size_value(const std::string& what)
   {
     return binary_ ? std::uint64_t(in_.read_binary<Size>(what)) : in_.read_unsigned(what);
   }
@@ -258,7 +252,7 @@ private:
   {
     if(!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
       in_.fail("node " + std::to_string(tag) + " has a non-finite coordinate (" + std::to_string(x) + ", " +
-                 std::to_string(y) + ", " + std::to_string(z) + ")",
+                   std::to_string(y) + ", " + std::to_string(z) + ")",
                binary_);
     if(mesh_.number_of_vertices() >= std::size_t(std::numeric_limits<Vertex_index>::max()))
       in_.fail("too many nodes for 32-bit vertex indices", binary_);
@@ -277,8 +271,7 @@ private:
       check_list_goes_on(i, count, "nodes");
       const std::uint64_t tag = binary_ ? std::uint64_t(std::uint32_t(in_.read_binary<std::int32_t>("node tag")))
                                         : in_.read_unsigned("node tag");
-      const double x = double_value("x coordinate"), y = double_value("y coordinate"),
-                   z = double_value("z coordinate");
+      const double x = double_value("x coordinate"), y = double_value("y coordinate"), z = double_value("z coordinate");
       add_node(tag, x, y, z);
     }
     in_.expect("$EndNodes");
@@ -327,8 +320,7 @@ private:
       }
     }
     if(read != count)
-      in_.fail("the header announces " + std::to_string(count) + " nodes but the blocks hold " +
-                 std::to_string(read),
+      in_.fail("the header announces " + std::to_string(count) + " nodes but the blocks hold " + std::to_string(read),
                binary_);
     in_.expect("$EndNodes");
   }
@@ -353,8 +345,7 @@ private:
     if(physical != 0) {
       const auto named = physical_names_.find({2, physical});
       name = named != physical_names_.end() ? named->second : "physical_" + std::to_string(physical);
-    }
-    else
+    } else
       name = "surface_" + std::to_string(entity);
     const Patch_id id = mesh_.add_patch(name);
     patch_of_[key] = id;
@@ -369,9 +360,9 @@ private:
                binary_);
     if(!type->read && type->dimension >= 2)
       in_.fail("element " + std::to_string(element_tag) + " has element type " + std::to_string(code) + " (" +
-                 type->name +
-                 "), which is not supported: only linear triangles, quadrangles, tetrahedra, pyramids and prisms "
-                 "are read (points and lines are skipped)",
+                   type->name +
+                   "), which is not supported: only linear triangles, quadrangles, tetrahedra, pyramids and prisms "
+                   "are read (points and lines are skipped)",
                binary_);
     return *type;
   }
@@ -386,13 +377,21 @@ private:
     for(int i = 0; i < type.number_of_nodes; ++i)
       if(!node_tags_.find(nodes[i], v[std::size_t(i)]))
         in_.fail("element " + std::to_string(element_tag) + " uses node " + std::to_string(nodes[i]) +
-                   ", which is not in $Nodes",
+                     ", which is not in $Nodes",
                  binary_);
     switch(type.code) {
-    case 2: mesh_.add_boundary_triangle(v[0], v[1], v[2], patch(physical, entity)); break;
-    case 3: mesh_.add_boundary_quadrilateral(v[0], v[1], v[2], v[3], patch(physical, entity)); break;
-    case 4: mesh_.add_tetrahedron(v[0], v[1], v[2], v[3], Cell_region::interior); break;
-    case 7: mesh_.add_pyramid(v[0], v[1], v[2], v[3], v[4], Cell_region::transition); break;
+    case 2:
+      mesh_.add_boundary_triangle(v[0], v[1], v[2], patch(physical, entity));
+      break;
+    case 3:
+      mesh_.add_boundary_quadrilateral(v[0], v[1], v[2], v[3], patch(physical, entity));
+      break;
+    case 4:
+      mesh_.add_tetrahedron(v[0], v[1], v[2], v[3], Cell_region::interior);
+      break;
+    case 7:
+      mesh_.add_pyramid(v[0], v[1], v[2], v[3], v[4], Cell_region::transition);
+      break;
     default: // 6
       mesh_.add_prism({v[0], v[1], v[2], v[3], v[4], v[5]}, Cell_region::boundary_layer, 0);
     }
@@ -420,8 +419,7 @@ private:
           nodes[n] = in_.read_unsigned("node tag");
         add_element(type, tag, nodes, physical, entity);
       }
-    }
-    else {
+    } else {
       in_.end_line_before_binary_data();
       // Blocks of elements of one type: {type, number of elements, number of tags}.
       std::uint64_t read = 0;
@@ -431,7 +429,7 @@ private:
         const std::int32_t number_of_tags = in_.read_binary<std::int32_t>("number of element tags");
         if(in_block < 0 || std::uint64_t(in_block) > count - read)
           in_.fail("an element block holds " + std::to_string(in_block) + " elements, more than the " +
-                     std::to_string(count - read) + " left to read",
+                       std::to_string(count - read) + " left to read",
                    true);
         if(number_of_tags < 0)
           in_.fail("negative number of element tags", true);
@@ -499,7 +497,7 @@ private:
     }
     if(read != count)
       in_.fail("the header announces " + std::to_string(count) + " elements but the blocks hold " +
-                 std::to_string(read),
+                   std::to_string(read),
                binary_);
     in_.expect("$EndElements");
   }
@@ -510,7 +508,7 @@ private:
   bool binary_ = false;
   std::map<std::pair<int, std::int64_t>, std::string> physical_names_; // (dimension, tag) -> name
   std::unordered_map<std::int64_t, std::int64_t> physical_of_surface_; // 4.1 surface entity -> its first physical
-  std::map<std::pair<std::int64_t, std::int64_t>, Patch_id> patch_of_;  // (physical, entity if no physical)
+  std::map<std::pair<std::int64_t, std::int64_t>, Patch_id> patch_of_; // (physical, entity if no physical)
   Gmsh_node_tags node_tags_;
 };
 

@@ -32,8 +32,7 @@ namespace internal {
 
 enum class Gmsh_element_code : int { triangle = 2, quadrangle = 3, tetrahedron = 4, prism = 6, pyramid = 7 };
 
-template <class GT>
-class Gmsh_writer
+template <class GT> class Gmsh_writer
 {
 public:
   using Mesh = Hybrid_mesh_3<GT>;
@@ -82,8 +81,8 @@ public:
     std::size_t tag = 1;
     for(std::size_t p = 0; p < mesh_.number_of_patches(); ++p) {
       write_block(2, p + 1, Gmsh_element_code::triangle, mesh_.boundary_triangles(), triangles_of_patch_[p], tag);
-      write_block(2, p + 1, Gmsh_element_code::quadrangle, mesh_.boundary_quadrilaterals(),
-                  quadrilaterals_of_patch_[p], tag);
+      write_block(2, p + 1, Gmsh_element_code::quadrangle, mesh_.boundary_quadrilaterals(), quadrilaterals_of_patch_[p],
+                  tag);
     }
     write_block(3, 1, Gmsh_element_code::tetrahedron, mesh_.tetrahedra(), all(mesh_.tetrahedra()), tag);
     write_block(3, 1, Gmsh_element_code::pyramid, mesh_.pyramids(), all(mesh_.pyramids()), tag);
@@ -126,8 +125,7 @@ public:
   }
 
 private:
-  template <class Elements>
-  static std::vector<std::size_t> all(const Elements& elements)
+  template <class Elements> static std::vector<std::size_t> all(const Elements& elements)
   {
     std::vector<std::size_t> indices(elements.size());
     for(std::size_t i = 0; i < indices.size(); ++i)

@@ -24,18 +24,19 @@ namespace Semistructured_mesh_3 {
 namespace IO {
 namespace internal {
 
-template <int N>
-int medit_reference(const Cell<N>& cell)
+template <int N> int medit_reference(const Cell<N>& cell)
 {
   switch(cell.region) {
-  case Cell_region::boundary_layer: return cell.layer;
-  case Cell_region::transition: return -1;
-  default: return 0;
+  case Cell_region::boundary_layer:
+    return cell.layer;
+  case Cell_region::transition:
+    return -1;
+  default:
+    return 0;
   }
 }
 
-template <class GT>
-void write_medit(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
+template <class GT> void write_medit(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
 {
   check_mesh_for_writing(mesh, "write_medit");
   // A name ends with its comment line.

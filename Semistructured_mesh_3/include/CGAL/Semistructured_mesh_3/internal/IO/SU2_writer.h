@@ -22,8 +22,7 @@ namespace Semistructured_mesh_3 {
 namespace IO {
 namespace internal {
 
-template <class GT>
-void write_SU2(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
+template <class GT> void write_SU2(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
 {
   check_mesh_for_writing(mesh, "write_SU2");
   // SU2 reads "MARKER_TAG= name" up to the end of the line and matches it
@@ -48,34 +47,35 @@ void write_SU2(std::ostream& os, const Hybrid_mesh_3<GT>& mesh)
   out << "NPOIN= " << mesh.number_of_vertices() << '\n';
   index = 0;
   for(const auto& p : mesh.points())
-    out << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << ' '
-        << index++ << '\n';
+    out << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << ' ' << index++
+        << '\n';
 
-  std::vector<std::size_t> faces_of_patch(mesh.number_of_patches(), 0);
-  for(const auto& f : mesh.boundary_triangles())
-    ++faces_of_patch[std::size_t(f.patch)];
-  for(const auto& f : mesh.boundary_quadrilaterals())
-    ++faces_of_patch[std::size_t(f.patch)];
+  // The faces of each patch, triangles first.
+  std::vector<std::vector<std::size_t>> triangles_of(mesh.number_of_patches()),
+      quadrilaterals_of(mesh.number_of_patches());
+  for(std::size_t f = 0; f < mesh.boundary_triangles().size(); ++f)
+    triangles_of[std::size_t(mesh.boundary_triangles()[f].patch)].push_back(f);
+  for(std::size_t f = 0; f < mesh.boundary_quadrilaterals().size(); ++f)
+    quadrilaterals_of[std::size_t(mesh.boundary_quadrilaterals()[f].patch)].push_back(f);
   std::size_t markers = 0;
-  for(std::size_t count : faces_of_patch)
-    markers += std::size_t(count > 0);
+  for(std::size_t p = 0; p < mesh.number_of_patches(); ++p)
+    markers += std::size_t(!triangles_of[p].empty() || !quadrilaterals_of[p].empty());
   out << "NMARK= " << markers << '\n';
+  auto faces = [&](const auto& faces, const std::vector<std::size_t>& which, int vtk_type) {
+    for(std::size_t f : which) {
+      out << vtk_type;
+      for(Vertex_index v : faces[f].vertices)
+        out << ' ' << v;
+      out << '\n';
+    }
+  };
   for(std::size_t p = 0; p < mesh.number_of_patches(); ++p) {
-    if(faces_of_patch[p] == 0)
+    const std::size_t count = triangles_of[p].size() + quadrilaterals_of[p].size();
+    if(count == 0)
       continue; // an empty marker is of no use to a solver
-    out << "MARKER_TAG= " << mesh.patch_names()[p] << "\nMARKER_ELEMS= " << faces_of_patch[p] << '\n';
-    auto faces = [&](const auto& faces, int vtk_type) {
-      for(const auto& face : faces) {
-        if(std::size_t(face.patch) != p)
-          continue;
-        out << vtk_type;
-        for(Vertex_index v : face.vertices)
-          out << ' ' << v;
-        out << '\n';
-      }
-    };
-    faces(mesh.boundary_triangles(), 5);
-    faces(mesh.boundary_quadrilaterals(), 9);
+    out << "MARKER_TAG= " << mesh.patch_names()[p] << "\nMARKER_ELEMS= " << count << '\n';
+    faces(mesh.boundary_triangles(), triangles_of[p], 5);
+    faces(mesh.boundary_quadrilaterals(), quadrilaterals_of[p], 9);
   }
 }
 

@@ -57,8 +57,7 @@ public:
   }
 
   /// Writes the bytes of `value` as they are in memory (binary formats).
-  template <class T>
-  void write_raw(const T& value)
+  template <class T> void write_raw(const T& value)
   {
     static_assert(std::is_trivially_copyable_v<T>);
     buffer_.append(reinterpret_cast<const char*>(&value), sizeof(T));

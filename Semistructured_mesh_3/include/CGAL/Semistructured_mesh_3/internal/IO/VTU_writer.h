@@ -33,13 +33,26 @@ inline std::string xml_escaped(const std::string& text)
   std::string out;
   for(char c : text) {
     switch(c) {
-    case '&': out += "&amp;"; break;
-    case '<': out += "&lt;"; break;
-    case '>': out += "&gt;"; break;
-    case '"': out += "&quot;"; break;
-    case '\'': out += "&apos;"; break;
-    case '-': out += "&#45;"; break; // "--" may not appear in a comment
-    default: out += c;
+    case '&':
+      out += "&amp;";
+      break;
+    case '<':
+      out += "&lt;";
+      break;
+    case '>':
+      out += "&gt;";
+      break;
+    case '"':
+      out += "&quot;";
+      break;
+    case '\'':
+      out += "&apos;";
+      break;
+    case '-':
+      out += "&#45;";
+      break; // "--" may not appear in a comment
+    default:
+      out += c;
     }
   }
   return out;
@@ -51,8 +64,8 @@ inline void check_point_data(const std::vector<Point_data>& point_data, std::siz
     if(data.name.empty())
       throw Input_error("write_VTU: a point data array has an empty name");
     if(data.number_of_components < 1)
-      throw Input_error("write_VTU: point data '" + data.name + "' has " +
-                        std::to_string(data.number_of_components) + " components (at least 1 needed)");
+      throw Input_error("write_VTU: point data '" + data.name + "' has " + std::to_string(data.number_of_components) +
+                        " components (at least 1 needed)");
     if(data.values.size() != std::size_t(data.number_of_components) * number_of_vertices)
       throw Input_error("write_VTU: point data '" + data.name + "' holds " + std::to_string(data.values.size()) +
                         " values, expected " + std::to_string(data.number_of_components) + " per vertex x " +
@@ -130,13 +143,13 @@ void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vecto
   };
   out << "      <CellData Scalars=\"patch\">\n";
   write_cell_array(
-    "patch", [](const auto&) { return std::int32_t(-1); }, [](const auto& f) { return std::int32_t(f.patch); });
+      "patch", [](const auto&) { return std::int32_t(-1); }, [](const auto& f) { return std::int32_t(f.patch); });
   write_cell_array(
-    "region", [](const auto& c) { return std::int32_t(c.region); }, [](const auto&) { return std::int32_t(-1); });
+      "region", [](const auto& c) { return std::int32_t(c.region); }, [](const auto&) { return std::int32_t(-1); });
   write_cell_array(
-    "layer", [](const auto& c) { return std::int32_t(c.layer); }, [](const auto&) { return std::int32_t(-1); });
+      "layer", [](const auto& c) { return std::int32_t(c.layer); }, [](const auto&) { return std::int32_t(-1); });
   write_cell_array(
-    "dimension", [](const auto&) { return std::int32_t(3); }, [](const auto&) { return std::int32_t(2); });
+      "dimension", [](const auto&) { return std::int32_t(3); }, [](const auto&) { return std::int32_t(2); });
   out << "      </CellData>\n";
 
   out << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";

@@ -21,8 +21,7 @@ namespace Semistructured_mesh_3 {
 namespace IO {
 namespace internal {
 
-template <class GT>
-void check_mesh_for_writing(const Hybrid_mesh_3<GT>& mesh, const char* writer)
+template <class GT> void check_mesh_for_writing(const Hybrid_mesh_3<GT>& mesh, const char* writer)
 {
   const std::size_t number_of_vertices = mesh.number_of_vertices();
   for(std::size_t v = 0; v < number_of_vertices; ++v) {

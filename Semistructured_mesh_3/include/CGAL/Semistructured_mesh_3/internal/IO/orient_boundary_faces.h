@@ -40,8 +40,7 @@ inline bool same_cycle(const std::array<Vertex_index, 4>& a, const std::array<Ve
 /// Reorients the boundary faces that bound exactly one cell so that they point
 /// out of it; returns how many were flipped. Faces bounding no cell or two
 /// cells (an interior surface) are left as they are.
-template <class GT>
-std::size_t orient_boundary_faces_outward(Hybrid_mesh_3<GT>& mesh)
+template <class GT> std::size_t orient_boundary_faces_outward(Hybrid_mesh_3<GT>& mesh)
 {
   constexpr Vertex_index none = std::numeric_limits<Vertex_index>::max();
   using Key = std::array<Vertex_index, 4>;
