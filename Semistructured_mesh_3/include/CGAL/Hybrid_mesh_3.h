@@ -102,8 +102,12 @@ template <> struct Cell_faces<6>
 /// A hybrid volume mesh: tetrahedra, pyramids and prisms sharing one array of
 /// points, plus the boundary faces, each tagged with a named patch.
 ///
-/// Vertex order (the same as VTK's and Gmsh's linear cells, so writers copy it
-/// unchanged):
+/// Vertex order: Gmsh's linear cells, so the Gmsh writer and reader copy it
+/// unchanged. VTK's tetrahedron and pyramid are the same; VTK's wedge lists
+/// its bottom triangle the other way round (clockwise seen from the top, as do
+/// SU2 and Medit), so those writers, and only they, write a prism as
+/// `(0,2,1,3,5,4)`, in one place each (tests read the files back with outside
+/// tools and check every volume is positive, which catches a wrong order):
 /// - tetrahedron `(0,1,2,3)`: vertex 3 on the positive side of the triangle
 ///   `(0,1,2)`, i.e. `CGAL::orientation(p0,p1,p2,p3) == POSITIVE`;
 /// - pyramid `(0,1,2,3,4)`: base quadrilateral `(0,1,2,3)` counterclockwise
