@@ -466,6 +466,118 @@ TEST(Gallery, AnnularCascade)
   }
 }
 
+// Gauss-Legendre (8 points) on n equal panels of [a, b]: the quadrature for
+// the analytic areas and volumes of smooth integrands (error far below the
+// tessellation bounds).
+double integrate(const std::function<double(double)>& f, double a, double b, int n = 400)
+{
+  static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+  static const double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  double sum = 0;
+  for(int i = 0; i < n; ++i) {
+    const double lo = a + (b - a) * i / n, hi = a + (b - a) * (i + 1) / n, mid = (lo + hi) / 2, half = (hi - lo) / 2;
+    for(int k = 0; k < 4; ++k)
+      sum += half * w[k] * (f(mid - half * x[k]) + f(mid + half * x[k]));
+  }
+  return sum;
+}
+
+// Largest curvature of a closed section sampled densely from its exact
+// parametric form (the circle through three consecutive samples).
+double largest_curvature(const SSM::internal::gallery::Section& s)
+{
+  double largest = 0;
+  for(std::size_t i = 0; i < s.size(); ++i) {
+    const auto &a = s[(i + s.size() - 1) % s.size()], &b = s[i], &c = s[(i + 1) % s.size()];
+    const double ab = std::hypot(b.x - a.x, b.y - a.y), bc = std::hypot(c.x - b.x, c.y - b.y),
+                 ca = std::hypot(a.x - c.x, a.y - c.y);
+    const double cross = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    largest = std::max(largest, 2 * cross / (ab * bc * ca));
+  }
+  return largest;
+}
+
+// turbine_vane: span x (pitch x axial length - vane section area). The
+// passage between the two periodic lines, one pitch apart in y and graphs
+// over x, has area pitch x length. The section is the NACA half-thickness
+// t(xi) laid along the normals of the camber arc C(beta), xi = 1/2 + R sin beta:
+// the map (xi, n) -> C + n N has Jacobian |C'(xi)| - n k, k the camber
+// curvature, so the area is chord^2 int 2 t(xi) |C'(xi)| dxi with
+// |C'(xi)| = 1 / cos beta (integrated in u = sqrt(xi), smooth).
+struct Vane
+{
+  double chord = 1, camber = 70, thickness = 0.2, pitch = 0.8, span = 1, upstream = 0.5, downstream = 1;
+  int resolution = 64;
+};
+
+Expected turbine_vane_expected(const Vane& v, const Surface& s)
+{
+  namespace G = SSM::internal::gallery;
+  Expected e;
+  e.patch_names = {"vane", "hub", "shroud", "inlet", "outlet", "periodic_lower", "periodic_upper"};
+  const double theta = v.camber * pi / 180, R = 0.5 / std::sin(theta / 2), stagger = -theta / 2;
+  const double area = v.chord * v.chord * integrate([&](double u) {
+                        const double xi = u * u, beta = std::asin((xi - 0.5) / R);
+                        return 2 * G::naca_half_thickness(xi, v.thickness) / std::cos(beta) * 2 * u;
+                      }, 0, 1);
+  // axial extent: from the leading edge's foremost point to the trailing edge
+  const G::Section dense = G::rotated_section(G::cambered_section(v.chord, v.thickness, theta, 100000), stagger, 0, 0, 0, 0);
+  double x_lead = 0;
+  for(const auto& q : dense)
+    x_lead = std::min(x_lead, q.x);
+  const double te_x = v.chord * std::cos(stagger), te_y = v.chord * std::sin(stagger);
+  const double x_in = x_lead - v.upstream, x_out = te_x + v.downstream;
+  e.volume = v.span * (v.pitch * (x_out - x_in) - area);
+  e.volume_tolerance = tessellation_bound(s, {{"vane", largest_curvature(dense)},
+                                              {"periodic_lower", 1 / (R * v.chord)},
+                                              {"periodic_upper", 1 / (R * v.chord)}}) +
+                       1e-10 * e.volume;
+  for(const char* wall : {"hub", "shroud"})
+    for(const char* other : {"inlet", "outlet", "periodic_lower", "periodic_upper", "vane"})
+      e.sharp_between.emplace_back(wall, other);
+  // Upstream the periodic surfaces are axial: square to the inlet. At the
+  // outlet they lean by the exit angle (= camber): the normals of the upper
+  // one and the outlet are 90 - camber apart, of the lower one 90 + camber.
+  e.sharp_between.insert(e.sharp_between.end(),
+                         {{"inlet", "periodic_lower"}, {"inlet", "periodic_upper"}, {"outlet", "periodic_lower"}});
+  if(90 - v.camber > sharp_angle)
+    e.sharp_between.emplace_back("outlet", "periodic_upper");
+  e.sharp_lines_inside["vane"] = 1; // the trailing edge; the leading edge is round
+  e.on_surface["hub"] = [](const Point& p) { return p.z(); };
+  e.on_surface["shroud"] = [=](const Point& p) { return p.z() - v.span; };
+  e.on_surface["inlet"] = [=](const Point& p) { return p.x() - x_in; };
+  e.on_surface["outlet"] = [=](const Point& p) { return p.x() - x_out; };
+  // The mid-passage line: y = 0 up to the leading edge, the camber arc
+  // (centre rotated by the stagger), the exit line from the trailing edge.
+  const double cx = std::cos(stagger) * 0.5 * v.chord - std::sin(stagger) * (-R * std::cos(theta / 2)) * v.chord;
+  const double cy = std::sin(stagger) * 0.5 * v.chord + std::cos(stagger) * (-R * std::cos(theta / 2)) * v.chord;
+  auto mid_passage = [=](double x, double y) {
+    if(x <= 1e-12)
+      return std::abs(y);
+    if(x <= te_x + 1e-12)
+      return std::abs(std::hypot(x - cx, y - cy) - R * v.chord);
+    return std::abs((x - te_x) * std::sin(theta) + (y - te_y) * std::cos(theta)); // distance to the exit line
+  };
+  e.on_surface["periodic_lower"] = [=](const Point& p) { return mid_passage(p.x(), p.y() + v.pitch / 2); };
+  e.on_surface["periodic_upper"] = [=](const Point& p) { return mid_passage(p.x(), p.y() - v.pitch / 2); };
+  e.on_surface_tolerance = 1e-12;
+  return e;
+}
+
+TEST(Gallery, TurbineVane)
+{
+  check_surface("turbine_vane", turbine_vane_expected(Vane(), SSM::make_gallery_surface("turbine_vane")));
+  Vane v;
+  v.camber = 85, v.thickness = 0.1, v.pitch = 1.5, v.span = 0.05, v.resolution = 8;
+  const std::string spec = "turbine_vane?camber=85&thickness=0.1&pitch=1.5&span=0.05&resolution=8";
+  check_surface(spec, turbine_vane_expected(v, SSM::make_gallery_surface(spec)));
+  Vane w;
+  w.camber = 5, w.thickness = 0.3, w.chord = 2, w.pitch = 2;
+  const std::string thick = "turbine_vane?camber=5&thickness=0.3&chord=2&pitch=2";
+  check_surface("turbine_vane?thickness=0.04&resolution=16", turbine_vane_expected([] { Vane t; t.thickness = 0.04; t.resolution = 16; return t; }(), SSM::make_gallery_surface("turbine_vane?thickness=0.04&resolution=16")));
+  check_surface(thick, turbine_vane_expected(w, SSM::make_gallery_surface(thick)));
+}
+
 TEST(Gallery, BadSpecificationsNameTheFault)
 {
   auto expect_error = [](const std::string& spec, const std::vector<std::string>& words) {
@@ -496,6 +608,7 @@ TEST(Gallery, BadSpecificationsNameTheFault)
   expect_error("annular_cascade?blades=400", {"wider than the passage"});
   expect_error("annular_cascade?upstream=0.1", {"upstream", "inlet"});
   expect_error("annular_cascade?casing_radius=0.81", {"casing_radius", "hub_radius"});
+  expect_error("turbine_vane?pitch=0.2", {"pitch", "too small"});
 }
 
 TEST(Gallery, TaggedStlRoundTripsPatchesAndCoordinates)

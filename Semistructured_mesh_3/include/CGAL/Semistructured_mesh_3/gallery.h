@@ -18,6 +18,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_slab.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/flat_plate.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/parse_gallery_spec.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/turbine_vane.h>
 
 #include <string>
 #include <vector>
@@ -36,6 +37,7 @@ inline const std::vector<Gallery_case>& gallery_cases()
     internal::gallery::flat_plate_case(),
     internal::gallery::cylinder_slab_case(),
     internal::gallery::annular_cascade_case(),
+    internal::gallery::turbine_vane_case(),
   };
   return cases;
 }
@@ -72,6 +74,8 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
     return G::make_cylinder_slab<GeomTraits>(values);
   if(name == "annular_cascade")
     return G::make_annular_cascade<GeomTraits>(values);
+  if(name == "turbine_vane")
+    return G::make_turbine_vane<GeomTraits>(values);
   throw Error("gallery case " + name + " has no builder (internal error)");
 }
 

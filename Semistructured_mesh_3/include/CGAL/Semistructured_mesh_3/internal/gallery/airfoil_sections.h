@@ -6,7 +6,8 @@
 // points exactly on the analytic curves: the biconvex section (two circular
 // arcs, sharp leading and trailing edges), the NACA four-digit symmetric
 // thickness with a closed (sharp) trailing edge, and that thickness laid on a
-// circular-arc camber line (a turbine vane). Every section is a polygon
+// circular-arc camber line (a turbine vane), the last two sampled densely
+// where they turn (round leading edges). Every section is a polygon
 // listed counterclockwise starting at the trailing edge, with the leading
 // edge at index `segments_per_side`.
 
@@ -88,17 +89,60 @@ inline double cosine_spacing(int i, int segments)
   return 0.5 * (1 - std::cos(CGAL_PI * i / segments));
 }
 
+/// Chord fractions of `segments + 1` points from the leading edge (0) to the
+/// trailing edge (1) of a side `point_at(xi)`, spaced so that each segment
+/// has about the same share of length (in chords) plus turning (in quarter
+/// turns): round leading edges, however small their radius, get as many
+/// points as their turning asks for, flat parts as many as their length.
+/// The side is tabulated densely (cosine spacing, which resolves a square-root
+/// leading edge) to choose the fractions; the points themselves are then
+/// evaluated exactly on the curve by the caller.
+template <class Side>
+std::vector<double> balanced_chord_fractions(const Side& point_at, double chord, int segments)
+{
+  const int dense = 20000;
+  std::vector<double> xi(dense + 1), weight(dense + 1, 0.);
+  std::vector<Section_point> p(dense + 1);
+  for(int k = 0; k <= dense; ++k) {
+    xi[k] = cosine_spacing(k, dense);
+    p[k] = point_at(xi[k]);
+  }
+  double previous_direction = 0;
+  for(int k = 1; k <= dense; ++k) {
+    const double dx = p[k].x - p[k - 1].x, dy = p[k].y - p[k - 1].y;
+    const double direction = std::atan2(dy, dx);
+    double turning = 0;
+    if(k > 1) {
+      turning = std::abs(direction - previous_direction);
+      turning = std::min(turning, 2 * CGAL_PI - turning);
+    }
+    previous_direction = direction;
+    weight[k] = weight[k - 1] + std::hypot(dx, dy) / chord + turning / (CGAL_PI / 2);
+  }
+  std::vector<double> fractions{0.};
+  int k = 1;
+  for(int i = 1; i < segments; ++i) {
+    const double target = weight[dense] * i / segments;
+    while(weight[k] < target)
+      ++k;
+    const double t = (target - weight[k - 1]) / (weight[k] - weight[k - 1]);
+    fractions.push_back(xi[k - 1] + t * (xi[k] - xi[k - 1]));
+  }
+  fractions.push_back(1.);
+  return fractions;
+}
+
 /// The symmetric NACA section of chord `chord`, leading edge at (0,0).
 inline Section naca_section(double chord, double thickness_ratio, int segments_per_side)
 {
+  auto upper = [&](double xi) { return Section_point{chord * xi, chord * naca_half_thickness(xi, thickness_ratio)}; };
+  const std::vector<double> xi = balanced_chord_fractions(upper, chord, segments_per_side);
   Section s;
-  for(int i = 0; i < segments_per_side; ++i) { // upper, TE to LE
-    const double xi = cosine_spacing(segments_per_side - i, segments_per_side);
-    s.push_back({chord * xi, chord * naca_half_thickness(xi, thickness_ratio)});
-  }
+  for(int i = segments_per_side; i > 0; --i) // upper, TE to LE
+    s.push_back(upper(xi[i]));
   for(int i = 0; i < segments_per_side; ++i) { // lower, LE to TE
-    const double xi = cosine_spacing(i, segments_per_side);
-    s.push_back({chord * xi, -chord * naca_half_thickness(xi, thickness_ratio)});
+    const Section_point q = upper(xi[i]);
+    s.push_back({q.x, -q.y});
   }
   return s;
 }
@@ -133,11 +177,15 @@ inline Section cambered_section(double chord, double thickness_ratio, double cam
       return {chord, 0.};
     return {chord * (camber_x + t * nx), chord * (camber_y + t * ny)};
   };
+  const std::vector<double> upper =
+    balanced_chord_fractions([&](double xi) { return point(xi, 1); }, chord, segments_per_side);
+  const std::vector<double> lower =
+    balanced_chord_fractions([&](double xi) { return point(xi, -1); }, chord, segments_per_side);
   Section s;
+  for(int i = segments_per_side; i > 0; --i)
+    s.push_back(point(upper[i], 1));
   for(int i = 0; i < segments_per_side; ++i)
-    s.push_back(point(cosine_spacing(segments_per_side - i, segments_per_side), 1));
-  for(int i = 0; i < segments_per_side; ++i)
-    s.push_back(point(cosine_spacing(i, segments_per_side), -1));
+    s.push_back(point(lower[i], -1));
   return s;
 }
 
