@@ -578,6 +578,71 @@ TEST(Gallery, TurbineVane)
   check_surface(thick, turbine_vane_expected(w, SSM::make_gallery_surface(thick)));
 }
 
+// half_nacelle: the half box minus half the wall ring and half the
+// spheroid. By Pappus the ring swept by the wall section (area A, centroid on
+// the chord line at the mean radius R) has volume 2 pi R A; the closed NACA
+// section has A = 2 c^2 int t(xi) dxi, a polynomial in sqrt(xi):
+// A = 10 T c^2 (0.2969 2/3 - 0.1260/2 - 0.3516/3 + 0.2843/4 - 0.1036/5).
+// Curvatures: wall, the section's largest curvature or the circumferential
+// 1 / r at the smallest radius; spheroid (semi-axes a > b), a / b^2 at the poles.
+struct Nacelle
+{
+  double length = 1, radius = 0.5, thickness = 0.15, body_radius = 0.2, body_length = 1, body_center = 0.9;
+  double farfield = 2, upstream = 2, downstream = 3;
+  int resolution = 128;
+};
+
+double naca_area(double chord, double thickness)
+{
+  return 10 * thickness * chord * chord * (0.2969 * 2 / 3 - 0.1260 / 2 - 0.3516 / 3 + 0.2843 / 4 - 0.1036 / 5);
+}
+
+Expected half_nacelle_expected(const Nacelle& n, const Surface& s)
+{
+  namespace G = SSM::internal::gallery;
+  Expected e;
+  e.patch_names = {"nacelle", "centerbody", "inlet", "outlet", "symmetry", "farfield"};
+  const double a = n.body_length / 2, b = n.body_radius;
+  const double x_in = std::min(0., n.body_center - a) - n.upstream;
+  const double x_out = std::max(n.length, n.body_center + a) + n.downstream;
+  const double box = (x_out - x_in) * n.farfield * 2 * n.farfield;
+  e.volume = box - pi * n.radius * naca_area(n.length, n.thickness) - 2. / 3 * pi * a * b * b;
+  G::Section dense = G::naca_section(n.length, n.thickness, 100000);
+  const double wall_curvature =
+    std::max(largest_curvature(dense), 1 / (n.radius - 0.51 * n.thickness * n.length));
+  const double body_curvature = std::max(a / (b * b), 1 / b) * (a >= b ? 1 : b * b / (a * a));
+  e.volume_tolerance = tessellation_bound(s, {{"nacelle", wall_curvature}, {"centerbody", body_curvature}}) +
+                       1e-10 * box;
+  e.sharp_between = {{"symmetry", "inlet"},  {"symmetry", "outlet"},  {"symmetry", "farfield"},
+                     {"inlet", "farfield"},  {"outlet", "farfield"},  {"symmetry", "nacelle"},
+                     {"symmetry", "centerbody"}};
+  e.sharp_lines_inside["nacelle"] = 1;  // the trailing edge, half a circle
+  e.sharp_lines_inside["farfield"] = 2; // the box edges y = farfield, z = -+farfield
+  e.on_surface["symmetry"] = [](const Point& p) { return p.y(); };
+  e.on_surface["inlet"] = [=](const Point& p) { return p.x() - x_in; };
+  e.on_surface["outlet"] = [=](const Point& p) { return p.x() - x_out; };
+  e.on_surface["farfield"] = [=](const Point& p) {
+    return std::min({std::abs(p.y() - n.farfield), std::abs(p.z() - n.farfield), std::abs(p.z() + n.farfield)});
+  };
+  e.on_surface["centerbody"] = [=](const Point& p) {
+    const double u = (p.x() - n.body_center) / a, v = std::hypot(p.y(), p.z()) / b;
+    return (u * u + v * v - 1) * std::min(a, b);
+  };
+  e.on_surface_tolerance = 1e-12;
+  return e;
+}
+
+TEST(Gallery, HalfNacelle)
+{
+  check_surface("half_nacelle", half_nacelle_expected(Nacelle(), SSM::make_gallery_surface("half_nacelle")));
+  Nacelle n;
+  n.thickness = 0.3, n.body_radius = 0.05, n.body_length = 0.3, n.body_center = 0.5, n.resolution = 16;
+  n.farfield = 0.8, n.upstream = 0.05, n.downstream = 0.05;
+  const std::string spec = "half_nacelle?thickness=0.3&centerbody_radius=0.05&centerbody_length=0.3&"
+                           "centerbody_center=0.5&resolution=16&farfield=0.8&upstream=0.05&downstream=0.05";
+  check_surface(spec, half_nacelle_expected(n, SSM::make_gallery_surface(spec)));
+}
+
 TEST(Gallery, BadSpecificationsNameTheFault)
 {
   auto expect_error = [](const std::string& spec, const std::vector<std::string>& words) {
@@ -609,6 +674,8 @@ TEST(Gallery, BadSpecificationsNameTheFault)
   expect_error("annular_cascade?upstream=0.1", {"upstream", "inlet"});
   expect_error("annular_cascade?casing_radius=0.81", {"casing_radius", "hub_radius"});
   expect_error("turbine_vane?pitch=0.2", {"pitch", "too small"});
+  expect_error("half_nacelle?centerbody_radius=0.49", {"centerbody", "touches"});
+  expect_error("half_nacelle?farfield=0.5", {"farfield"});
 }
 
 TEST(Gallery, TaggedStlRoundTripsPatchesAndCoordinates)

@@ -17,6 +17,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/gallery/box_cylinder.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_slab.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/flat_plate.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/half_nacelle.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/parse_gallery_spec.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/turbine_vane.h>
 
@@ -38,6 +39,7 @@ inline const std::vector<Gallery_case>& gallery_cases()
     internal::gallery::cylinder_slab_case(),
     internal::gallery::annular_cascade_case(),
     internal::gallery::turbine_vane_case(),
+    internal::gallery::half_nacelle_case(),
   };
   return cases;
 }
@@ -76,6 +78,8 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
     return G::make_annular_cascade<GeomTraits>(values);
   if(name == "turbine_vane")
     return G::make_turbine_vane<GeomTraits>(values);
+  if(name == "half_nacelle")
+    return G::make_half_nacelle<GeomTraits>(values);
   throw Error("gallery case " + name + " has no builder (internal error)");
 }
 

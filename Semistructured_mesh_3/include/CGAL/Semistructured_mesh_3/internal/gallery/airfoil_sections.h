@@ -90,7 +90,8 @@ inline double cosine_spacing(int i, int segments)
 }
 
 /// Chord fractions of `segments + 1` points from the leading edge (0) to the
-/// trailing edge (1) of a side `point_at(xi)`, spaced so that each segment
+/// trailing edge (1) of a side `point_at(xi)` (any curve parameterized on
+/// [0, 1], in fact), spaced so that each segment
 /// has about the same share of length (in chords) plus turning (in quarter
 /// turns): round leading edges, however small their radius, get as many
 /// points as their turning asks for, flat parts as many as their length.
