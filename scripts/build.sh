@@ -7,7 +7,8 @@ type="${1:-Release}"; shift || true
 dir="build/$(echo "$type" | tr '[:upper:]' '[:lower:]')"
 args=(-DCMAKE_BUILD_TYPE="$type")
 if [ "$type" = "Sanitize" ]; then
-  args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSSM3_SANITIZE=ON)
+  # only the focused test subset: no tools, no examples
+  args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSSM3_SANITIZE=ON -DSSM3_BUILD_TOOLS=OFF -DSSM3_BUILD_EXAMPLES=OFF)
 fi
 cmake -S . -B "$dir" "${args[@]}" "$@"
 cmake --build "$dir" -j "$(nproc)"
