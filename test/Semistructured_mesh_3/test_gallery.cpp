@@ -643,6 +643,92 @@ TEST(Gallery, HalfNacelle)
   check_surface(spec, half_nacelle_expected(n, SSM::make_gallery_surface(spec)));
 }
 
+// transition_duct: the section at x = t L is c = (1 - b) c0 + b c1,
+// b = 3t^2 - 2t^3, so its area is (1-b)^2 A0 + b^2 A1 + 2 b (1-b) A01 with
+// the mixed area A01 = 1/4 closed-int (y0 dz1 - z0 dy1 + y1 dz0 - z1 dy0), and
+// V = L int A dt = L (13 (A0 + A1) + 9 A01) / 35 (int (1-b)^2 = int b^2 = 13/35,
+// int b (1-b) = 9/70).
+// Tessellation: the wall is a structured grid of the map S(s, t) = (t L, c(s,t))
+// over steps ds = 1/n_k, dt (at most the largest station step); a flat triangle is the linear interpolant
+// of S over a right triangle of the parameter plane, off S by at most
+// (M2 / 2) rho^2, rho = sqrt(ds^2 + dt^2) / 2, M2 bounding |S_dd| for unit
+// directions d: M2 <= the largest eigenvalue of [[|S_ss|, |S_st|], [|S_st|, |S_tt|]]
+// with |S_ss| <= max(|c0''|, |c1''|), |S_st| <= 1.5 (|c0'| + |c1'|) (|b'| <= 1.5),
+// |S_tt| <= 6 max|c1 - c0| (|b''| <= 6).
+Expected transition_duct_expected(const SSM::internal::gallery::Transition_duct_shape& d, int resolution,
+                                  const Surface& s)
+{
+  Expected e;
+  e.patch_names = {"inlet", "outlet", "wall_outer", "wall_inner", "wall_sides"};
+  const double A0 = pi * d.inlet_radius * d.inlet_radius;
+  const double r_in = d.exit_radius - d.exit_height / 2, r_out = d.exit_radius + d.exit_height / 2;
+  const double A1 = d.exit_angle / 2 * (r_out * r_out - r_in * r_in);
+  double A01 = 0;
+  const double step = 1e-6;
+  for(int k = 0; k < 4; ++k)
+    A01 += 0.25 * integrate([&](double u) {
+      const auto c0 = d.inlet(k, u), c1 = d.exit(k, u);
+      const auto c0a = d.inlet(k, u - step), c0b = d.inlet(k, u + step);
+      const auto c1a = d.exit(k, u - step), c1b = d.exit(k, u + step);
+      const double dy0 = (c0b.x - c0a.x) / (2 * step), dz0 = (c0b.y - c0a.y) / (2 * step);
+      const double dy1 = (c1b.x - c1a.x) / (2 * step), dz1 = (c1b.y - c1a.y) / (2 * step);
+      return c0.x * dz1 - c0.y * dy1 + c1.x * dz0 - c1.y * dy0;
+    }, step, 1 - step, 100);
+  e.volume = d.length * (13 * (A0 + A1) + 9 * A01) / 35;
+
+  const double h = d.spacing(resolution);
+  const int stations = d.stations(resolution);
+  std::map<std::string, double> wall_area, deviation;
+  const Mesh& mesh = s.mesh();
+  for(auto f : faces(mesh))
+    wall_area[s.patch_names()[s.patch(f)]] += std::sqrt(CGAL::to_double(PMP::face_area(f, mesh)) *
+                                                        CGAL::to_double(PMP::face_area(f, mesh)));
+  const char* patch_of_piece[4] = {"wall_outer", "wall_sides", "wall_inner", "wall_sides"};
+  for(int k = 0; k < 4; ++k) {
+    const double turn = d.circle_end(k) - d.circle_angle(k);
+    const double c0_first = d.inlet_radius * turn, c0_second = d.inlet_radius * turn * turn;
+    double c1_first, c1_second, farthest;
+    if(k == 0 || k == 2) {
+      const double r = k == 0 ? r_out : r_in;
+      c1_first = r * d.exit_angle, c1_second = r * d.exit_angle * d.exit_angle;
+      farthest = std::abs(d.axis_z()) + r;
+    } else {
+      const auto a = d.corner(k), b = d.corner((k + 1) % 4);
+      c1_first = std::hypot(b.x - a.x, b.y - a.y), c1_second = 0;
+      farthest = std::max(std::hypot(a.x, a.y), std::hypot(b.x, b.y));
+    }
+    const double s_ss = std::max(c0_second, c1_second), s_st = 1.5 * (c0_first + c1_first),
+                 s_tt = 6 * (farthest + d.inlet_radius);
+    const double M2 = (s_ss + s_tt) / 2 + std::sqrt(std::pow((s_ss - s_tt) / 2, 2) + s_st * s_st);
+    double dt = 0;
+    for(int j = 0; j < stations; ++j)
+      dt = std::max(dt, d.station(j + 1, stations) - d.station(j, stations));
+    const double ds = 1.0 / d.segments(k, h);
+    const double rho2 = (ds * ds + dt * dt) / 4;
+    deviation[patch_of_piece[k]] = std::max(deviation[patch_of_piece[k]], M2 * rho2 / 2);
+  }
+  e.volume_tolerance = 1e-10 * e.volume;
+  for(const auto& [patch, delta] : deviation)
+    e.volume_tolerance += wall_area[patch] * delta;
+  for(const char* wall : {"wall_outer", "wall_inner", "wall_sides"})
+    for(const char* end : {"inlet", "outlet"})
+      e.sharp_between.emplace_back(wall, end);
+  e.on_surface["inlet"] = [](const Point& p) { return p.x(); };
+  e.on_surface["outlet"] = [=](const Point& p) { return p.x() - d.length; };
+  return e;
+}
+
+TEST(Gallery, TransitionDuct)
+{
+  namespace G = SSM::internal::gallery;
+  G::Transition_duct_shape d;
+  check_surface("transition_duct", transition_duct_expected(d, 128, SSM::make_gallery_surface("transition_duct")));
+  G::Transition_duct_shape wide;
+  wide.exit_angle = 90 * pi / 180, wide.exit_offset = 1, wide.length = 1.5, wide.exit_height = 0.05;
+  const std::string spec = "transition_duct?exit_angle=90&exit_offset=1&length=1.5&exit_height=0.05&resolution=16";
+  check_surface(spec, transition_duct_expected(wide, 16, SSM::make_gallery_surface(spec)));
+}
+
 TEST(Gallery, BadSpecificationsNameTheFault)
 {
   auto expect_error = [](const std::string& spec, const std::vector<std::string>& words) {
@@ -676,6 +762,7 @@ TEST(Gallery, BadSpecificationsNameTheFault)
   expect_error("turbine_vane?pitch=0.2", {"pitch", "too small"});
   expect_error("half_nacelle?centerbody_radius=0.49", {"centerbody", "touches"});
   expect_error("half_nacelle?farfield=0.5", {"farfield"});
+  expect_error("transition_duct?exit_height=3", {"exit_height", "exit_radius"});
 }
 
 TEST(Gallery, TaggedStlRoundTripsPatchesAndCoordinates)

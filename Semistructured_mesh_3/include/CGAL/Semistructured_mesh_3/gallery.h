@@ -19,6 +19,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/gallery/flat_plate.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/half_nacelle.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/parse_gallery_spec.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/transition_duct.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/turbine_vane.h>
 
 #include <string>
@@ -40,6 +41,7 @@ inline const std::vector<Gallery_case>& gallery_cases()
     internal::gallery::annular_cascade_case(),
     internal::gallery::turbine_vane_case(),
     internal::gallery::half_nacelle_case(),
+    internal::gallery::transition_duct_case(),
   };
   return cases;
 }
@@ -80,6 +82,8 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
     return G::make_turbine_vane<GeomTraits>(values);
   if(name == "half_nacelle")
     return G::make_half_nacelle<GeomTraits>(values);
+  if(name == "transition_duct")
+    return G::make_transition_duct<GeomTraits>(values);
   throw Error("gallery case " + name + " has no builder (internal error)");
 }
 

@@ -16,6 +16,7 @@
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -29,6 +30,12 @@ namespace gallery {
 
 /// A polyline of vertex indices of a `Surface_builder`.
 using Polyline = std::vector<std::size_t>;
+
+/// The number of equal steps, no longer than `spacing`, that cover `length`.
+inline int segments_for(double length, double spacing)
+{
+  return std::max(1, int(std::ceil(length / spacing - 1e-9)));
+}
 
 template <class GeomTraits>
 class Surface_builder
@@ -104,7 +111,7 @@ public:
     return add_segment(a, b, segments_for(std::sqrt(CGAL::squared_distance(points_[a], points_[b])), spacing));
   }
 
-  static int segments_for(double length, double spacing) { return std::max(1, int(std::ceil(length / spacing - 1e-9))); }
+  static int segments_for(double length, double spacing) { return gallery::segments_for(length, spacing); }
 
   /// Triangles between consecutive rows of a structured grid, `rows[j][i]`.
   /// Rows have the same size, except that a row of one vertex is a pole (fan).
