@@ -729,6 +729,78 @@ TEST(Gallery, TransitionDuct)
   check_surface(spec, transition_duct_expected(wide, 16, SSM::make_gallery_surface(spec)));
 }
 
+// lobed_mixer: the casing's cylinder minus the plug (a cylinder and a
+// half-spheroid tail, semi-axes tail and r_p: 2/3 pi r_p^2 tail) minus the
+// mixer wall, whose volume is int int t(x) r(x, phi) dphi dx =
+// 2 pi R int t dx = pi R t0 L_mixer (the lobes' cos(N phi) integrates to 0).
+// Mixer faces: structured grid of S(x, phi) = (x, r sin phi, r cos phi),
+// steps dx = L_mixer / stations, dphi = 2 pi / resolution, off S by at most
+// (M2 / 2) rho^2 as for the duct, with |S_phiphi| <= A N^2 + 2 A N + r_max,
+// |S_xx| <= |A''| <= 6 A / L^2, |S_xphi| <= |A'| (N + 1) + |t'| / 2
+// <= 1.5 A (N + 1) / L + t0 / (2 L).
+struct Mixer
+{
+  int lobes = 6, resolution = 192;
+  double amplitude = 0.12, radius = 0.6, thickness = 0.04, mixer_length = 1.5, casing = 1, plug = 0.25,
+         tail = 0.7, length = 3;
+};
+
+Expected lobed_mixer_expected(const Mixer& m, const Surface& s)
+{
+  Expected e;
+  e.patch_names = {"inlet_core", "inlet_bypass", "outlet", "casing", "mixer", "plug"};
+  e.volume = pi * m.casing * m.casing * m.length - pi * m.plug * m.plug * (m.mixer_length + 2. / 3 * m.tail) -
+             pi * m.radius * m.thickness * m.mixer_length;
+  SSM::internal::gallery::Lobed_mixer_shape shape;
+  shape.length = m.mixer_length, shape.radius = m.radius;
+  const int stations = shape.stations(m.resolution);
+  const double A = m.amplitude, N = m.lobes, L = m.mixer_length;
+  const double s_pp = A * N * N + 2 * A * N + m.radius + A + m.thickness / 2, s_xx = 6 * A / (L * L),
+               s_xp = 1.5 * A * (N + 1) / L + m.thickness / (2 * L);
+  const double M2 = (s_pp + s_xx) / 2 + std::sqrt(std::pow((s_pp - s_xx) / 2, 2) + s_xp * s_xp);
+  const double dx = L / stations, dphi = 2 * pi / m.resolution;
+  double mixer_area = 0;
+  for(auto f : faces(s.mesh()))
+    if(s.patch_names()[s.patch(f)] == "mixer")
+      mixer_area += CGAL::to_double(PMP::face_area(f, s.mesh()));
+  const double tail_curvature = std::max({m.tail / (m.plug * m.plug), m.plug / (m.tail * m.tail), 1 / m.plug});
+  e.volume_tolerance = mixer_area * M2 * (dx * dx + dphi * dphi) / 8 +
+                       tessellation_bound(s, {{"casing", 1 / m.casing}, {"plug", tail_curvature}}) +
+                       1e-10 * e.volume;
+  e.sharp_between = {{"inlet_core", "plug"},
+                     {"inlet_core", "mixer"},
+                     {"inlet_bypass", "mixer"},
+                     {"inlet_bypass", "casing"},
+                     {"outlet", "casing"}};
+  e.sharp_lines_inside["mixer"] = 1; // the trailing edge, a closed lobed loop
+  e.on_surface["inlet_core"] = [](const Point& p) { return p.x(); };
+  e.on_surface["inlet_bypass"] = [](const Point& p) { return p.x(); };
+  e.on_surface["outlet"] = [=](const Point& p) { return p.x() - m.length; };
+  e.on_surface["casing"] = [=](const Point& p) { return std::hypot(p.y(), p.z()) - m.casing; };
+  e.on_surface["plug"] = [=](const Point& p) {
+    const double r = std::hypot(p.y(), p.z());
+    if(p.x() <= m.mixer_length)
+      return r - m.plug;
+    const double u = (p.x() - m.mixer_length) / m.tail, v = r / m.plug;
+    return (u * u + v * v - 1) * std::min(m.tail, m.plug);
+  };
+  e.on_surface_tolerance = 1e-12;
+  return e;
+}
+
+TEST(Gallery, LobedMixer)
+{
+  check_surface("lobed_mixer", lobed_mixer_expected(Mixer(), SSM::make_gallery_surface("lobed_mixer")));
+  Mixer m;
+  m.lobes = 12, m.amplitude = 0.05, m.resolution = 96, m.thickness = 0.005, m.tail = 0.01;
+  const std::string spec = "lobed_mixer?lobes=12&amplitude=0.05&resolution=96&mixer_thickness=0.005&tail_length=0.01";
+  check_surface(spec, lobed_mixer_expected(m, SSM::make_gallery_surface(spec)));
+  Mixer flat;
+  flat.amplitude = 0, flat.lobes = 2, flat.resolution = 16;
+  const std::string round = "lobed_mixer?amplitude=0&lobes=2&resolution=16";
+  check_surface(round, lobed_mixer_expected(flat, SSM::make_gallery_surface(round)));
+}
+
 TEST(Gallery, BadSpecificationsNameTheFault)
 {
   auto expect_error = [](const std::string& spec, const std::vector<std::string>& words) {
@@ -763,6 +835,8 @@ TEST(Gallery, BadSpecificationsNameTheFault)
   expect_error("half_nacelle?centerbody_radius=0.49", {"centerbody", "touches"});
   expect_error("half_nacelle?farfield=0.5", {"farfield"});
   expect_error("transition_duct?exit_height=3", {"exit_height", "exit_radius"});
+  expect_error("lobed_mixer?amplitude=0.4", {"lobes", "plug"});
+  expect_error("lobed_mixer?length=2", {"tail", "outlet"});
 }
 
 TEST(Gallery, TaggedStlRoundTripsPatchesAndCoordinates)

@@ -18,6 +18,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_slab.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/flat_plate.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/half_nacelle.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/lobed_mixer.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/parse_gallery_spec.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/transition_duct.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/turbine_vane.h>
@@ -42,6 +43,7 @@ inline const std::vector<Gallery_case>& gallery_cases()
     internal::gallery::turbine_vane_case(),
     internal::gallery::half_nacelle_case(),
     internal::gallery::transition_duct_case(),
+    internal::gallery::lobed_mixer_case(),
   };
   return cases;
 }
@@ -84,6 +86,8 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
     return G::make_half_nacelle<GeomTraits>(values);
   if(name == "transition_duct")
     return G::make_transition_duct<GeomTraits>(values);
+  if(name == "lobed_mixer")
+    return G::make_lobed_mixer<GeomTraits>(values);
   throw Error("gallery case " + name + " has no builder (internal error)");
 }
 
