@@ -1,0 +1,146 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// check_mesh(): the independent, exact validator of a Hybrid_mesh_3, and its
+// quality report. Every stage's tests, the writers and the command-line
+// program judge meshes with it.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_CHECK_MESH_H
+#define CGAL_SEMISTRUCTURED_MESH_3_CHECK_MESH_H
+
+#include <CGAL/Hybrid_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/Mesh_check_report.h>
+#include <CGAL/Semistructured_mesh_3/Quality_report.h>
+#include <CGAL/Semistructured_mesh_3/internal/Boundary_closure.h>
+#include <CGAL/Semistructured_mesh_3/internal/Boundary_self_intersection.h>
+#include <CGAL/Semistructured_mesh_3/internal/Cell_validity.h>
+#include <CGAL/Semistructured_mesh_3/internal/Defect_collector.h>
+#include <CGAL/Semistructured_mesh_3/internal/Element_indices.h>
+#include <CGAL/Semistructured_mesh_3/internal/Enclosed_volume.h>
+#include <CGAL/Semistructured_mesh_3/internal/Face_conformity.h>
+#include <CGAL/Semistructured_mesh_3/internal/Mesh_quality.h>
+#include <CGAL/Semistructured_mesh_3/internal/Overlap_check.h>
+#include <CGAL/Semistructured_mesh_3/internal/Report_printing.h>
+#include <CGAL/Semistructured_mesh_3/internal/Vertex_checks.h>
+
+#include <ostream>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+
+// Why the exact checks suffice, and the volume sum is only a cross-check.
+//
+// Take each cell as the union of the tetrahedra of a positive split, and let
+// m(x) count the cells containing a point x on no face. A positive cell's
+// outward boundary winds once around its inner points and zero times around
+// the others. Add these boundaries over all cells: every interior face
+// appears twice with opposite orientations and cancels (conformity), and what
+// is left is exactly the boundary faces, each lying on one cell face (no open
+// face, no orphan, and a quadrilateral's two halves cancel alike whichever
+// admissible diagonal is used, since every admissible split is positive).
+// Hence m(x) = w(x), the winding number of the boundary surface about x
+// (the degree of the map from the cells to space). As the boundary is closed
+// and does not cross itself, w is 0 far away and changes by exactly one across
+// each boundary face and by nothing elsewhere; so m(x) = 1 inside the boundary
+// surface and 0 outside, unless a boundary component lies inside the region
+// another one bounds with the same orientation (w = 2 there: a second sheet
+// of cells stacked on the first, e.g. a doubled or stray block of cells).
+// The cells there overlap pairwise; the overlap test finds them whenever an
+// overlapping pair shares no vertex, which a doubled or stray block always
+// produces unless it is tiny. A stack whose every overlapping pair shares a
+// vertex escapes all the checks here.
+//
+// The volume sum then adds nothing exact: with conforming faces the sum of
+// the cell volumes equals the boundary's divergence integral identically (the
+// same triangles, cancelling), and a doubly covered region counts twice on
+// both sides. It is kept as an independent floating-point cross-check of the
+// bookkeeping (see internal/Enclosed_volume.h for its tolerance).
+
+/// \ingroup PkgSemistructuredMesh3Check
+///
+/// Checks `mesh` exactly and measures its quality. Every yes/no decision is an
+/// exact filtered predicate of `GT` (`orientation`, `coplanar_orientation`,
+/// `do_intersect`); the quality figures are doubles.
+///
+/// The checks, each reporting its own `Defect_kind`:
+/// - every cell and boundary face refers to existing vertices, none twice;
+///   every vertex has finite coordinates (elements failing this are left out
+///   of the later checks);
+/// - every tetrahedron is positive (`CGAL::orientation == POSITIVE`); a pyramid
+///   or prism is valid only if every tetrahedron of every admissible split is
+///   positive (pyramid: both base diagonals; prism: the 6 admissible choices of
+///   diagonals of its quadrilaterals, 3 tetrahedra each). `inverted_cell` if no
+///   admissible split is all positive, `invalid_split` if one is and another
+///   is not;
+/// - every cell face is shared by exactly two cells in opposite orientations
+///   (a triangle with a triangle, a quadrilateral with the same quadrilateral
+///   reversed), or by one cell and one boundary face; a triangle on three
+///   vertices of a quadrilateral is `nonconforming_face`, an unpaired cell face
+///   `open_face`, a boundary face on no cell `orphan_boundary_face`;
+/// - every boundary edge is used by exactly two boundary faces, and every
+///   boundary face names a patch of the mesh;
+/// - if `options.check_overlaps`: cells that share no vertex do not intersect
+///   (candidates from `CGAL::box_intersection_d`, then exact tests), and the
+///   boundary does not intersect itself (faces sharing vertices or an edge
+///   touch there legally; a quadrilateral is taken as its two triangles on the
+///   diagonal 0-2);
+/// - no two vertices have exactly the same coordinates; every vertex is used
+///   by a cell;
+/// - the cell volumes add up to the volume the boundary encloses, up to a
+///   relative floating-point tolerance of 1e-9 (a cross-check).
+///
+/// Boundary faces oriented into the domain, or boundary edges used twice in
+/// the same direction, are warnings: orientation is a convention of the
+/// writers, not a matter of validity.
+///
+/// The function never throws on a bad mesh; it reports it.
+template <class GT>
+Mesh_check_report check_mesh(const Hybrid_mesh_3<GT>& mesh, const Check_options& options = Check_options())
+{
+  Mesh_check_report report;
+  internal::Defect_collector defects(report, options.max_defects_listed);
+
+  const std::vector<char> finite = internal::check_finite_coordinates(mesh, defects);
+  const internal::Element_status status = internal::check_element_indices(mesh, finite, defects);
+  const internal::Cell_validity_table validity = internal::check_cell_validity(mesh, status, defects);
+  const internal::Face_adjacency adjacency =
+    internal::check_face_conformity(mesh, status, defects, report.warnings);
+  internal::check_boundary_closure(mesh, status, defects, report.warnings);
+  internal::check_patch_ids(mesh, status, defects);
+  if(options.check_overlaps) {
+    internal::check_cell_overlaps(mesh, status, validity, adjacency, defects);
+    internal::check_boundary_self_intersection(mesh, status, defects);
+  }
+  internal::check_duplicate_vertices(mesh, finite, defects);
+  internal::check_unused_vertices(mesh, status, defects);
+
+  // The volumes are comparable only if every element could be read.
+  if(report.count(Defect_kind::index_out_of_range) == 0 && report.count(Defect_kind::repeated_vertex_in_cell) == 0 &&
+     report.count(Defect_kind::non_finite_coordinate) == 0)
+    internal::check_enclosed_volume(mesh, status, adjacency, report, defects);
+  else
+    report.warnings.push_back("volume cross-check skipped: some elements cannot be read");
+
+  if(mesh.number_of_cells() == 0)
+    report.warnings.push_back("the mesh has no cells");
+  if(options.compute_quality)
+    report.quality = internal::compute_mesh_quality(mesh, status, adjacency);
+  return report;
+}
+
+/// \ingroup PkgSemistructuredMesh3Check
+///
+/// Prints `report` for people: the verdict, the defects (counts by kind and
+/// the listed messages), the warnings, and the quality figures as aligned
+/// tables (cells by type and region, tetrahedron dihedral-angle histogram,
+/// face figures, boundary layers).
+inline void print_report(std::ostream& out, const Mesh_check_report& report)
+{
+  internal::print_check_report(out, report);
+}
+
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_CHECK_MESH_H
