@@ -32,7 +32,8 @@ enum class Defect_kind {
   open_boundary,              ///< a boundary edge not used by exactly two boundary faces
   untagged_boundary_face,     ///< a boundary face whose patch id is not a patch of the mesh
   orphan_boundary_face,       ///< a boundary face that is no face of any cell
-  overlapping_cells,          ///< two cells that share no vertex intersect
+  overlapping_cells,          ///< two cells that share no vertex intersect, or a cell meets a boundary face
+                              ///< other than its own elsewhere than where they share vertices
   boundary_self_intersection, ///< two boundary faces intersect other than in their shared vertices or edge
   duplicate_vertex,           ///< two vertices have exactly the same coordinates
   unused_vertex,              ///< a vertex used by no cell

@@ -29,33 +29,39 @@
 namespace CGAL {
 namespace Semistructured_mesh_3 {
 
-// Why the exact checks suffice, and the volume sum is only a cross-check.
+// Why the exact checks imply that the cells cover the domain exactly once,
+// and why the volume sum is only a cross-check (a degree argument).
 //
 // Take each cell as the union of the tetrahedra of a positive split, and let
-// m(x) count the cells containing a point x on no face. A positive cell's
-// outward boundary winds once around its inner points and zero times around
-// the others. Add these boundaries over all cells: every interior face
-// appears twice with opposite orientations and cancels (conformity), and what
-// is left is exactly the boundary faces, each lying on one cell face (no open
-// face, no orphan, and a quadrilateral's two halves cancel alike whichever
-// admissible diagonal is used, since every admissible split is positive).
-// Hence m(x) = w(x), the winding number of the boundary surface about x
-// (the degree of the map from the cells to space). As the boundary is closed
-// and does not cross itself, w is 0 far away and changes by exactly one across
-// each boundary face and by nothing elsewhere; so m(x) = 1 inside the boundary
-// surface and 0 outside, unless a boundary component lies inside the region
-// another one bounds with the same orientation (w = 2 there: a second sheet
-// of cells stacked on the first, e.g. a doubled or stray block of cells).
-// The cells there overlap pairwise; the overlap test finds them whenever an
-// overlapping pair shares no vertex, which a doubled or stray block always
-// produces unless it is tiny. A stack whose every overlapping pair shares a
-// vertex escapes all the checks here.
+// m(x) count the cells containing a point x that lies on no face. A positive
+// cell's outward boundary winds once around its inner points and zero times
+// around the others. Add these boundaries over all cells, as 2-chains: every
+// interior face appears twice with opposite orientations and cancels
+// (conformity), and what is left is exactly the boundary faces, each lying on
+// one cell face (no open face, no orphan face). So m(x) = w(x), the winding
+// number of the boundary surface about x: the degree of the map from the cells
+// to space. (A shared quadrilateral cancels whichever diagonal it is cut
+// along, since every admissible split of each cell is positive.)
 //
-// The volume sum then adds nothing exact: with conforming faces the sum of
-// the cell volumes equals the boundary's divergence integral identically (the
-// same triangles, cancelling), and a doubly covered region counts twice on
-// both sides. It is kept as an independent floating-point cross-check of the
-// bookkeeping (see internal/Enclosed_volume.h for its tolerance).
+// w is 0 far away, and it changes only across boundary faces, by one: with
+// each face oriented like its cell's face, w is one larger on the cell's side.
+// Now suppose w >= 2 somewhere and take a region where w is largest. Every
+// boundary face bounding it has the region on its cell's side and w >= 1 on
+// the other side; so some other cell covers points just beyond that face,
+// and meets the face in its relative interior. The second overlap test
+// (internal/Overlap_check.h) rules exactly this out: no cell meets a boundary
+// face other than its own except in the vertices, edge or face they share.
+// Hence m = w is 0 or 1: every point of the domain is in exactly one cell.
+// The boundary self-intersection test and the test of vertex-disjoint cells
+// are then independent confirmations (a boundary crossing itself, or two
+// overlapping cells, also shows up as a cell meeting a foreign boundary face
+// or as a face defect), not links of the argument.
+//
+// The volume sum adds nothing exact: with conforming faces the sum of the cell
+// volumes equals the boundary's divergence integral identically (the same
+// triangles, cancelling), and a doubly covered region would count twice on
+// both sides. It is kept as a floating-point cross-check of the bookkeeping
+// (see internal/Enclosed_volume.h for its tolerance).
 
 /// \ingroup PkgSemistructuredMesh3Check
 ///
@@ -80,11 +86,12 @@ namespace Semistructured_mesh_3 {
 ///   `open_face`, a boundary face on no cell `orphan_boundary_face`;
 /// - every boundary edge is used by exactly two boundary faces, and every
 ///   boundary face names a patch of the mesh;
-/// - if `options.check_overlaps`: cells that share no vertex do not intersect
-///   (candidates from `CGAL::box_intersection_d`, then exact tests), and the
-///   boundary does not intersect itself (faces sharing vertices or an edge
-///   touch there legally; a quadrilateral is taken as its two triangles on the
-///   diagonal 0-2);
+/// - if `options.check_overlaps` (candidates from `CGAL::box_intersection_d`,
+///   then exact tests): cells that share no vertex do not intersect; no cell
+///   meets a boundary face, other than the cell the face lies on, except where
+///   they share vertices (both `overlapping_cells`); the boundary does not
+///   intersect itself (faces sharing vertices or an edge touch there legally;
+///   a quadrilateral is taken as its two triangles on the diagonal 0-2);
 /// - no two vertices have exactly the same coordinates; every vertex is used
 ///   by a cell;
 /// - the cell volumes add up to the volume the boundary encloses, up to a
