@@ -3,6 +3,7 @@
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_mesh.h>
+#include <CGAL/Semistructured_mesh_3/check_mesh.h>
 #include <CGAL/Semistructured_mesh_3/make_layered_box_mesh.h>
 
 #include <iostream>
@@ -51,6 +52,11 @@ int run_demo(const Arguments& args)
     }
   }
   const auto mesh = SSM::make_layered_box_mesh(box);
+  // Never write a mesh that fails the exact check.
+  const SSM::Mesh_check_report report = SSM::check_mesh(mesh);
+  SSM::print_report(std::cout, report);
+  if(!report.valid())
+    throw SSM::Meshing_error("the layered box failed the exact check; nothing written");
   SSM::IO::write_mesh(output, mesh);
   std::cout << "layered box " << box.length_x << " x " << box.length_y << " x " << box.length_z << ": "
             << mesh.number_of_vertices() << " vertices, " << mesh.prisms().size() << " prisms in " << box.layers

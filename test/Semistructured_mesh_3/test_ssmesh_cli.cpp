@@ -1,0 +1,132 @@
+// The command-line program as users and scripts call it: exit codes, messages,
+// files written, and `ssmesh check` judging our files and another mesher's.
+#include <CGAL/Semistructured_mesh_3/IO/read_gmsh.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_gmsh.h>
+#include <CGAL/Semistructured_mesh_3/make_layered_box_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace SSM = CGAL::Semistructured_mesh_3;
+
+namespace {
+
+struct Cli_run
+{
+  int exit_code = -1;
+  std::string output; // stdout and stderr
+};
+
+Cli_run ssmesh(const std::string& arguments)
+{
+  Cli_run run;
+  FILE* pipe = popen((std::string(SSM3_SSMESH) + " " + arguments + " 2>&1").c_str(), "r");
+  if(!pipe)
+    return run;
+  char buffer[4096];
+  while(std::fgets(buffer, sizeof buffer, pipe))
+    run.output += buffer;
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string output_file(const std::string& name) { return std::string(SSM3_TEST_OUTPUT_DIR) + "/cli_" + name; }
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+} // namespace
+
+TEST(SsmeshCli, HelpAndUsageErrors)
+{
+  const Cli_run help = ssmesh("help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_TRUE(contains(help.output, "check MESH")) << help.output;
+  EXPECT_TRUE(contains(help.output, "demo")) << help.output;
+  const Cli_run none = ssmesh("");
+  EXPECT_EQ(none.exit_code, 2);
+  const Cli_run unknown = ssmesh("frobnicate");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(contains(unknown.output, "unknown command 'frobnicate'")) << unknown.output;
+}
+
+TEST(SsmeshCli, DemoWritesEveryFormatAndTheCheckAcceptsIt)
+{
+  for(const std::string extension : {".vtu", ".msh", ".su2", ".mesh"}) {
+    const std::string file = output_file("demo" + extension);
+    std::remove(file.c_str());
+    const Cli_run demo = ssmesh("demo --layers 6 --first-height 0.002 --growth 1.3 -o " + file);
+    EXPECT_EQ(demo.exit_code, 0) << demo.output;
+    EXPECT_TRUE(contains(demo.output, "VALID")) << demo.output;
+    EXPECT_TRUE(std::ifstream(file).good()) << file;
+  }
+  // The .msh file reads back with the announced layers.
+  const CGAL::Hybrid_mesh_3<> mesh = SSM::IO::read_gmsh(output_file("demo.msh"));
+  EXPECT_EQ(mesh.prisms().size(), std::size_t(8 * 4 * 2 * 6));
+  const Cli_run check = ssmesh("check " + output_file("demo.msh"));
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_TRUE(contains(check.output, "VALID")) << check.output;
+}
+
+TEST(SsmeshCli, DemoRefusesNonsenseOptions)
+{
+  const Cli_run growth = ssmesh("demo --growth 9 -o " + output_file("never.vtu"));
+  EXPECT_EQ(growth.exit_code, 2);
+  EXPECT_TRUE(contains(growth.output, "growth")) << growth.output;
+  const Cli_run layers = ssmesh("demo --layers abc");
+  EXPECT_EQ(layers.exit_code, 2);
+  EXPECT_TRUE(contains(layers.output, "'abc' is not a number")) << layers.output;
+  const Cli_run format = ssmesh("demo -o " + output_file("mesh.xyz"));
+  EXPECT_EQ(format.exit_code, 2);
+  EXPECT_TRUE(contains(format.output, ".xyz")) << format.output;
+  const Cli_run option = ssmesh("demo --colour red");
+  EXPECT_EQ(option.exit_code, 2);
+  EXPECT_TRUE(contains(option.output, "--colour")) << option.output;
+}
+
+TEST(SsmeshCli, CheckRejectsAnInvalidMeshWithExitCodeOne)
+{
+  CGAL::Hybrid_mesh_3<> mesh = SSM::make_layered_box_mesh();
+  // Turn one tetrahedron inside out.
+  std::swap(mesh.tetrahedra()[7].vertices[0], mesh.tetrahedra()[7].vertices[1]);
+  const std::string file = output_file("inverted.msh");
+  SSM::IO::write_gmsh(file, mesh, SSM::IO::Gmsh_version::v2_2);
+  const Cli_run check = ssmesh("check " + file);
+  EXPECT_EQ(check.exit_code, 1) << check.output;
+  EXPECT_TRUE(contains(check.output, "INVALID")) << check.output;
+  EXPECT_TRUE(contains(check.output, "inverted")) << check.output;
+}
+
+TEST(SsmeshCli, CheckNamesBadInputWithExitCodeTwo)
+{
+  const Cli_run missing = ssmesh("check " + output_file("does_not_exist.msh"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_TRUE(contains(missing.output, "does_not_exist.msh")) << missing.output;
+  const std::string garbage = output_file("garbage.msh");
+  std::ofstream(garbage) << "$MeshFormat\nthis is not a mesh\n";
+  const Cli_run bad = ssmesh("check " + garbage);
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_TRUE(contains(bad.output, "garbage.msh")) << bad.output;
+  const Cli_run none = ssmesh("check");
+  EXPECT_EQ(none.exit_code, 2);
+}
+
+// Another mesher's output: gmsh meshes a box with named walls; our check judges it.
+TEST(SsmeshCli, CheckJudgesAGmshMesh)
+{
+  if(std::string(SSM3_GMSH).empty())
+    GTEST_SKIP() << "gmsh is not installed: scripts/install_dependencies.sh installs it";
+  const std::string geo = output_file("gmsh_box.geo"), msh = output_file("gmsh_box.msh");
+  std::ofstream(geo) << "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 0.5, 0.25};\n"
+                        "Physical Surface(\"walls\") = {1, 2, 3, 4, 5, 6};\nPhysical Volume(\"fluid\") = {1};\n"
+                        "Mesh.CharacteristicLengthMax = 0.1;\n";
+  std::remove(msh.c_str());
+  ASSERT_EQ(std::system((std::string(SSM3_GMSH) + " -3 -v 0 " + geo + " -o " + msh + " > /dev/null 2>&1").c_str()), 0);
+  const Cli_run check = ssmesh("check " + msh);
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  EXPECT_TRUE(contains(check.output, "VALID")) << check.output;
+}
