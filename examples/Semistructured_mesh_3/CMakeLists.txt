@@ -1,6 +1,11 @@
-# Examples: one small, readable program per feature.
+# Examples: one small, readable program per feature; each also runs as a test.
 set(SSM3_EXAMPLES layered_box)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 foreach(ex ${SSM3_EXAMPLES})
   add_executable(${ex} ${ex}.cpp)
   target_link_libraries(${ex} PRIVATE CGAL::Semistructured_mesh_3 ssm3_build_settings)
+  if(SSM3_BUILD_TESTING)
+    add_test(NAME example_${ex} COMMAND ${ex} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
+    set_tests_properties(example_${ex} PROPERTIES LABELS "example")
+  endif()
 endforeach()
