@@ -801,6 +801,86 @@ TEST(Gallery, LobedMixer)
   check_surface(round, lobed_mixer_expected(flat, SSM::make_gallery_surface(round)));
 }
 
+// wing_pylon_nacelle: the half box minus the wing (span x section area),
+// the nacelle ring (Pappus), the spheroid and the pylon. The pylon is the
+// vertical prism over its plan-view section P (half-thickness h_p(x), centred
+// on y_n) between the nacelle's top z_n + sqrt(r_o(x)^2 - eta^2) and the wing's
+// lower surface -h_w(x), which meet it nowhere else, so the four volumes do
+// not overlap: V_pylon = int dx int_{-h_p}^{h_p} (-h_w - z_n - sqrt(r_o^2 - eta^2)) deta
+// = int [2 h_p (-h_w - z_n) - h_p sqrt(r_o^2 - h_p^2) - r_o^2 asin(h_p / r_o)] dx
+// (integrated in u = sqrt((x - x_p) / c_p), smooth).
+struct Installed
+{
+  double span = 3, wing_thickness = 0.12, nacelle_y = 1.2, nacelle_drop = 0.45, nacelle_radius = 0.25,
+         pylon_chord = 0.5, farfield = 3;
+};
+
+Expected wing_pylon_nacelle_expected(const Installed& w, const Surface& s)
+{
+  namespace G = SSM::internal::gallery;
+  Expected e;
+  e.patch_names = {"wing", "pylon", "nacelle", "centerbody", "inlet", "outlet", "symmetry", "farfield"};
+  // the fixed shapes of the case: nacelle lip at x = -0.3, length 1, wall
+  // thickness 0.15; centerbody 0.4 radius x 1 long, centred 0.9 behind the
+  // lip; pylon from x = 0.1, thickness 0.12.
+  const double x_lead = -0.3, c_n = 1, t_n = 0.15, R = w.nacelle_radius, b = 0.4 * R, a = 0.5;
+  const double x_p = 0.1, c_p = w.pylon_chord, t_p = 0.12, y_n = w.nacelle_y, z_n = -w.nacelle_drop;
+  auto h_w = [&](double x) { return G::naca_half_thickness(x, w.wing_thickness); };
+  auto r_o = [&](double x) { return R + c_n * G::naca_half_thickness((x - x_lead) / c_n, t_n); };
+  const double pylon = integrate([&](double u) {
+    const double x = x_p + c_p * u * u, h_p = c_p * G::naca_half_thickness(u * u, t_p), r = r_o(x);
+    return (2 * h_p * (-h_w(x) - z_n) - h_p * std::sqrt(r * r - h_p * h_p) - r * r * std::asin(h_p / r)) * 2 * c_p * u;
+  }, 0, 1);
+  const double outer = R + 0.51 * t_n * c_n;
+  const double x_min = x_lead - w.farfield, x_max = std::max(1., x_lead + 0.9 + a) + 1.5 * w.farfield;
+  const double z_min = z_n - outer - w.farfield, z_max = w.farfield, y_max = w.span + w.farfield;
+  const double box = (x_max - x_min) * y_max * (z_max - z_min);
+  e.volume = box - w.span * naca_area(1, w.wing_thickness) - 2 * pi * R * naca_area(c_n, t_n) -
+             4. / 3 * pi * a * b * b - pylon;
+  const double wall = std::max(largest_curvature(G::naca_section(c_n, t_n, 100000)), 1 / (R - 0.51 * t_n * c_n));
+  e.volume_tolerance =
+    tessellation_bound(s, {{"wing", largest_curvature(G::naca_section(1, w.wing_thickness, 100000))},
+                           {"pylon", largest_curvature(G::naca_section(c_p, t_p, 100000))},
+                           {"nacelle", wall},
+                           {"centerbody", std::max(a / (b * b), 1 / b)}}) +
+    1e-10 * box;
+  e.sharp_between = {{"wing", "symmetry"},     {"wing", "pylon"},        {"pylon", "nacelle"},
+                     {"symmetry", "inlet"},    {"symmetry", "outlet"},   {"symmetry", "farfield"},
+                     {"inlet", "farfield"},    {"outlet", "farfield"}};
+  e.sharp_lines_inside["wing"] = 1;     // trailing edge and tip edge, joined at the tip
+  e.sharp_lines_inside["pylon"] = 1;    // trailing edge
+  e.sharp_lines_inside["nacelle"] = 1;  // trailing edge circle
+  e.sharp_lines_inside["farfield"] = 2; // box edges between its faces
+  e.on_surface["symmetry"] = [](const Point& p) { return p.y(); };
+  e.on_surface["inlet"] = [=](const Point& p) { return p.x() - x_min; };
+  e.on_surface["outlet"] = [=](const Point& p) { return p.x() - x_max; };
+  e.on_surface["wing"] = [=](const Point& p) { return std::abs(p.z()) - h_w(p.x()); };
+  e.on_surface["pylon"] = [=](const Point& p) {
+    return std::abs(p.y() - y_n) - c_p * G::naca_half_thickness((p.x() - x_p) / c_p, t_p);
+  };
+  e.on_surface["nacelle"] = [=](const Point& p) {
+    return std::abs(std::hypot(p.y() - y_n, p.z() - z_n) - R) - c_n * G::naca_half_thickness((p.x() - x_lead) / c_n, t_n);
+  };
+  e.on_surface["centerbody"] = [=](const Point& p) {
+    const double u = (p.x() - (x_lead + 0.9)) / a, v = std::hypot(p.y() - y_n, p.z() - z_n) / b;
+    return (u * u + v * v - 1) * b;
+  };
+  e.on_surface_tolerance = 1e-12;
+  return e;
+}
+
+TEST(Gallery, WingPylonNacelle)
+{
+  check_surface("wing_pylon_nacelle",
+                wing_pylon_nacelle_expected(Installed(), SSM::make_gallery_surface("wing_pylon_nacelle")));
+  Installed w;
+  w.span = 1.5, w.wing_thickness = 0.24, w.nacelle_y = 0.6, w.nacelle_drop = 0.5, w.nacelle_radius = 0.2,
+  w.pylon_chord = 0.55, w.farfield = 1;
+  const std::string spec = "wing_pylon_nacelle?span=1.5&wing_thickness=0.24&nacelle_y=0.6&nacelle_drop=0.5&"
+                           "nacelle_radius=0.2&pylon_chord=0.55&farfield=1&resolution=12";
+  check_surface(spec, wing_pylon_nacelle_expected(w, SSM::make_gallery_surface(spec)));
+}
+
 TEST(Gallery, BadSpecificationsNameTheFault)
 {
   auto expect_error = [](const std::string& spec, const std::vector<std::string>& words) {
@@ -837,6 +917,8 @@ TEST(Gallery, BadSpecificationsNameTheFault)
   expect_error("transition_duct?exit_height=3", {"exit_height", "exit_radius"});
   expect_error("lobed_mixer?amplitude=0.4", {"lobes", "plug"});
   expect_error("lobed_mixer?length=2", {"tail", "outlet"});
+  expect_error("wing_pylon_nacelle?nacelle_y=2.9", {"nacelle", "tip"});
+  expect_error("wing_pylon_nacelle?nacelle_drop=0.3", {"nacelle_drop", "pylon"});
 }
 
 TEST(Gallery, TaggedStlRoundTripsPatchesAndCoordinates)

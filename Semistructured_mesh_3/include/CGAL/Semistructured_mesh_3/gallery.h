@@ -22,6 +22,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/gallery/parse_gallery_spec.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/transition_duct.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/turbine_vane.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/wing_pylon_nacelle.h>
 
 #include <string>
 #include <vector>
@@ -44,6 +45,7 @@ inline const std::vector<Gallery_case>& gallery_cases()
     internal::gallery::half_nacelle_case(),
     internal::gallery::transition_duct_case(),
     internal::gallery::lobed_mixer_case(),
+    internal::gallery::wing_pylon_nacelle_case(),
   };
   return cases;
 }
@@ -88,6 +90,8 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
     return G::make_transition_duct<GeomTraits>(values);
   if(name == "lobed_mixer")
     return G::make_lobed_mixer<GeomTraits>(values);
+  if(name == "wing_pylon_nacelle")
+    return G::make_wing_pylon_nacelle<GeomTraits>(values);
   throw Error("gallery case " + name + " has no builder (internal error)");
 }
 

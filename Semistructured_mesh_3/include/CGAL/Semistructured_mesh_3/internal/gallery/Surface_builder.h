@@ -20,6 +20,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -147,7 +149,8 @@ public:
   {
     namespace PMP = CGAL::Polygon_mesh_processing;
     if(!PMP::is_polygon_soup_a_polygon_mesh(triangles_))
-      throw Error("gallery case " + case_name_ + ": the triangles do not form a manifold surface (internal error)");
+      throw Error("gallery case " + case_name_ + ": the triangles do not form a manifold surface (internal error" +
+                  first_bad_edge() + ")");
     Tagged_surface_mesh<GeomTraits> surface;
     PMP::polygon_soup_to_polygon_mesh(points_, triangles_, surface.mesh());
     surface.patch_names() = patch_names_;
@@ -176,6 +179,29 @@ public:
   }
 
 private:
+  // Where the soup fails to be a closed, consistently oriented surface: an
+  // oriented edge used twice, or an edge without its opposite.
+  std::string first_bad_edge() const
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> uses;
+    for(std::size_t t = 0; t < triangles_.size(); ++t)
+      for(int k = 0; k < 3; ++k)
+        uses[{triangles_[t][k], triangles_[t][(k + 1) % 3]}].push_back(t);
+    for(const auto& [edge, users] : uses) {
+      const auto opposite = uses.find({edge.second, edge.first});
+      const bool lonely = opposite == uses.end();
+      if(users.size() > 1 || lonely) {
+        std::ostringstream out;
+        out << ": edge " << points_[edge.first] << " -> " << points_[edge.second] << " of patch "
+            << patch_names_.at(patches_[users.front()]) << (users.size() > 1 ? " is used twice" : " has no opposite");
+        if(!lonely)
+          out << " (opposite in patch " << patch_names_.at(patches_[opposite->second.front()]) << ")";
+        return out.str();
+      }
+    }
+    return "";
+  }
+
   void add_oriented_triangle(std::size_t a, std::size_t b, std::size_t c, bool reverse, Patch_id patch)
   {
     if(!reverse)
