@@ -360,6 +360,35 @@ TEST(CheckMesh, ValidMeshesHaveNoDefectAndNoWarning)
   }
 }
 
+TEST(CheckMesh, InwardBoundaryFacesAreAWarningNotADefect)
+{
+  Mesh mesh = SSM::make_layered_box_mesh(small_box());
+  for(auto& f : mesh.boundary_triangles())
+    std::swap(f.vertices[1], f.vertices[2]);
+  for(auto& f : mesh.boundary_quadrilaterals())
+    std::swap(f.vertices[1], f.vertices[3]);
+  const SSM::Mesh_check_report report = SSM::check_mesh(mesh);
+  EXPECT_TRUE(report.valid()) << text_of(report);
+  ASSERT_EQ(report.warnings.size(), std::size_t(1)) << text_of(report);
+  EXPECT_NE(report.warnings[0].find(std::to_string(mesh.number_of_boundary_faces()) +
+                                    " boundary faces are oriented into the domain"),
+            std::string::npos)
+    << report.warnings[0];
+  EXPECT_NEAR(report.boundary_volume, report.cell_volume, 1e-12);
+}
+
+TEST(CheckMesh, EmptyMeshIsValidWithAWarning)
+{
+  Mesh mesh;
+  SSM::Mesh_check_report report = SSM::check_mesh(mesh);
+  EXPECT_TRUE(report.valid());
+  EXPECT_EQ(report.warnings.size(), std::size_t(1));
+  EXPECT_FALSE(text_of(report).empty());
+  mesh.add_vertex(Point(0, 0, 0));
+  report = SSM::check_mesh(mesh);
+  EXPECT_EQ(report.count(Defect_kind::unused_vertex), std::size_t(1));
+}
+
 TEST(CheckMesh, ValidMeshReportsItsVolume)
 {
   const SSM::Mesh_check_report report = SSM::check_mesh(SSM::make_layered_box_mesh());
