@@ -777,6 +777,11 @@ Expected lobed_mixer_expected(const Mixer& m, const Surface& s)
   e.on_surface["inlet_bypass"] = [](const Point& p) { return p.x(); };
   e.on_surface["outlet"] = [=](const Point& p) { return p.x() - m.length; };
   e.on_surface["casing"] = [=](const Point& p) { return std::hypot(p.y(), p.z()) - m.casing; };
+  shape.lobes = m.lobes, shape.amplitude = m.amplitude, shape.thickness = m.thickness;
+  e.on_surface["mixer"] = [=](const Point& p) { // on the inner or the outer face
+    const double r = std::hypot(p.y(), p.z()), phi = std::atan2(p.y(), p.z());
+    return std::min(std::abs(r - shape.face_radius(p.x(), phi, -1)), std::abs(r - shape.face_radius(p.x(), phi, 1)));
+  };
   e.on_surface["plug"] = [=](const Point& p) {
     const double r = std::hypot(p.y(), p.z());
     if(p.x() <= m.mixer_length)

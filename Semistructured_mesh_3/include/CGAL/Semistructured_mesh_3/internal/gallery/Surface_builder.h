@@ -110,7 +110,7 @@ public:
   /// Like `add_segment()`, with as many steps as keep them no longer than `spacing`.
   Polyline add_segment_with_spacing(std::size_t a, std::size_t b, double spacing)
   {
-    return add_segment(a, b, segments_for(std::sqrt(CGAL::squared_distance(points_[a], points_[b])), spacing));
+    return add_segment(a, b, segments_for(std::sqrt(CGAL::to_double(CGAL::squared_distance(points_[a], points_[b]))), spacing));
   }
 
   static int segments_for(double length, double spacing) { return gallery::segments_for(length, spacing); }
