@@ -522,7 +522,10 @@ TEST(CheckMesh, RemovedBoundaryFaceOpensTheBoundary)
   EXPECT_EQ(report.count(Defect_kind::open_boundary), std::size_t(4)) << text_of(report); // its four edges
   EXPECT_EQ(report.count(Defect_kind::open_face), std::size_t(1));
   EXPECT_TRUE(mentions(report, Defect_kind::open_face, {"prism 1"}));
-  EXPECT_TRUE(mentions(report, Defect_kind::open_boundary, {"used by 1 boundary face", "boundary quadrilateral"}));
+  // the removed quadrilateral (4 5 8 7) leaves its four edges with one face each
+  for(const std::string edge : {"4-5", "5-8", "7-8", "4-7"})
+    EXPECT_TRUE(mentions(report, Defect_kind::open_boundary, {"boundary edge " + edge + " is used by 1 boundary face"}))
+      << edge;
 }
 
 TEST(CheckMesh, SeparateBlocksOverlappingInSpaceOverlap)
@@ -727,7 +730,18 @@ TEST(CheckMesh, CrossingBoundariesSelfIntersect)
   close_with_boundary(mesh);
   const SSM::Mesh_check_report report = SSM::check_mesh(mesh);
   EXPECT_GT(report.count(Defect_kind::boundary_self_intersection), std::size_t(0)) << text_of(report);
-  EXPECT_TRUE(mentions(report, Defect_kind::boundary_self_intersection, {"boundary triangle", "intersect"}));
+  // The second tetrahedron's apex (0.8, 0.8, 0.8) pokes through the first's face (1 2 3).
+  std::size_t pierced = mesh.boundary_triangles().size();
+  for(std::size_t i = 0; i < mesh.boundary_triangles().size(); ++i) {
+    std::array<Vertex_index, 3> v = mesh.boundary_triangles()[i].vertices;
+    std::sort(v.begin(), v.end());
+    if(v == std::array<Vertex_index, 3>{{1, 2, 3}})
+      pierced = i;
+  }
+  ASSERT_LT(pierced, mesh.boundary_triangles().size());
+  EXPECT_TRUE(mentions(report, Defect_kind::boundary_self_intersection,
+                       {"boundary triangle " + std::to_string(pierced) + " ", "intersect"}))
+    << text_of(report);
   EXPECT_EQ(report.count(Defect_kind::nonconforming_face), std::size_t(0));
 }
 
