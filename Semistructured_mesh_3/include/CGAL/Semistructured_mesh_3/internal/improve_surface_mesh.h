@@ -1,0 +1,242 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A last pass on a classified surface mesh that raises its smallest angles:
+// edge flips inside a surface and vertex moves (to the mean of the
+// neighbours, then back onto the B-rep entity: surface vertices on their
+// surface, edge vertices along their edge), each one kept only if it raises
+// the smallest angle of the triangles it touches and turns none of them by
+// more than 45 degrees. B-rep vertices and the chains of mesh edges on B-rep
+// edges are never changed, so the classification stays exact. Neither
+// remeshing nor Mesh_3 control the angles next to feature edges; this pass does.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_IMPROVE_SURFACE_MESH_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_IMPROVE_SURFACE_MESH_H
+
+#include <CGAL/Semistructured_mesh_3/Brep.h>
+#include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+
+/// The B-rep edge that mesh edge `(a, b)` runs along, or -1: both ends on it
+/// (its inner vertices or its end vertices) and, for a crease inside one
+/// surface, its midpoint near the polyline (not a chord across the surface).
+template <class K>
+int brep_edge_of_segment(const Brep<K>& brep, const Classified_surface_mesh<K>& out,
+                         typename Classified_surface_mesh<K>::vertex_descriptor a,
+                         typename Classified_surface_mesh<K>::vertex_descriptor b)
+{
+  auto edges_of = [&](typename Classified_surface_mesh<K>::vertex_descriptor v, std::array<int, 2>& single) {
+    const int d = out.dimension(v), i = out.entity(v);
+    if(d == 1) {
+      single = {{i, -1}};
+      return true;
+    }
+    return false;
+  };
+  const auto& mesh = out.mesh();
+  std::vector<int> candidates;
+  std::array<int, 2> ea{{-1, -1}}, eb{{-1, -1}};
+  const bool a_on_edge = edges_of(a, ea), b_on_edge = edges_of(b, eb);
+  if(a_on_edge && b_on_edge) {
+    if(ea[0] == eb[0])
+      candidates.push_back(ea[0]);
+  } else if(a_on_edge || b_on_edge) {
+    const int e = a_on_edge ? ea[0] : eb[0];
+    const auto other = a_on_edge ? b : a;
+    if(out.dimension(other) == 0 &&
+       (brep.edge(std::size_t(e)).start_vertex == out.entity(other) || brep.edge(std::size_t(e)).end_vertex == out.entity(other)))
+      candidates.push_back(e);
+  } else if(out.dimension(a) == 0 && out.dimension(b) == 0) {
+    for(std::size_t e : brep.vertex(std::size_t(out.entity(a))).edges) {
+      const auto& edge = brep.edge(e);
+      if((edge.start_vertex == out.entity(a) && edge.end_vertex == out.entity(b)) ||
+         (edge.start_vertex == out.entity(b) && edge.end_vertex == out.entity(a)))
+        candidates.push_back(int(e));
+    }
+  }
+  const auto m = CGAL::midpoint(mesh.point(a), mesh.point(b));
+  const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(a), mesh.point(b))));
+  int best = -1;
+  double best_distance = 0.25 * l; // farther: a chord across a surface, not a piece of the edge
+  for(int e : candidates) {
+    const double d =
+      std::sqrt(CGAL::to_double(CGAL::squared_distance(brep.closest_point_on_edge(std::size_t(e), m), m)));
+    if(d <= best_distance) {
+      best_distance = d;
+      best = e;
+    }
+  }
+  return best;
+}
+
+template <class K>
+class Surface_mesh_improver
+{
+  using Mesh = typename Classified_surface_mesh<K>::Mesh;
+  using Point_3 = typename K::Point_3;
+  using Vector_3 = typename K::Vector_3;
+  using vertex_descriptor = typename Mesh::Vertex_index;
+  using halfedge_descriptor = typename Mesh::Halfedge_index;
+  using face_descriptor = typename Mesh::Face_index;
+
+public:
+  Surface_mesh_improver(const Brep<K>& brep, Classified_surface_mesh<K>& out)
+    : brep_(brep), out_(out), mesh_(out.mesh())
+  {
+    is_feature_.assign(mesh_.number_of_edges(), false);
+    for(auto e : mesh_.edges()) {
+      const auto h = mesh_.halfedge(e);
+      const auto o = mesh_.opposite(h);
+      is_feature_[std::size_t(e)] = mesh_.is_border(h) || mesh_.is_border(o) ||
+                                    out_.patch(mesh_.face(h)) != out_.patch(mesh_.face(o)) ||
+                                    brep_edge_of_segment(brep_, out_, mesh_.source(h), mesh_.target(h)) >= 0;
+    }
+  }
+
+  void run(unsigned int rounds)
+  {
+    for(unsigned int r = 0; r < rounds; ++r) {
+      const std::size_t flips = flip_pass();
+      const std::size_t moves = smooth_pass();
+      if(flips == 0 && moves == 0)
+        break;
+    }
+  }
+
+private:
+  static double angle_at(const Point_3& p, const Point_3& q, const Point_3& r) // at p
+  {
+    const Vector_3 a = q - p, b = r - p;
+    return std::atan2(std::sqrt(CGAL::to_double(CGAL::cross_product(a, b).squared_length())),
+                      CGAL::to_double(a * b)) * 180 / CGAL_PI;
+  }
+  static double min_angle(const Point_3& p, const Point_3& q, const Point_3& r)
+  {
+    return (std::min)({angle_at(p, q, r), angle_at(q, r, p), angle_at(r, p, q)});
+  }
+  static Vector_3 unit_normal(const Point_3& p, const Point_3& q, const Point_3& r)
+  {
+    const Vector_3 n = CGAL::cross_product(q - p, r - p);
+    const double l = std::sqrt(CGAL::to_double(n.squared_length()));
+    return l > 0 ? n / l : Vector_3(0, 0, 0);
+  }
+  static bool close_normals(const Vector_3& a, const Vector_3& b) { return CGAL::to_double(a * b) > 0.7; }
+
+  std::array<Point_3, 3> points(face_descriptor f) const
+  {
+    const auto h = mesh_.halfedge(f);
+    return {{mesh_.point(mesh_.source(h)), mesh_.point(mesh_.target(h)), mesh_.point(mesh_.target(mesh_.next(h)))}};
+  }
+
+  std::size_t flip_pass()
+  {
+    std::size_t flips = 0;
+    for(auto e : mesh_.edges()) {
+      if(is_feature_[std::size_t(e)])
+        continue;
+      const halfedge_descriptor h = mesh_.halfedge(e), o = mesh_.opposite(h);
+      const vertex_descriptor a = mesh_.source(h), b = mesh_.target(h);
+      const vertex_descriptor c = mesh_.target(mesh_.next(h)), d = mesh_.target(mesh_.next(o));
+      if(c == d || mesh_.halfedge(c, d) != Mesh::null_halfedge() || mesh_.degree(a) <= 3 || mesh_.degree(b) <= 3)
+        continue;
+      const Point_3 &pa = mesh_.point(a), &pb = mesh_.point(b), &pc = mesh_.point(c), &pd = mesh_.point(d);
+      const double before = (std::min)(min_angle(pa, pb, pc), min_angle(pb, pa, pd));
+      const double after = (std::min)(min_angle(pa, pd, pc), min_angle(pd, pb, pc));
+      if(after <= before + 1e-9)
+        continue;
+      const Vector_3 n1 = unit_normal(pa, pb, pc), n2 = unit_normal(pb, pa, pd);
+      const Vector_3 n3 = unit_normal(pa, pd, pc), n4 = unit_normal(pd, pb, pc);
+      if(!close_normals(n1, n2) || !close_normals(n3, n1) || !close_normals(n3, n2) || !close_normals(n4, n1) ||
+         !close_normals(n4, n2))
+        continue;
+      CGAL::Euler::flip_edge(h, mesh_);
+      ++flips;
+    }
+    return flips;
+  }
+
+  /// The point `v` would move to, on its B-rep entity; false if it stays.
+  bool proposal(vertex_descriptor v, Point_3& target) const
+  {
+    const int dimension = out_.dimension(v), entity = out_.entity(v);
+    if(dimension == 0)
+      return false;
+    Vector_3 sum(0, 0, 0);
+    int n = 0;
+    for(auto h : CGAL::halfedges_around_target(mesh_.halfedge(v), mesh_)) {
+      // an edge vertex moves along its edge: only its two neighbours on the edge count
+      if(dimension == 1 && !is_feature_[std::size_t(mesh_.edge(h))])
+        continue;
+      sum = sum + (mesh_.point(mesh_.source(h)) - CGAL::ORIGIN);
+      ++n;
+    }
+    if(n == 0 || (dimension == 1 && n != 2))
+      return false;
+    const Point_3 mean = CGAL::ORIGIN + sum / n;
+    target = dimension == 1 ? brep_.closest_point_on_edge(std::size_t(entity), mean)
+                            : brep_.closest_point_on_surface(std::size_t(entity), mean);
+    return true;
+  }
+
+  std::size_t smooth_pass()
+  {
+    std::size_t moves = 0;
+    for(auto v : mesh_.vertices()) {
+      Point_3 target;
+      if(!proposal(v, target))
+        continue;
+      const Point_3 old = mesh_.point(v);
+      double before = 180;
+      std::vector<Vector_3> old_normals;
+      for(auto f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
+        const auto p = points(f);
+        before = (std::min)(before, min_angle(p[0], p[1], p[2]));
+        old_normals.push_back(unit_normal(p[0], p[1], p[2]));
+      }
+      mesh_.point(v) = target;
+      double after = 180;
+      bool valid = true;
+      std::size_t k = 0;
+      for(auto f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
+        const auto p = points(f);
+        after = (std::min)(after, min_angle(p[0], p[1], p[2]));
+        valid = valid && close_normals(unit_normal(p[0], p[1], p[2]), old_normals[k++]);
+      }
+      if(valid && after > before + 1e-9)
+        ++moves;
+      else
+        mesh_.point(v) = old;
+    }
+    return moves;
+  }
+
+  const Brep<K>& brep_;
+  Classified_surface_mesh<K>& out_;
+  Mesh& mesh_;
+  std::vector<bool> is_feature_; // flips create no feature and keep edge indices: computed once
+};
+
+/// Improves the smallest angles of `out` (see the file comment), at most `rounds` rounds.
+template <class K>
+void improve_surface_mesh(const Brep<K>& brep, Classified_surface_mesh<K>& out, unsigned int rounds)
+{
+  Surface_mesh_improver<K> improver(brep, out);
+  improver.run(rounds);
+}
+
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_IMPROVE_SURFACE_MESH_H
