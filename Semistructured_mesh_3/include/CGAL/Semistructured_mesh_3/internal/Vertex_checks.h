@@ -9,6 +9,7 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_VERTEX_CHECKS_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_VERTEX_CHECKS_H
 
+#include <CGAL/Semistructured_mesh_3/internal/describe_point.h>
 #include <CGAL/number_utils.h>
 #include <CGAL/Semistructured_mesh_3/internal/Defect_collector.h>
 #include <CGAL/Semistructured_mesh_3/internal/Element_indices.h>
@@ -22,15 +23,6 @@
 namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
-
-template <class Point>
-std::string describe_point(const Point& p)
-{
-  std::ostringstream out;
-  out.precision(17);
-  out << '(' << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << ')';
-  return out.str();
-}
 
 /// Returns, for each vertex, whether its three coordinates are finite.
 template <class Mesh>

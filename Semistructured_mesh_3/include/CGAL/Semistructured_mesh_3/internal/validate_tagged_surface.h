@@ -17,6 +17,7 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_VALIDATE_TAGGED_SURFACE_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_VALIDATE_TAGGED_SURFACE_H
 
+#include <CGAL/Semistructured_mesh_3/internal/describe_point.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/IO/internal/Tagged_triangle_soup.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
@@ -83,15 +84,6 @@ inline std::string list_and_count(const std::vector<std::string>& items, const s
     s << (i ? "; " : "") << items[i];
   if(items.size() > max_listed_faults)
     s << "; ...";
-  return s.str();
-}
-
-template <class Point_3>
-std::string describe_point(const Point_3& p)
-{
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
   return s.str();
 }
 

@@ -9,6 +9,7 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_QUASINORMALS_VISCOUS_NODES_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_QUASINORMALS_VISCOUS_NODES_H
 
+#include <CGAL/Semistructured_mesh_3/internal/describe_point.h>
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
@@ -23,15 +24,6 @@ namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 namespace Quasinormals {
-
-template <class Point_3>
-std::string describe_point(const Point_3& p)
-{
-  std::ostringstream out;
-  out.precision(17);
-  out << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return out.str();
-}
 
 /// Unit vector, or zero if `v` is zero.
 template <class Vector_3>
