@@ -113,6 +113,17 @@ TEST(TaggedSurfaceIO, UntaggedOffIsOnePatchOrSplitAtSharpEdges)
   EXPECT_EQ(stl.number_of_patches(), 6u);
 }
 
+TEST(TaggedSurfaceIO, GmshPhysicalSurfacesBecomePatches)
+{
+  const Surface s = SSM::IO::read_tagged_surface<K>(data_dir + "/surfaces/box_physical.msh");
+  EXPECT_TRUE(CGAL::is_closed(s.mesh()));
+  EXPECT_NO_THROW(SSM::internal::validate_tagged_surface(s, "box_physical.msh"));
+  const auto count = faces_per_patch(s);
+  ASSERT_EQ(count.size(), 6u);
+  for(const char* name : {"floor", "ceiling", "front", "back", "inlet", "outlet"})
+    EXPECT_GT(count.count(name) ? count.at(name) : 0, 2) << name;
+}
+
 TEST(TaggedSurfaceIO, ReadsFromAStream)
 {
   std::istringstream in("OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n");
@@ -187,6 +198,7 @@ TEST(TaggedSurfaceIO, EveryBadFileIsRefusedWithAClearMessage)
     {"nan.ply", {"non-finite", "vertex 2"}},
     {"too_few_vertices.off", {"after 3 of 4 vertices"}},
     {"bad_header.off", {"bad_header.off:1", "OFF header"}},
+    {"truncated.msh", {"truncated.msh"}},
   };
   for(const Bad_file& c : cases) {
     const std::string message = reading_error(c.file);

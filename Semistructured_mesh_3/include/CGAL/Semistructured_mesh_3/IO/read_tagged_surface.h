@@ -4,14 +4,15 @@
 //
 // Readers of tagged surfaces (triangulated CAD whose faces carry patch names):
 // STL (multi-solid ASCII, binary), OBJ (g/o groups), PLY (face patch
-// property), OFF (one patch, or split at sharp edges), dispatched by file
-// extension. Every surface read is validated (internal/validate_tagged_surface.h).
+// property), OFF (one patch, or split at sharp edges), Gmsh .msh (physical
+// surfaces), dispatched by file extension. Every surface read is validated (internal/validate_tagged_surface.h).
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_IO_READ_TAGGED_SURFACE_H
 #define CGAL_SEMISTRUCTURED_MESH_3_IO_READ_TAGGED_SURFACE_H
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/IO/internal/Tagged_triangle_soup.h>
+#include <CGAL/Semistructured_mesh_3/IO/internal/read_MSH_soup.h>
 #include <CGAL/Semistructured_mesh_3/IO/internal/read_OBJ_soup.h>
 #include <CGAL/Semistructured_mesh_3/IO/internal/read_OFF_soup.h>
 #include <CGAL/Semistructured_mesh_3/IO/internal/read_PLY_soup.h>
@@ -31,11 +32,11 @@ namespace IO {
 
 /// \ingroup PkgSemistructuredMesh3IO
 /// The surface formats `read_tagged_surface()` understands.
-enum class Surface_format { STL, OBJ, PLY, OFF };
+enum class Surface_format { STL, OBJ, PLY, OFF, MSH };
 
 /// \ingroup PkgSemistructuredMesh3IO
 /// The format of `filename` from its extension (case-insensitive): `.stl`,
-/// `.obj`, `.ply`, `.off`. Throws `Input_error` for any other extension.
+/// `.obj`, `.ply`, `.off`, `.msh`. Throws `Input_error` for any other extension.
 inline Surface_format surface_format_from_extension(const std::string& filename)
 {
   const std::size_t dot = filename.find_last_of('.');
@@ -46,8 +47,9 @@ inline Surface_format surface_format_from_extension(const std::string& filename)
   if(extension == "obj") return Surface_format::OBJ;
   if(extension == "ply") return Surface_format::PLY;
   if(extension == "off") return Surface_format::OFF;
+  if(extension == "msh") return Surface_format::MSH;
   throw Input_error(filename + ": unknown surface format '." + extension +
-                    "' (expected .stl, .obj, .ply or .off)");
+                    "' (expected .stl, .obj, .ply, .off or .msh)");
 }
 
 /// \ingroup PkgSemistructuredMesh3IO
@@ -68,7 +70,7 @@ Tagged_surface_mesh<K> read_tagged_surface(std::istream& in, Surface_format form
                                            const Tagged_surface_requirements& requirements = {},
                                            Tagged_surface_repairs* repairs = nullptr)
 {
-  internal::Tagged_triangle_soup<typename K::Point_3> soup;
+  Semistructured_mesh_3::internal::Tagged_triangle_soup<typename K::Point_3> soup;
   soup.source = source;
   std::string stem = source.substr(source.find_last_of("/\\") == std::string::npos ? 0
                                                                                    : source.find_last_of("/\\") + 1);
@@ -76,12 +78,13 @@ Tagged_surface_mesh<K> read_tagged_surface(std::istream& in, Surface_format form
   if(stem.empty())
     stem = "surface";
   switch(format) {
-  case Surface_format::STL: internal::read_STL_soup(in, stem, soup); break;
-  case Surface_format::OBJ: internal::read_OBJ_soup(in, stem, soup); break;
-  case Surface_format::PLY: internal::read_PLY_soup(in, stem, soup); break;
-  case Surface_format::OFF: internal::read_OFF_soup(in, stem, soup); break;
+  case Surface_format::STL: Semistructured_mesh_3::internal::read_STL_soup(in, stem, soup); break;
+  case Surface_format::OBJ: Semistructured_mesh_3::internal::read_OBJ_soup(in, stem, soup); break;
+  case Surface_format::PLY: Semistructured_mesh_3::internal::read_PLY_soup(in, stem, soup); break;
+  case Surface_format::OFF: Semistructured_mesh_3::internal::read_OFF_soup(in, stem, soup); break;
+  case Surface_format::MSH: Semistructured_mesh_3::internal::read_MSH_soup<K>(in, soup); break;
   }
-  return internal::make_validated_tagged_surface<K>(soup, requirements, repairs);
+  return Semistructured_mesh_3::internal::make_validated_tagged_surface<K>(soup, requirements, repairs);
 }
 
 /// \ingroup PkgSemistructuredMesh3IO
