@@ -57,6 +57,21 @@ struct Surface_mesh_quality
 
 namespace internal {
 
+/// Vertices around which the halfedges form more than one umbrella, in
+/// linear time (PMP::is_non_manifold_vertex() scans all halfedges per vertex).
+template <class Mesh>
+std::size_t number_of_non_manifold_vertices(const Mesh& mesh)
+{
+  std::vector<std::size_t> incoming(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), 0);
+  for(auto h : mesh.halfedges())
+    ++incoming[std::size_t(mesh.target(h))];
+  std::size_t count = 0;
+  for(auto v : mesh.vertices())
+    if(incoming[std::size_t(v)] != CGAL::halfedges_around_target(mesh.halfedge(v), mesh).size())
+      ++count;
+  return count;
+}
+
 /// Checks that the mesh edges classified on B-rep edge `e` form one chain
 /// from its start to its end vertex (or one loop) between its two surfaces.
 template <class K>
@@ -185,10 +200,7 @@ Surface_mesh_quality measure_surface_mesh_quality(const Classified_surface_mesh<
     q.max_vertex_distance_to_entity = (std::max)(q.max_vertex_distance_to_entity, d);
   }
   q.closed = CGAL::is_closed(mesh);
-  q.manifold = true;
-  for(auto v : mesh.vertices())
-    if(PMP::is_non_manifold_vertex(v, mesh))
-      q.manifold = false;
+  q.manifold = internal::number_of_non_manifold_vertices(mesh) == 0;
   q.self_intersecting = PMP::does_self_intersect(mesh);
   for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
     q.preserved_edges += internal::edge_is_one_chain(brep, out, e) ? 1 : 0;

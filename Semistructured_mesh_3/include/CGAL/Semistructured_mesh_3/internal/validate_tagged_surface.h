@@ -463,9 +463,15 @@ void validate_tagged_surface(const Tagged_surface_mesh<K>& surface, const std::s
   }
   if(!faults.empty())
     throw Input_error(source + ": " + list_and_count(faults, "invalid faces"));
-  for(auto v : mesh.vertices())
-    if(PMP::is_non_manifold_vertex(v, mesh))
-      faults.push_back("vertex " + describe_point(mesh.point(v)));
+  {
+    // linear time: PMP::is_non_manifold_vertex() scans all halfedges per vertex
+    std::vector<std::size_t> incoming(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), 0);
+    for(auto h : mesh.halfedges())
+      ++incoming[std::size_t(mesh.target(h))];
+    for(auto v : mesh.vertices())
+      if(incoming[std::size_t(v)] != CGAL::halfedges_around_target(mesh.halfedge(v), mesh).size())
+        faults.push_back("vertex " + describe_point(mesh.point(v)));
+  }
   if(!faults.empty())
     throw Input_error(source + ": non-manifold surface: " + list_and_count(faults, "non-manifold vertices"));
   for(auto h : mesh.halfedges())

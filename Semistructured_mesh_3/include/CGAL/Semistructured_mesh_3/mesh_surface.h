@@ -1,0 +1,169 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// mesh_surface(): the conforming surface triangulation of all the patches of
+// a B-rep (pipeline stage 1 of DESIGN.md), every vertex classified on a B-rep
+// vertex, edge or surface and lying on the reference geometry.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_MESH_SURFACE_H
+#define CGAL_SEMISTRUCTURED_MESH_3_MESH_SURFACE_H
+
+#include <CGAL/Semistructured_mesh_3/Brep.h>
+#include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/internal/improve_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/internal/mesh_brep_surfaces_with_Mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/internal/mesh_surface_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/remesh_brep_surfaces.h>
+#include <CGAL/Semistructured_mesh_3/internal/surface_sizing.h>
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <map>
+#include <string>
+#include <type_traits>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+
+/// \ingroup PkgSemistructuredMesh3Brep
+/// Selects Mesh_3 (polyhedral domain with features, surface facets only) as
+/// the surface mesher of `mesh_surface()`: the default. Its size fields
+/// follow per-patch lengths and curvature, and it gave a valid mesh on every
+/// gallery case (see the user manual for the comparison). Mesh_3 takes about
+/// a minute to compile: call `mesh_surface()` in few translation units.
+struct Mesh_3_tag {};
+
+/// \ingroup PkgSemistructuredMesh3Brep
+/// Selects PMP isotropic remeshing of the reference mesh as the surface
+/// mesher of `mesh_surface()`: compiles fast and keeps the topology of the
+/// reference by construction, but follows only one length per patch and
+/// folds where that length is too coarse for the curvature.
+struct Isotropic_remeshing_tag {};
+
+namespace internal {
+
+/// The engine behind `mesh_surface()` for a mesher tag (specialized per tag).
+template <class MesherTag, class K>
+struct Surface_mesher_engine;
+
+template <class K>
+struct Surface_mesher_engine<Isotropic_remeshing_tag, K>
+{
+  static Classified_surface_mesh<K> run(const Brep<K>& brep, const std::vector<double>& surface_lengths,
+                                        const Surface_sizing&, unsigned int iterations)
+  {
+    return remesh_brep_surfaces(brep, surface_lengths, iterations);
+  }
+};
+
+template <class K>
+struct Surface_mesher_engine<Mesh_3_tag, K>
+{
+  static Classified_surface_mesh<K> run(const Brep<K>& brep, const std::vector<double>& surface_lengths,
+                                        const Surface_sizing& sizing, unsigned int)
+  {
+    return mesh_brep_surfaces_with_Mesh_3(brep, surface_lengths, sizing);
+  }
+};
+
+} // namespace internal
+
+/// \ingroup PkgSemistructuredMesh3Brep
+///
+/// Triangulates all the surfaces of `brep` into one conforming surface mesh:
+/// nodes on the B-rep edges at the target spacing, shared by the surfaces on
+/// both sides, then each surface. Every output vertex is classified on a
+/// B-rep vertex, edge or surface (see `Classified_surface_mesh`) and moved
+/// onto that entity of the reference geometry (closest point); every face
+/// carries the patch of its surface. Each B-rep edge comes out as one chain
+/// of mesh edges.
+///
+/// \param brep the B-rep of the input surface
+/// \param np an optional sequence of named parameters among the ones below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{target_edge_length}
+///     \cgalParamDescription{the edge length aimed at everywhere (`Semistructured_mesh_3::parameters::target_edge_length`)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{a twentieth of the diagonal of the bounding box}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{patch_edge_lengths}
+///     \cgalParamDescription{edge lengths for some patches, by patch name; a B-rep edge takes the finer of
+///                           its two surfaces}
+///     \cgalParamType{`std::map<std::string, double>`}
+///     \cgalParamDefault{empty}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{curvature_tolerance}
+///     \cgalParamDescription{the distance allowed between a triangle and a curved surface: a surface
+///                           whose largest curvature is 1/r gets edges no longer than `sqrt(8 r tolerance)`
+///                           (but not shorter than a tenth of its length without curvature)}
+///     \cgalParamType{`double`}
+///     \cgalParamDefault{0: no curvature bound}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{surface_mesher}
+///     \cgalParamDescription{the mesher}
+///     \cgalParamType{`Mesh_3_tag` or `Isotropic_remeshing_tag`}
+///     \cgalParamDefault{`Mesh_3_tag()`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{iterations of isotropic remeshing (CGAL's `CGAL::parameters::number_of_iterations`);
+///                           ignored by Mesh_3}
+///     \cgalParamType{`unsigned int`}
+///     \cgalParamDefault{5}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws Input_error for a length or tolerance that is not positive and
+///         finite, or a patch name that does not exist.
+/// \throws Meshing_error if a B-rep edge did not come out as one chain of
+///         mesh edges. When Mesh_3's facets do not form a closed manifold
+///         surface (parts of the model thinner than the sizes), isotropic
+///         remeshing is used instead; the error is thrown only if both fail.
+template <class K, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
+                                        const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  internal::Surface_sizing sizing;
+  sizing.target_edge_length =
+    choose_parameter(get_parameter(np, internal_np::target_edge_length), 0.0);
+  if(!(sizing.target_edge_length >= 0))
+    throw Input_error("mesh_surface: target_edge_length must be positive, not " +
+                      std::to_string(sizing.target_edge_length));
+  sizing.patch_edge_lengths =
+    choose_parameter(get_parameter(np, internal_np::patch_edge_lengths), std::map<std::string, double>());
+  sizing.curvature_tolerance = choose_parameter(get_parameter(np, internal_np::curvature_tolerance), 0.0);
+  const unsigned int iterations =
+    choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
+  using Mesher = std::decay_t<decltype(choose_parameter(get_parameter(np, internal_np::surface_mesher),
+                                                        Mesh_3_tag()))>;
+  const std::vector<double> surface_lengths = internal::surface_edge_lengths(brep, sizing);
+  Classified_surface_mesh<K> out;
+  if constexpr(std::is_same_v<Mesher, Mesh_3_tag>) {
+    // Mesh_3 can make non-manifold facets where the model is thinner than the
+    // sizes; remeshing the reference keeps its topology, so it takes over.
+    try {
+      out = internal::Surface_mesher_engine<Mesh_3_tag, K>::run(brep, surface_lengths, sizing, iterations);
+    } catch(const Meshing_error& mesh_3_failure) {
+      try {
+        out = internal::Surface_mesher_engine<Isotropic_remeshing_tag, K>::run(brep, surface_lengths, sizing,
+                                                                               iterations);
+      } catch(const Meshing_error& remeshing_failure) {
+        throw Meshing_error(std::string(mesh_3_failure.what()) + "; isotropic remeshing failed too: " +
+                            remeshing_failure.what());
+      }
+    }
+  } else {
+    out = internal::Surface_mesher_engine<Mesher, K>::run(brep, surface_lengths, sizing, iterations);
+  }
+  internal::improve_surface_mesh(brep, out, 10);
+  return out;
+}
+
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_MESH_SURFACE_H

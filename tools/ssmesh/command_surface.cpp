@@ -1,0 +1,120 @@
+// ssmesh surface: a tagged surface file or a gallery case -> its B-rep -> a
+// conforming surface mesh of all its patches, written as .vtp, .stl or .msh,
+// and a summary table (patches, edges, corners, triangles, angles, distance
+// to the reference).
+#include "commands.h"
+
+#include <CGAL/Semistructured_mesh_3/Brep.h>
+#include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/IO/read_tagged_surface.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/gallery.h>
+#include <CGAL/Semistructured_mesh_3/mesh_surface.h>
+#include <CGAL/Semistructured_mesh_3/surface_mesh_quality.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <string>
+
+namespace ssmesh {
+namespace {
+
+namespace SSM = CGAL::Semistructured_mesh_3;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+double positive_number(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if(text.empty() || *end != '\0' || !std::isfinite(value) || value <= 0)
+    throw SSM::Input_error("option " + option + " needs a positive number, not '" + text + "'");
+  return value;
+}
+
+int run_surface(const Arguments& args)
+{
+  std::string input, output, mesher = "mesh3";
+  double size = 0, curvature_tolerance = 0;
+  SSM::Brep_options brep_options;
+  SSM::Tagged_surface_requirements requirements;
+  std::map<std::string, double> patch_sizes;
+  auto value_of = [&](std::size_t& i) -> const std::string& {
+    if(i + 1 >= args.size())
+      throw SSM::Input_error("option " + args[i] + " needs a value");
+    return args[++i];
+  };
+  for(std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if(a == "-o" || a == "--output")
+      output = value_of(i);
+    else if(a == "--size")
+      size = positive_number(a, value_of(i));
+    else if(a == "--patch-size") {
+      const std::string& spec = value_of(i);
+      const std::size_t eq = spec.find('=');
+      if(eq == std::string::npos || eq == 0)
+        throw SSM::Input_error("option --patch-size needs NAME=SIZE, not '" + spec + "'");
+      patch_sizes[spec.substr(0, eq)] = positive_number("--patch-size " + spec.substr(0, eq), spec.substr(eq + 1));
+    } else if(a == "--curvature-tolerance")
+      curvature_tolerance = positive_number(a, value_of(i));
+    else if(a == "--sharp-angle")
+      brep_options.sharp_angle = positive_number(a, value_of(i));
+    else if(a == "--corner-angle")
+      brep_options.corner_angle = positive_number(a, value_of(i));
+    else if(a == "--split-angle")
+      requirements.sharp_angle_for_untagged_input = positive_number(a, value_of(i));
+    else if(a == "--mesher") {
+      mesher = value_of(i);
+      if(mesher != "mesh3" && mesher != "remesh")
+        throw SSM::Input_error("option --mesher takes 'mesh3' or 'remesh', not '" + mesher + "'");
+    } else if(!a.empty() && a[0] == '-')
+      throw SSM::Input_error("unknown option '" + a + "'");
+    else if(input.empty())
+      input = a;
+    else
+      throw SSM::Input_error("more than one input given: '" + input + "' and '" + a + "'");
+  }
+  if(input.empty())
+    throw SSM::Input_error("no input: give a surface file (.stl .obj .ply .off .msh) or gallery:NAME");
+  if(output.empty())
+    throw SSM::Input_error("no output: give -o OUT.vtp, OUT.stl or OUT.msh");
+
+  CGAL::Real_timer timer;
+  timer.start();
+  const bool from_gallery = input.rfind("gallery:", 0) == 0;
+  const SSM::Tagged_surface_mesh<K> surface =
+    from_gallery ? SSM::make_gallery_surface<K>(input) : SSM::IO::read_tagged_surface<K>(input, requirements);
+  const SSM::Brep<K> brep(surface, brep_options);
+  const auto np = SSM::parameters::target_edge_length(
+    size, SSM::parameters::patch_edge_lengths(patch_sizes, SSM::parameters::curvature_tolerance(curvature_tolerance)));
+  const SSM::Classified_surface_mesh<K> mesh =
+    mesher == "remesh"
+      ? SSM::mesh_surface(brep, SSM::parameters::surface_mesher(SSM::Isotropic_remeshing_tag(), np))
+      : SSM::mesh_surface(brep, SSM::parameters::surface_mesher(SSM::Mesh_3_tag(), np));
+  timer.stop();
+  SSM::IO::write_surface_mesh(output, mesh);
+
+  const SSM::Surface_mesh_quality quality = SSM::measure_surface_mesh_quality(mesh, brep);
+  std::cout << "surface mesh of " << input << " -> " << output << " (" << (mesher == "remesh" ? "PMP remeshing" : "Mesh_3")
+            << ", " << timer.time() << " s)\n";
+  SSM::print_surface_mesh_quality(std::cout, quality);
+  const bool valid = quality.closed && quality.manifold && !quality.self_intersecting &&
+                     quality.preserved_edges == quality.edges && quality.misclassified_vertices == 0;
+  if(!valid)
+    std::cerr << "ssmesh surface: the surface mesh is not valid (see the table)\n";
+  return valid ? 0 : 1;
+}
+
+const Registration registration("surface",
+                                {"surface INPUT -o OUT [--size S] [--patch-size NAME=S ...] [--curvature-tolerance T]\n"
+                                 "          [--mesher mesh3|remesh] [--sharp-angle A] [--corner-angle A] [--split-angle A]",
+                                 "mesh all patches of a tagged surface file (.stl .obj .ply .off .msh) or gallery:NAME "
+                                 "conformingly; write .vtp .stl or .msh and print a summary",
+                                 &run_surface});
+
+} // namespace
+} // namespace ssmesh
