@@ -1,0 +1,86 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Quality improvement after the fill: each pass flips around the poor
+// tetrahedra (slivers first: the mean ratio is near zero for them), then
+// smooths every interior vertex, then flips again. Front vertices and faces
+// never change.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_MESH_OPTIMIZATION_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_MESH_OPTIMIZATION_H
+
+#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Fill_state.h>
+#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Flips.h>
+#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Smoothing.h>
+
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+
+template <class GT>
+class Mesh_optimization
+{
+public:
+  /// Tetrahedra with a mean ratio below this get flips tried around them.
+  static constexpr double poor_quality = 0.5;
+
+  explicit Mesh_optimization(Fill_state<GT>& s) : s_(s), flips_(s), smoothing_(s) {}
+
+  void run(int passes)
+  {
+    for(int pass = 0; pass < passes; ++pass) {
+      const std::size_t flipped = flip_poor_tetrahedra();
+      std::size_t moved = 0;
+      for(Local_vertex v = Local_vertex(s_.number_of_front_vertices); v < s_.points.size(); ++v)
+        moved += smoothing_.smooth_vertex(v);
+      const std::size_t flipped_again = flip_poor_tetrahedra();
+      s_.tetrahedra.compact();
+      if(flipped + moved + flipped_again == 0)
+        break;
+    }
+  }
+
+private:
+  std::size_t flip_poor_tetrahedra()
+  {
+    std::vector<std::pair<double, Tetrahedron_id>> poor;
+    for(Tetrahedron_id t = 0; t < s_.tetrahedra.number_of_slots(); ++t)
+      if(s_.tetrahedra[t].alive) {
+        const double q = flips_.quality(s_.tetrahedra[t].v);
+        if(q < poor_quality)
+          poor.push_back({q, t});
+      }
+    std::sort(poor.begin(), poor.end());
+    std::size_t flips = 0;
+    static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for(const auto& entry : poor) {
+      const Tetrahedron_id t = entry.second;
+      if(!s_.tetrahedra[t].alive)
+        continue;
+      bool flipped = false;
+      for(int e = 0; e < 6 && !flipped; ++e) {
+        const auto v = s_.tetrahedra[t].v;
+        flipped = flips_.try_edge_removal(v[std::size_t(edge[e][0])], v[std::size_t(edge[e][1])]);
+      }
+      for(int k = 0; k < 4 && !flipped; ++k)
+        flipped = flips_.try_face_flip(t, k);
+      flips += flipped;
+    }
+    return flips;
+  }
+
+  Fill_state<GT>& s_;
+  Flips<GT> flips_;
+  Smoothing<GT> smoothing_;
+};
+
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_MESH_OPTIMIZATION_H

@@ -1,0 +1,120 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Smoothing of the vertices added inside (front vertices never move). A vertex
+// goes towards the mean of the ideal apexes of the faces of its star (each the
+// apex of the regular tetrahedron on that face), or failing that towards the
+// mean of its neighbours, and the move is kept only if every tetrahedron of its
+// star stays positive (exact orientation) and the worst of them improves.
+// Moving a vertex inside its fixed star keeps the mesh a valid complex.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_SMOOTHING_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_SMOOTHING_H
+
+#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Fill_state.h>
+#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Tetrahedron_quality.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+
+template <class GT>
+class Smoothing
+{
+public:
+  using Point_3 = typename GT::Point_3;
+
+  explicit Smoothing(Fill_state<GT>& s) : s_(s) {}
+
+  /// Moves vertex `v` if that improves its star; returns whether it moved.
+  bool smooth_vertex(Local_vertex v)
+  {
+    if(s_.is_input_vertex(v))
+      return false;
+    const auto& star = s_.tetrahedra.around(v);
+    if(star.empty())
+      return false;
+    const Vector3 p = Vector3::of(s_.points[v]);
+    Vector3 ideal_sum, neighbour_sum;
+    std::size_t neighbours = 0;
+    const double before = worst_with(v, p);
+    for(Tetrahedron_id t : star) {
+      const auto& tv = s_.tetrahedra[t].v;
+      int k = 0;
+      while(tv[std::size_t(k)] != v)
+        ++k;
+      // The face opposite v, oriented with v on its positive side.
+      const auto& f = Tetrahedron_store::face[opposite_face(k)];
+      const Vector3 a = Vector3::of(s_.points[tv[std::size_t(f[0])]]), b = Vector3::of(s_.points[tv[std::size_t(f[2])]]),
+                    c = Vector3::of(s_.points[tv[std::size_t(f[1])]]);
+      const Vector3 n = (b - a).cross(c - a);
+      const double length = n.length();
+      const double edge = ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0;
+      if(length > 0)
+        ideal_sum = ideal_sum + (a + b + c) * (1.0 / 3.0) + n * (std::sqrt(2.0 / 3.0) * edge / length);
+      neighbour_sum = neighbour_sum + a + b + c;
+      neighbours += 3;
+    }
+    const Vector3 targets[2] = {ideal_sum * (1.0 / double(star.size())), neighbour_sum * (1.0 / double(neighbours))};
+    for(const Vector3& target : targets)
+      for(double step : {1.0, 0.5, 0.25}) {
+        const Vector3 q = p + (target - p) * step;
+        if(!(worst_with(v, q) > before * 1.0001 + 1e-12))
+          continue;
+        const Point_3 moved(q.x, q.y, q.z);
+        if(!all_positive_with(v, moved))
+          continue;
+        s_.points[v] = moved;
+        ++s_.report.number_of_smoothing_moves;
+        return true;
+      }
+    return false;
+  }
+
+private:
+  // Local face of a tetrahedron that does not contain local vertex k.
+  static int opposite_face(int k)
+  {
+    static const int face_without[4] = {2, 3, 1, 0};
+    return face_without[k];
+  }
+
+  double worst_with(Local_vertex v, const Vector3& q) const
+  {
+    double worst = 2;
+    for(Tetrahedron_id t : s_.tetrahedra.around(v)) {
+      const auto& tv = s_.tetrahedra[t].v;
+      Vector3 p[4];
+      for(int i = 0; i < 4; ++i)
+        p[i] = tv[std::size_t(i)] == v ? q : Vector3::of(s_.points[tv[std::size_t(i)]]);
+      worst = (std::min)(worst, mean_ratio(p[0], p[1], p[2], p[3]));
+    }
+    return worst;
+  }
+
+  bool all_positive_with(Local_vertex v, const Point_3& q) const
+  {
+    for(Tetrahedron_id t : s_.tetrahedra.around(v)) {
+      const auto& tv = s_.tetrahedra[t].v;
+      const Point_3* p[4];
+      for(int i = 0; i < 4; ++i)
+        p[i] = tv[std::size_t(i)] == v ? &q : &s_.points[tv[std::size_t(i)]];
+      if(CGAL::orientation(*p[0], *p[1], *p[2], *p[3]) != CGAL::POSITIVE)
+        return false;
+    }
+    return true;
+  }
+
+  Fill_state<GT>& s_;
+};
+
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_SMOOTHING_H

@@ -1,0 +1,78 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Shape measures of a tetrahedron, in doubles: they rank candidates and drive
+// the optimisation, they never decide validity (orientation does that, exactly).
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_TETRAHEDRON_QUALITY_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_TETRAHEDRON_QUALITY_H
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+
+struct Vector3
+{
+  double x = 0, y = 0, z = 0;
+  Vector3() = default;
+  Vector3(double a, double b, double c) : x(a), y(b), z(c) {}
+  template <class Point>
+  static Vector3 of(const Point& p)
+  {
+    return Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  Vector3 operator+(const Vector3& o) const { return {x + o.x, y + o.y, z + o.z}; }
+  Vector3 operator-(const Vector3& o) const { return {x - o.x, y - o.y, z - o.z}; }
+  Vector3 operator*(double s) const { return {x * s, y * s, z * s}; }
+  double dot(const Vector3& o) const { return x * o.x + y * o.y + z * o.z; }
+  Vector3 cross(const Vector3& o) const { return {y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x}; }
+  double squared_length() const { return dot(*this); }
+  double length() const { return std::sqrt(squared_length()); }
+};
+
+/// Mean ratio 12 (3V)^(2/3) / sum of squared edge lengths: 1 for the regular
+/// tetrahedron, tending to 0 for every degenerate shape (slivers included);
+/// negative for an inverted one.
+inline double mean_ratio(const Vector3& p0, const Vector3& p1, const Vector3& p2, const Vector3& p3)
+{
+  const Vector3 e1 = p1 - p0, e2 = p2 - p0, e3 = p3 - p0;
+  const double six_volume = e1.dot(e2.cross(e3));
+  const double sum = e1.squared_length() + e2.squared_length() + e3.squared_length() +
+                     (p2 - p1).squared_length() + (p3 - p1).squared_length() + (p3 - p2).squared_length();
+  if(!(sum > 0))
+    return -1;
+  if(six_volume <= 0)
+    return six_volume / sum - 1e-300; // strictly negative: worse than any valid shape
+  return 12.0 * std::cbrt(0.25 * six_volume * six_volume) / sum;
+}
+
+/// The six dihedral angles, in degrees, at edges 01, 02, 03, 12, 13, 23.
+inline std::array<double, 6> dihedral_angles(const Vector3& p0, const Vector3& p1, const Vector3& p2,
+                                             const Vector3& p3)
+{
+  const Vector3* p[4] = {&p0, &p1, &p2, &p3};
+  static const int edge[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+  std::array<double, 6> angles{};
+  for(int e = 0; e < 6; ++e) {
+    const Vector3 axis = *p[edge[e][1]] - *p[edge[e][0]];
+    const Vector3 n1 = axis.cross(*p[edge[e][2]] - *p[edge[e][0]]);
+    const Vector3 n2 = axis.cross(*p[edge[e][3]] - *p[edge[e][0]]);
+    const double d = std::sqrt(n1.squared_length() * n2.squared_length());
+    const double c = d > 0 ? (std::max)(-1.0, (std::min)(1.0, n1.dot(n2) / d)) : 1.0;
+    angles[std::size_t(e)] = std::acos(c) * (180.0 / 3.14159265358979323846);
+  }
+  return angles;
+}
+
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_TETRAHEDRON_QUALITY_H
