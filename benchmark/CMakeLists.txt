@@ -6,3 +6,7 @@ foreach(source ${SSM3_BENCHMARK_SOURCES})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE CGAL::Semistructured_mesh_3 ssm3_build_settings)
 endforeach()
+# fill_vs_peers (the driver of fill_vs_peers.py) builds the fronts of the fill tests.
+if(TARGET fill_vs_peers)
+  target_include_directories(fill_vs_peers PRIVATE ${PROJECT_SOURCE_DIR}/test/Semistructured_mesh_3/include)
+endif()
