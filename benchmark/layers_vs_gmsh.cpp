@@ -1,0 +1,121 @@
+// Benchmark driver for benchmark/layers_vs_gmsh.py: a sphere wall of about
+// N triangles (a subdivided cube projected on the unit sphere, the fluid
+// outside), its quasinormals and 10 prism layers, timed. Writes the wall as
+// STL for gmsh's boundary-layer extrusion on the same surface.
+//
+// usage: layers_vs_gmsh N OUT.stl     prints one line "key=value ..."
+#include <CGAL/Semistructured_mesh_3/Brep.h>
+#include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_tagged_stl.h>
+#include <CGAL/Semistructured_mesh_3/compute_quasinormals.h>
+#include <CGAL/Semistructured_mesh_3/inflate_layers.h>
+
+#include <CGAL/Real_timer.h>
+
+#include <cmath>
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <string>
+
+namespace SSM = CGAL::Semistructured_mesh_3;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+
+namespace {
+
+/// A cube of s x s squares per side (two triangles each), projected on the
+/// unit sphere; faces oriented toward the centre (out of the fluid outside).
+SSM::Tagged_surface_mesh<K> cube_sphere(int s)
+{
+  SSM::Tagged_surface_mesh<K> surface;
+  const auto patch = surface.add_patch("wall");
+  std::map<std::array<int, 3>, SSM::Tagged_surface_mesh<K>::vertex_descriptor> vertices;
+  const auto vertex = [&](std::array<int, 3> g) {
+    const auto found = vertices.find(g);
+    if(found != vertices.end())
+      return found->second;
+    // equal-angle grid on each side for more uniform triangles
+    double c[3];
+    for(int k = 0; k < 3; ++k)
+      c[k] = std::tan((2.0 * g[std::size_t(k)] / s - 1) * CGAL_PI / 4);
+    const double l = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    const auto v = surface.add_vertex(Point(c[0] / l, c[1] / l, c[2] / l));
+    vertices.emplace(g, v);
+    return v;
+  };
+  for(int axis = 0; axis < 3; ++axis)
+    for(int side = 0; side < 2; ++side)
+      for(int i = 0; i < s; ++i)
+        for(int j = 0; j < s; ++j) {
+          const auto at = [&](int a, int b) {
+            std::array<int, 3> g;
+            g[std::size_t(axis)] = side * s;
+            g[std::size_t((axis + 1) % 3)] = a;
+            g[std::size_t((axis + 2) % 3)] = b;
+            return vertex(g);
+          };
+          auto p00 = at(i, j), p10 = at(i + 1, j), p11 = at(i + 1, j + 1), p01 = at(i, j + 1);
+          // (u, v, axis) is right-handed: counterclockwise seen from outside on the + side; reversed here
+          if(side == 1) {
+            surface.add_face(p00, p11, p10, patch);
+            surface.add_face(p00, p01, p11, patch);
+          } else {
+            surface.add_face(p00, p10, p11, patch);
+            surface.add_face(p00, p11, p01, patch);
+          }
+        }
+  return surface;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if(argc != 3) {
+    std::cerr << "usage: layers_vs_gmsh N OUT.stl\n";
+    return 2;
+  }
+  const long target = std::atol(argv[1]);
+  const int s = std::max(2, int(std::lround(std::sqrt(double(target) / 12))));
+  const auto surface = cube_sphere(s);
+  SSM::write_tagged_stl(argv[2], surface);
+
+  CGAL::Real_timer brep_timer, normals_timer, layers_timer, unchecked_timer;
+  brep_timer.start();
+  const SSM::Brep<K> brep(surface);
+  brep_timer.stop();
+  // the wall is its own surface mesh: every vertex inside surface 0
+  // (copied element by element: assigning the Surface_mesh would replace the classification maps)
+  SSM::Classified_surface_mesh<K> wall;
+  wall.patch_names() = surface.patch_names();
+  for(auto v : surface.mesh().vertices())
+    wall.classify(wall.mesh().add_vertex(surface.mesh().point(v)), SSM::Brep_dimension::surface, 0);
+  for(auto f : surface.mesh().faces()) {
+    std::vector<SSM::Classified_surface_mesh<K>::vertex_descriptor> corners;
+    for(auto v : CGAL::vertices_around_face(surface.mesh().halfedge(f), surface.mesh()))
+      corners.push_back(v); // same indices: the vertices were added in order
+    put(wall.patch_map(), wall.mesh().add_face(corners[0], corners[1], corners[2]), 0);
+  }
+
+  namespace P = SSM::parameters;
+  const std::vector<std::string> viscous{"wall"};
+  normals_timer.start();
+  const auto field = SSM::compute_quasinormals(brep, wall, viscous);
+  normals_timer.stop();
+  const auto heights = P::number_of_layers(10, P::first_layer_height(1e-4, P::growth_ratio(1.2)));
+  layers_timer.start();
+  const auto stack = SSM::inflate_layers(brep, wall, viscous, P::quasinormals(field, heights));
+  layers_timer.stop();
+  unchecked_timer.start();
+  const auto unchecked = SSM::inflate_layers(brep, wall, viscous, P::quasinormals(field, P::automatic_thickness(false, heights)));
+  unchecked_timer.stop();
+  std::cout << "triangles=" << surface.number_of_faces() << " brep_s=" << brep_timer.time()
+            << " normals_s=" << normals_timer.time() << " layers_s=" << layers_timer.time()
+            << " layers_unchecked_s=" << unchecked_timer.time() << " prisms=" << stack.mesh.prisms().size()
+            << " thinned=" << stack.number_of_thinned_nodes << " unchecked_prisms=" << unchecked.mesh.prisms().size()
+            << "\n";
+  return 0;
+}
