@@ -14,7 +14,7 @@
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/internal/improve_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/internal/mesh_brep_surfaces_with_Mesh_3.h>
-#include <CGAL/Semistructured_mesh_3/internal/mesh_surface_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
 #include <CGAL/Semistructured_mesh_3/internal/remesh_brep_surfaces.h>
 #include <CGAL/Semistructured_mesh_3/internal/surface_sizing.h>
 
