@@ -98,7 +98,7 @@ public:
     for(int i = 0; i < 3; ++i)
       centre[i] = 0.5 * (box.min[i] + box.max[i]);
     std::int32_t n = 0;
-    for(int depth = 0; depth < max_depth && nodes_[std::size_t(n)].side * 0.5 >= extent; ++depth) {
+    for(int depth = 0; depth < max_depth && nodes_[std::size_t(n)].side * 0.25 >= extent; ++depth) {
       const Node& node = nodes_[std::size_t(n)];
       const double half = node.side * 0.5;
       int octant = 0;
@@ -144,30 +144,43 @@ public:
   template <class F>
   void for_each_overlapping(const Box_3& query, F&& f) const
   {
+    if(nodes_.empty() || nodes_[0].count == 0 || !loose_bounds_overlap(nodes_[0].corner, nodes_[0].side, query))
+      return;
     std::int32_t stack[8 * max_depth + 8];
     int top = 0;
     stack[top++] = 0;
     while(top > 0) {
       const Node& node = nodes_[std::size_t(stack[--top])];
-      if(node.count == 0)
-        continue;
-      const double margin = node.side * 0.5;
-      bool outside = false;
-      for(int i = 0; i < 3 && !outside; ++i)
-        outside = query.max[i] < node.corner[i] - margin || node.corner[i] + node.side + margin < query.min[i];
-      if(outside)
-        continue;
       for(const Item& item : node.items)
         if(item.box.overlaps(query))
           f(item.id);
-      for(std::int32_t c : node.child)
-        if(c >= 0)
+      // A child's bounds follow from its parent's: test them before touching the child.
+      const double half = 0.5 * node.side;
+      for(int octant = 0; octant < 8; ++octant) {
+        const std::int32_t c = node.child[octant];
+        if(c < 0)
+          continue;
+        const double corner[3] = {node.corner[0] + ((octant & 1) ? half : 0.0),
+                                  node.corner[1] + ((octant & 2) ? half : 0.0),
+                                  node.corner[2] + ((octant & 4) ? half : 0.0)};
+        if(loose_bounds_overlap(corner, half, query) && nodes_[std::size_t(c)].count > 0)
           stack[top++] = c;
+      }
     }
   }
 
 private:
   static constexpr int max_depth = 40;
+
+  // A node's loose bounds: its cell grown by half a cell on every side.
+  static bool loose_bounds_overlap(const double* corner, double side, const Box_3& query)
+  {
+    const double margin = 0.5 * side;
+    for(int i = 0; i < 3; ++i)
+      if(query.max[i] < corner[i] - margin || corner[i] + side + margin < query.min[i])
+        return false;
+    return true;
+  }
 
   struct Item
   {

@@ -72,6 +72,8 @@ public:
   /// Both must be non-degenerate (a triangle not flat, a tetrahedron of non-zero volume).
   static bool meet_properly(const Simplex& a, const Simplex& b)
   {
+    if(separated_through_shared_vertices(a, b))
+      return true;
     for(int i = 0; i < a.size; ++i)
       for(int j = 0; j < b.size; ++j)
         if(a.id[std::size_t(i)] == b.id[std::size_t(j)]) {
@@ -107,6 +109,70 @@ public:
   }
 
 private:
+  static bool shares(const Simplex& s, std::uint32_t id)
+  {
+    for(int i = 0; i < s.size; ++i)
+      if(s.id[std::size_t(i)] == id)
+        return true;
+    return false;
+  }
+
+  // A shortcut, exact and common: a plane through the shared vertices with everything
+  // else of one simplex strictly on one side, and (for a tetrahedron's face) the other
+  // simplex on the far side of it, leaves nothing in common but the shared face.
+  static bool separated_through_shared_vertices(const Simplex& a, const Simplex& b)
+  {
+    if(a.size == 4 && b.size == 3)
+      return plane_of_tetrahedron_separates(a, b) || plane_of_triangle_separates(b, a);
+    if(a.size == 3 && b.size == 3)
+      return plane_of_triangle_separates(a, b) || plane_of_triangle_separates(b, a);
+    return false;
+  }
+
+  // The plane of triangle `t` with every vertex of `s` not shared with `t` strictly on one
+  // side: `s` meets that plane in its vertices shared with `t` only.
+  static bool plane_of_triangle_separates(const Simplex& t, const Simplex& s)
+  {
+    CGAL::Orientation side = CGAL::COPLANAR;
+    int shared = 0;
+    for(int i = 0; i < s.size; ++i) {
+      if(shares(t, s.id[std::size_t(i)])) {
+        ++shared;
+        continue;
+      }
+      const CGAL::Orientation o = CGAL::orientation(t[0], t[1], t[2], s[i]);
+      if(o == CGAL::COPLANAR || (side != CGAL::COPLANAR && o != side))
+        return false;
+      side = o;
+    }
+    return shared > 0 && side != CGAL::COPLANAR;
+  }
+
+  // A face of tetrahedron `t` through all the shared vertices with every other vertex of
+  // `s` strictly outside it.
+  static bool plane_of_tetrahedron_separates(const Simplex& t, const Simplex& s)
+  {
+    static const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    const CGAL::Orientation volume = CGAL::orientation(t[0], t[1], t[2], t[3]);
+    for(int k = 0; k < 4; ++k) {
+      // The face opposite vertex k must hold every shared vertex: k itself is not shared.
+      if(shares(s, t.id[std::size_t(k)]))
+        continue;
+      bool outside = true;
+      int shared = 0;
+      for(int i = 0; i < s.size && outside; ++i) {
+        if(shares(t, s.id[std::size_t(i)])) {
+          ++shared;
+          continue;
+        }
+        outside = CGAL::orientation(t[face[k][0]], t[face[k][1]], t[face[k][2]], s[i]) == volume;
+      }
+      if(outside && shared > 0)
+        return true;
+    }
+    return false;
+  }
+
   static bool boxes_are_disjoint(const Simplex& a, const Simplex& b)
   {
     for(int c = 0; c < 3; ++c) {

@@ -172,18 +172,18 @@ private:
       const Candidate c = candidates[i];
       const Local_vertex apex = c.is_new ? Local_vertex(s_.points.size()) : c.vertex;
       const Point_3& apex_point = c.is_new ? c.point : s_.points[c.vertex];
-      if(s_.settings.dihedral_floor[std::size_t(attempt)] > 0) {
-        // Angles at edges 01, 02, 03, 12, 13, 23 of (a, c, b, apex); edge k of the face
-        // (ab, bc, ca) is angle 1, 3, 0. A closed fold's edge is exempt.
-        static const int angle_of_face_edge[3] = {1, 3, 0};
+      // A candidate that closes a sharp fold is exempt: the fold's angle is already there,
+      // and every other apex would leave it thinner still.
+      if(s_.settings.dihedral_floor[std::size_t(attempt)] > 0 && !c.closes_sharp_fold) {
         const auto& w = s_.front.face(f).v;
-        auto angles = dihedral_angles(Vector3::of(s_.points[w[0]]), Vector3::of(s_.points[w[2]]),
-                                      Vector3::of(s_.points[w[1]]), Vector3::of(apex_point));
-        for(int k = 0; k < 3; ++k)
-          if(c.fold_edges & (1 << k))
-            angles[std::size_t(angle_of_face_edge[k])] = 180;
-        if(*std::min_element(angles.begin(), angles.end()) < s_.settings.dihedral_floor[std::size_t(attempt)])
+        const auto angles = dihedral_angles(Vector3::of(s_.points[w[0]]), Vector3::of(s_.points[w[2]]),
+                                            Vector3::of(s_.points[w[1]]), Vector3::of(apex_point));
+        if(*std::min_element(angles.begin(), angles.end()) < s_.settings.dihedral_floor[std::size_t(attempt)]) {
+#ifdef CGAL_SSM3_DEBUG_FILL
+          ++debug_reject_[attempt][0];
+#endif
           continue;
+        }
       }
       Face_id blocker;
       if(Candidate_validation<GT>::is_valid(s_, f, apex, apex_point, nearby, blocker)) {
@@ -202,12 +202,18 @@ private:
 #endif
         return true;
       }
+#ifdef CGAL_SSM3_DEBUG_FILL
+      ++debug_reject_[attempt][blocker != no_face ? 1 : 2];
+#endif
       if(blocker != no_face)
         selection.add_blocker_vertices(f, blocker, attempt, candidates);
     }
 #ifdef CGAL_SSM3_DEBUG_FILL
+    ++debug_failed_[attempt][candidates.empty() ? 0 : 1];
+#endif
+#ifdef CGAL_SSM3_DEBUG_FILL
     static int reported = 0;
-    if(attempt == 3 && reported < 4) {
+    if(attempt == 3 && reported < 3) {
       ++reported;
       const auto& u = s_.front.face(f).v;
       std::cerr << "face " << f << " (" << u[0] << "," << u[1] << "," << u[2] << ") size " << s_.front.face(f).size
@@ -217,7 +223,17 @@ private:
         const bool ok = Candidate_validation<GT>::is_valid(s_, f, c.is_new ? Local_vertex(s_.points.size()) : c.vertex,
                                                            c.is_new ? c.point : s_.points[c.vertex], nearby, blocker);
         std::cerr << "   cand " << (c.is_new ? std::string("new") : std::to_string(c.vertex)) << " q " << c.quality
-                  << " score " << c.score << " valid " << ok << " blocker " << int(blocker) << "\n";
+                  << " score " << c.score << " valid " << ok << " blocker " << int(blocker);
+        if(blocker != no_face) {
+          const auto& bv = s_.front.face(blocker).v;
+          int shared = 0;
+          for(auto w : bv)
+            shared += (w == u[0] || w == u[1] || w == u[2] || (!c.is_new && w == c.vertex));
+          const Vector3 bc = (Vector3::of(s_.points[bv[0]]) + Vector3::of(s_.points[bv[1]]) + Vector3::of(s_.points[bv[2]])) * (1.0 / 3);
+          const Vector3 fc = (Vector3::of(s_.points[u[0]]) + Vector3::of(s_.points[u[1]]) + Vector3::of(s_.points[u[2]])) * (1.0 / 3);
+          std::cerr << " (" << bv[0] << "," << bv[1] << "," << bv[2] << ") shares " << shared << " distance " << (bc - fc).length();
+        }
+        std::cerr << "\n";
       }
     }
 #endif
@@ -288,6 +304,13 @@ private:
       ++s_.report.number_of_retreats;
       s_.report.number_of_deleted_tetrahedra += deleted;
       visitor_.on_retreat(std::size_t(round), stuck.size(), deleted);
+      // Every other round, the enlarged hole is first offered to the star-point fill: it
+      // is rounder than the pocket it grew from, and the front loop, run again on it,
+      // tends to rebuild the same pocket.
+      if(round % 2 == 1) {
+        fill_pockets(true);
+        fill_pockets(false);
+      }
       s_.front.for_each_face([&](Face_id f) {
         if(s_.front.face(f).fails > 0)
           s_.front.reschedule(f);
@@ -407,13 +430,16 @@ private:
   }
 
 #ifdef CGAL_SSM3_DEBUG_FILL
-  std::size_t debug_made_[4][2] = {}, debug_bad_[4][2] = {};
+  std::size_t debug_made_[4][2] = {}, debug_bad_[4][2] = {}, debug_reject_[4][3] = {}, debug_failed_[4][2] = {};
 public:
   ~Advancing_front_mesher()
   {
     for(int a = 0; a < 4; ++a)
       std::cerr << "attempt " << a << ": existing " << debug_made_[a][0] << " (" << debug_bad_[a][0]
-                << " under 10 degrees), new " << debug_made_[a][1] << " (" << debug_bad_[a][1] << ")\n";
+                << " under 10 degrees), new " << debug_made_[a][1] << " (" << debug_bad_[a][1] << "); rejected: angle "
+                << debug_reject_[a][0] << ", blocked " << debug_reject_[a][1] << ", other " << debug_reject_[a][2]
+                << "; faces failed with no candidate " << debug_failed_[a][0] << ", with " << debug_failed_[a][1]
+                << "\n";
   }
 private:
 #endif

@@ -46,9 +46,6 @@ public:
     // Closes a sharp fold of empty space with the face across an edge: tried first and
     // exempt from the quality floors, since any other way of filling the fold is worse.
     bool closes_sharp_fold = false;
-    // Bit k set: the fold closed is across edge k of the face; the dihedral angle of the
-    // tetrahedron at that edge is the fold's, whatever apex is chosen.
-    int fold_edges = 0;
   };
 
   /// The weight of a new point against an existing vertex.
@@ -86,7 +83,7 @@ public:
     double bound = std::numeric_limits<double>::infinity();
     for(Local_vertex u : face.v)
       bound = (std::min)(bound, s_.target_size[u] + s_.sizing.slope() * (probe - Vector3::of(s_.points[u])).length());
-    const double field = s_.sizing.at(Point_3(probe.x, probe.y, probe.z), bound);
+    const double field = s_.sizing.estimate(Point_3(probe.x, probe.y, probe.z), bound);
     const double length = (std::max)(0.7 * face_size, (std::min)(1.5 * face_size, field));
     const double height =
       height_factor * std::sqrt((std::max)(length * length - spread, 0.2 * length * length));
@@ -108,7 +105,6 @@ public:
     s_.front.for_each_face_overlapping(query, [&](Face_id g) { nearby.faces.push_back(g); });
     find_neighbours(f);
     attempt_ = attempt;
-    base_ = f;
 
     // Existing vertices.
     ++stamp_;
@@ -117,12 +113,13 @@ public:
     mark_[face.v[0]] = mark_[face.v[1]] = mark_[face.v[2]] = stamp_;
     // Within the search radius; and at any distance, the apexes of the faces across the
     // edges (closing a sharp fold) and, after a failure, every vertex of a face touching this one.
-    for(int k = 0; k < 3; ++k)
-      for(Local_vertex u : neighbour_ids_[k])
-        if(mark_[u] != stamp_) {
-          mark_[u] = stamp_;
-          add_existing(u, pa, pb, pc, Vector3::of(s_.points[u]), candidates);
-        }
+    for(int k = 0; k < 3; ++k) {
+      const Local_vertex u = neighbour_[k];
+      if(u != Local_vertex(-1) && mark_[u] != stamp_) {
+        mark_[u] = stamp_;
+        add_existing(u, pa, pb, pc, Vector3::of(s_.points[u]), candidates);
+      }
+    }
     for(Face_id g : nearby.faces) {
       const auto& w = s_.front.face(g).v;
       const bool touching = attempt >= 1 && (w[0] == face.v[0] || w[0] == face.v[1] || w[0] == face.v[2] ||
@@ -191,7 +188,6 @@ public:
   /// after the ones already listed: they are often the apex that does fit.
   void add_blocker_vertices(Face_id f, Face_id blocker, int attempt, std::vector<Candidate>& candidates)
   {
-    base_ = f;
     const auto& face = s_.front.face(f);
     const Point_3 &pa = s_.points[face.v[0]], &pb = s_.points[face.v[1]], &pc = s_.points[face.v[2]];
     const double floor = s_.settings.quality_floor[std::size_t(attempt)];
@@ -225,41 +221,46 @@ private:
     c.quality = mean_ratio(a_, c_, b_, q);
     // Closing front faces besides the base shrinks the front: a bonus per face closed,
     // in proportion to the quality (a sliver earns nothing by closing faces).
-    const auto& v = s_.front.face(base_).v;
-    const int closes = int(s_.front.find_oriented(v[0], v[2], u) != no_face) +
-                       int(s_.front.find_oriented(v[2], v[1], u) != no_face) +
-                       int(s_.front.find_oriented(v[0], u, v[1]) != no_face);
+    // The faces (a,c,u), (c,b,u), (a,u,b) it closes are the faces across the base's edges.
+    const int closes = int(neighbour_[0] == u) + int(neighbour_[1] == u) + int(neighbour_[2] == u);
     c.score = c.quality * fold * (1.0 + closing_bonus * closes);
     for(int k = 0; k < 3; ++k)
-      if(sharp_neighbour_[k] == u) {
+      if(sharp_neighbour_[k] == u)
         c.closes_sharp_fold = true;
-        c.fold_edges |= 1 << k;
-      }
     if(c.closes_sharp_fold)
       c.score += 2.0;
     candidates.push_back(c);
   }
 
-  // The front face across each edge of the face: for edge (x, y), the third vertex of
-  // the face that runs through it as (y, x).
+  // The front face across each edge of the face: for edge k = (x, y), the third vertex
+  // of the face that runs through it as (y, x), and what the fold test needs of it.
   void find_neighbours(Face_id f)
   {
     const auto& v = s_.front.face(f).v;
+    const Vector3* corner[3] = {&a_, &b_, &c_};
     for(int k = 0; k < 3; ++k) {
-      neighbours_[k].clear();
-      neighbour_ids_[k].clear();
+      neighbour_[k] = Local_vertex(-1);
       sharp_neighbour_[k] = Local_vertex(-1);
+      const Vector3 &x = *corner[k], &y = *corner[(k + 1) % 3];
+      edge_origin_[k] = x;
+      edge_direction_[k] = y - x;
+      const double l = edge_direction_[k].length();
+      if(!(l > 0))
+        continue;
+      edge_direction_[k] = edge_direction_[k] * (1.0 / l);
       const Face_id g = s_.front.across(f, k);
       if(g == no_face)
         continue;
-      const auto& w = s_.front.face(g).v;
-      for(Local_vertex d : w)
+      for(Local_vertex d : s_.front.face(g).v)
         if(d != v[std::size_t(k)] && d != v[std::size_t((k + 1) % 3)]) {
           const Vector3 q = Vector3::of(s_.points[d]);
-          neighbours_[k].push_back(q);
-          neighbour_ids_[k].push_back(d);
-          const Vector3* corner[3] = {&a_, &b_, &c_};
-          if(sharp_wedge_angle(*corner[k], *corner[(k + 1) % 3], *corner[(k + 2) % 3], q) < Front<Point_3>::sharp_fold)
+          Vector3 w = (q - x) - edge_direction_[k] * (q - x).dot(edge_direction_[k]);
+          const double wl = w.length();
+          if(!(wl > 0))
+            continue;
+          neighbour_[k] = d;
+          neighbour_direction_[k] = w * (1.0 / wl);
+          if(sharp_wedge_angle(x, y, *corner[(k + 2) % 3], q) < Front<Point_3>::sharp_fold)
             sharp_neighbour_[k] = d;
         }
     }
@@ -267,17 +268,29 @@ private:
 
   // A tetrahedron whose new face makes a thin wedge of empty space with the front face
   // across the same edge leaves a gap only slivers can fill (the "fold angle" of Ani3D).
-  // Returns a factor in (0, 1] for the score, or 0 to reject the apex.
+  // Returns a factor in (0, 1] for the score (1 from 30 degrees up), or 0 to reject.
   double fold_factor(Local_vertex apex, const Vector3& p) const
   {
     const double pi = 3.14159265358979323846;
     static const double reject_below[4] = {12, 6, 0, 0}; // degrees, by attempt
-    const Vector3 corner[3] = {a_, b_, c_};
     double smallest = 2 * pi;
-    for(int k = 0; k < 3; ++k)
-      for(std::size_t i = 0; i < neighbours_[k].size(); ++i)
-        if(neighbour_ids_[k][i] != apex) // else that face gets closed
-          smallest = (std::min)(smallest, sharp_wedge_angle(corner[k], corner[(k + 1) % 3], p, neighbours_[k][i]));
+    for(int k = 0; k < 3; ++k) {
+      if(neighbour_[k] == Local_vertex(-1) || neighbour_[k] == apex) // none, or that face gets closed
+        continue;
+      const Vector3& e = edge_direction_[k];
+      Vector3 u = (p - edge_origin_[k]) - e * (p - edge_origin_[k]).dot(e);
+      const double ul = u.length();
+      if(!(ul > 0))
+        return 0;
+      u = u * (1.0 / ul);
+      // The empty side of the new face (x, y, p) is reached by turning u backwards about
+      // e; the wedge is under 30 degrees iff the forward turn to the neighbour ends past 330.
+      const double sine = u.cross(neighbour_direction_[k]).dot(e), cosine = u.dot(neighbour_direction_[k]);
+      if(sine == 0 && cosine > 0)
+        return attempt_ < 2 ? 0 : 0.25;
+      if(sine < 0 && cosine > 0.8660254037844386)
+        smallest = (std::min)(smallest, -std::atan2(sine, cosine));
+    }
     const double degrees = smallest * 180.0 / pi;
     if(degrees < reject_below[attempt_])
       return 0;
@@ -327,10 +340,9 @@ private:
   const Fill_state<GT>& s_;
   Vector3 a_, b_, c_, ideal_;
   int attempt_ = 0;
-  Face_id base_ = no_face;
-  std::vector<Vector3> neighbours_[3];
-  std::vector<Local_vertex> neighbour_ids_[3];
+  Local_vertex neighbour_[3] = {Local_vertex(-1), Local_vertex(-1), Local_vertex(-1)};
   Local_vertex sharp_neighbour_[3] = {Local_vertex(-1), Local_vertex(-1), Local_vertex(-1)};
+  Vector3 edge_origin_[3], edge_direction_[3], neighbour_direction_[3];
   std::vector<std::uint32_t> mark_;
   std::uint32_t stamp_ = 0;
 };

@@ -44,7 +44,7 @@ struct Fill_settings
   // alone lets some caps and needles through.
   std::array<double, 4> dihedral_floor{{12.0, 8.0, 3.0, 1.0}};
   // Search radius around the ideal point, in target lengths, by number of failures.
-  std::array<double, 4> search_radius{{1.3, 1.8, 2.5, 3.5}};
+  std::array<double, 4> search_radius{{0.9, 1.4, 2.5, 3.5}};
 #ifdef CGAL_SSM3_TUNING
   Fill_settings()
   {

@@ -14,6 +14,7 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_FRONT_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_FRONT_H
 
+#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Open_hash_map.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Tetrahedron_quality.h>
 #include <CGAL/Semistructured_mesh_3/internal/Dynamic_box_octree.h>
 
@@ -22,7 +23,6 @@
 #include <cmath>
 #include <cstdint>
 #include <queue>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -36,23 +36,42 @@ constexpr Face_id no_face = Face_id(-1);
 /// An oriented triangle of vertex ids, and its unoriented key.
 struct Triangle_key
 {
-  std::array<Local_vertex, 3> sorted;
-  explicit Triangle_key(Local_vertex a, Local_vertex b, Local_vertex c) : sorted{{a, b, c}}
+  std::array<Local_vertex, 3> sorted{};
+  Triangle_key() = default;
+  explicit Triangle_key(Local_vertex a, Local_vertex b, Local_vertex c)
   {
-    std::sort(sorted.begin(), sorted.end());
+    if(a > b)
+      std::swap(a, b);
+    if(b > c)
+      std::swap(b, c);
+    if(a > b)
+      std::swap(a, b);
+    sorted = {{a, b, c}};
   }
   bool operator==(const Triangle_key& o) const { return sorted == o.sorted; }
 };
 
+inline std::uint64_t mix_bits(std::uint64_t h)
+{
+  h ^= h >> 30;
+  h *= 0xBF58476D1CE4E5B9ull;
+  h ^= h >> 27;
+  h *= 0x94D049BB133111EBull;
+  return h ^ (h >> 31);
+}
+
 struct Triangle_key_hash
 {
-  std::size_t operator()(const Triangle_key& k) const
+  std::uint64_t operator()(const Triangle_key& k) const
   {
-    std::uint64_t h = k.sorted[0];
-    h = h * 0x9E3779B97F4A7C15ull + k.sorted[1];
-    h = h * 0x9E3779B97F4A7C15ull + k.sorted[2];
-    return std::size_t(h ^ (h >> 29));
+    return mix_bits((std::uint64_t(k.sorted[0]) << 42) ^ (std::uint64_t(k.sorted[1]) << 21) ^ k.sorted[2] ^
+                    (std::uint64_t(k.sorted[2]) << 50));
   }
+};
+
+struct Edge_key_hash
+{
+  std::uint64_t operator()(std::uint64_t k) const { return mix_bits(k); }
 };
 
 /// True iff (a,b,c) and (d,e,f) list the same vertices in the same cyclic order.
@@ -63,7 +82,7 @@ inline bool same_cyclic_order(const std::array<Local_vertex, 3>& t, Local_vertex
 }
 
 /// The angle (radians) of the empty wedge at edge (x, y) between the front face
-/// (x, y, z) and a face through (y, x) whose third vertex is w, if it is below 60
+/// (x, y, z) and a face through (y, x) whose third vertex is w, if it is below 120
 /// degrees; 2 pi (a stand-in for "not sharp") otherwise. The empty side of a front
 /// face is its negative one: the wedge is pi for a flat front, small for a sharp fold.
 inline double sharp_wedge_angle(const Vector3& x, const Vector3& y, const Vector3& z, const Vector3& w)
@@ -79,11 +98,11 @@ inline double sharp_wedge_angle(const Vector3& x, const Vector3& y, const Vector
   if(!(ul > 0) || !(vl > 0))
     return 0;
   // Turning u forwards about e leads to the filled side of (x, y, z); the wedge is what
-  // remains of the full turn from u to v. Below 60 degrees iff that turn ends past 300.
+  // remains of the full turn from u to v. Below 120 degrees iff that turn ends past 240.
   const double sine = u.cross(v).dot(e) / (ul * vl), cosine = u.dot(v) / (ul * vl);
   if(sine == 0 && cosine > 0)
     return 0;
-  if(!(sine < 0 && cosine > 0.5))
+  if(!(sine < 0 && cosine > -0.5))
     return 2 * pi;
   return -std::atan2(sine, cosine);
 }
@@ -105,8 +124,10 @@ public:
     bool urgent = false;   // makes a sharp fold with a neighbour: advanced first
   };
 
-  /// Empty wedges below this angle (radians) make both faces urgent.
-  static constexpr double sharp_fold = 40.0 * 3.14159265358979323846 / 180.0;
+  /// Empty wedges below this angle (radians) make both faces urgent: the tetrahedron on
+  /// both closes them well (a regular one has 70.5 degree dihedral angles), and a face
+  /// of the wedge given another apex leaves a gap only poor tetrahedra can fill.
+  static constexpr double sharp_fold = 80.0 * 3.14159265358979323846 / 180.0;
 
   explicit Front(const std::vector<Point_3>& points) : points_(points) {}
 
@@ -152,12 +173,12 @@ public:
     // Well-shaped first among faces of one size: the shape factor is 1 for an equilateral face.
     const double shape = sum_squares > 0 ? 4.0 * std::sqrt(3.0) * area / sum_squares : 0.0;
     face.priority = face.size * (2.0 - shape);
-    hash_.emplace(Triangle_key(a, b, c), f);
+    hash_.insert_or_assign(Triangle_key(a, b, c), f);
     octree_.insert(f, face.box);
     ++alive_;
     const Local_vertex v[3] = {a, b, c};
     for(int k = 0; k < 3; ++k)
-      edge_face_[edge_key(v[k], v[(k + 1) % 3])] = f;
+      edge_face_.insert_or_assign(edge_key(v[k], v[(k + 1) % 3]), f);
     // A sharp fold of empty space is closed first, by the tetrahedron on both faces,
     // before either face gets a tetrahedron that leaves a sliver-thin gap.
     for(int k = 0; k < 3; ++k) {
@@ -185,8 +206,7 @@ public:
   Face_id across(Face_id f, int k) const
   {
     const auto& v = faces_[f].v;
-    const auto it = edge_face_.find(edge_key(v[std::size_t((k + 1) % 3)], v[std::size_t(k)]));
-    return it == edge_face_.end() ? no_face : it->second;
+    return edge_face_.find(edge_key(v[std::size_t((k + 1) % 3)], v[std::size_t(k)]));
   }
 
   void remove(Face_id f)
@@ -194,9 +214,9 @@ public:
     Face& face = faces_[f];
     hash_.erase(Triangle_key(face.v[0], face.v[1], face.v[2]));
     for(int k = 0; k < 3; ++k) {
-      const auto it = edge_face_.find(edge_key(face.v[std::size_t(k)], face.v[std::size_t((k + 1) % 3)]));
-      if(it != edge_face_.end() && it->second == f)
-        edge_face_.erase(it);
+      const std::uint64_t e = edge_key(face.v[std::size_t(k)], face.v[std::size_t((k + 1) % 3)]);
+      if(edge_face_.find(e) == f)
+        edge_face_.erase(e);
     }
     octree_.remove(f);
     face.alive = false;
@@ -208,17 +228,16 @@ public:
   /// The live face with the vertices (a,b,c) in this cyclic order, or `no_face`.
   Face_id find_oriented(Local_vertex a, Local_vertex b, Local_vertex c) const
   {
-    const auto it = hash_.find(Triangle_key(a, b, c));
-    if(it == hash_.end() || !same_cyclic_order(faces_[it->second].v, a, b, c))
+    const Face_id f = hash_.find(Triangle_key(a, b, c));
+    if(f == no_face || !same_cyclic_order(faces_[f].v, a, b, c))
       return no_face;
-    return it->second;
+    return f;
   }
 
   /// The live face on the vertices {a,b,c} in either orientation, or `no_face`.
   Face_id find_unoriented(Local_vertex a, Local_vertex b, Local_vertex c) const
   {
-    const auto it = hash_.find(Triangle_key(a, b, c));
-    return it == hash_.end() ? no_face : it->second;
+    return hash_.find(Triangle_key(a, b, c));
   }
 
   /// Puts `f` back in the queue after a failure: it comes after every face that failed fewer times.
@@ -295,8 +314,8 @@ private:
   const std::vector<Point_3>& points_;
   std::vector<Face> faces_;
   std::vector<Face_id> free_;
-  std::unordered_map<Triangle_key, Face_id, Triangle_key_hash> hash_;
-  std::unordered_map<std::uint64_t, Face_id> edge_face_; // directed edge -> a face running through it
+  Open_hash_map<Triangle_key, Face_id, Triangle_key_hash, no_face> hash_;
+  Open_hash_map<std::uint64_t, Face_id, Edge_key_hash, no_face> edge_face_; // directed edge -> a face through it
   Queue queue_;
   Dynamic_box_octree octree_;
   std::size_t alive_ = 0;

@@ -28,6 +28,8 @@ class Mesh_optimization
 public:
   /// Tetrahedra with a mean ratio below this get flips tried around them.
   static constexpr double poor_quality = 0.5;
+  /// The interior vertices of tetrahedra with a mean ratio below this get smoothed.
+  static constexpr double fair_quality = 0.7;
 
   explicit Mesh_optimization(Fill_state<GT>& s) : s_(s), flips_(s), smoothing_(s) {}
 
@@ -35,8 +37,19 @@ public:
   {
     for(int pass = 0; pass < passes; ++pass) {
       const std::size_t flipped = flip_poor_tetrahedra();
+      // Smoothing where it can matter: the interior vertices of tetrahedra below `fair_quality`.
+      std::vector<char> listed(s_.points.size(), 0);
+      std::vector<Local_vertex> to_smooth;
+      for(Tetrahedron_id t = 0; t < s_.tetrahedra.number_of_slots(); ++t)
+        if(s_.tetrahedra[t].alive && flips_.quality(s_.tetrahedra[t].v) < fair_quality)
+          for(Local_vertex u : s_.tetrahedra[t].v)
+            if(!s_.is_input_vertex(u) && !listed[u]) {
+              listed[u] = 1;
+              to_smooth.push_back(u);
+            }
+      std::sort(to_smooth.begin(), to_smooth.end());
       std::size_t moved = 0;
-      for(Local_vertex v = Local_vertex(s_.number_of_front_vertices); v < s_.points.size(); ++v)
+      for(Local_vertex v : to_smooth)
         moved += smoothing_.smooth_vertex(v);
       const std::size_t flipped_again = flip_poor_tetrahedra();
       s_.tetrahedra.compact();

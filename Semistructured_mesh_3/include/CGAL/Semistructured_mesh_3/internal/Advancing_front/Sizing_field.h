@@ -58,6 +58,17 @@ public:
   /// The graded field's slope, growth rate - 1.
   double slope() const { return slope_; }
 
+  /// An estimate of the target length at `p` from `bound` = min over nearby vertices v of
+  /// h(v) + slope |p - v|: the graded field is slope-Lipschitz, so it is within
+  /// 2 slope |p - v| of the truth, and much cheaper than the search. The user field, if
+  /// any, is evaluated at `p` itself.
+  double estimate(const Point_3& p, double bound) const
+  {
+    if(!user_)
+      return bound;
+    return (std::min)(bound, checked_user_value(p));
+  }
+
   /// The target edge length at `p`, knowing it is at most `bound` (for instance
   /// h(v) + slope |p - v| for a vertex v nearby): the search then prunes at once.
   double at(const Point_3& p, double bound) const
@@ -66,20 +77,25 @@ public:
     double best = bound;
     if(!nodes_.empty())
       search(0, x, best);
-    if(user_) {
-      const double u = user_(p);
-      if(!(u > 0) || !std::isfinite(u)) {
-        std::ostringstream m;
-        m << "fill_with_tetrahedra: option sizing_field returned " << u << " at (" << x.x << ", " << x.y << ", "
-          << x.z << "); it must return a positive finite length";
-        throw Input_error(m.str());
-      }
-      best = (std::min)(best, u);
-    }
+    if(user_)
+      best = (std::min)(best, checked_user_value(p));
     return best;
   }
 
 private:
+  double checked_user_value(const Point_3& p) const
+  {
+    const double u = user_(p);
+    if(!(u > 0) || !std::isfinite(u)) {
+      const Vector3 x = Vector3::of(p);
+      std::ostringstream m;
+      m << "fill_with_tetrahedra: option sizing_field returned " << u << " at (" << x.x << ", " << x.y << ", " << x.z
+        << "); it must return a positive finite length";
+      throw Input_error(m.str());
+    }
+    return u;
+  }
+
   struct Sample
   {
     Vector3 position;
