@@ -4,14 +4,21 @@
 // with the tetrahedra, the time and the dihedral angles.
 //
 // usage: fill_vs_peers CASE OUTPUT_DIRECTORY [REPEATS]
-//   CASE: sphere-3 | sphere-4 | sphere-5 | cube-N | sphere-in-box | graded
+//   CASE: sphere-3 | sphere-4 | sphere-5 | cube-N | sphere-in-box | graded |
+//         layered-sphere | cylinder-channel
 //   REPEATS: fill the front this many times and report the fastest (default 1)
+// The time is the processor time of the fill (std::clock), so that other work on a
+// shared machine does not count; the peers are timed the same way by fill_vs_peers.py.
+// layered-sphere and cylinder-channel are the fronts the full pipeline hands over: the
+// tops of 10 prism layers (first height 1e-3 diameters, ratio 1.2) on a sphere in a box,
+// and on a cylinder spanning a channel with the floor and ceiling conforming to them.
 #include <CGAL/Semistructured_mesh_3/fill_with_tetrahedra.h>
 
 #include "fill_test_fronts.h"
 
 #include <array>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -54,6 +61,21 @@ bool make_case(const std::string& name, Case& c)
     shell();
     fill_test::add_box(c.mesh, c.front, {{-0.05, -0.05, -0.05}}, {{0.05, 0.05, 0.05}}, {{5, 5, 5}}, false);
     c.holes.push_back(Point(0, 0, 0));
+  } else if(name == "layered-sphere") {
+    const double diameter = 1.0;
+    const double thickness = fill_test::layer_stack_thickness(1e-3 * diameter, 1.2, 10);
+    shell();
+    fill_test::add_box(c.mesh, c.front, {{-5, -5, -5}}, {{5, 5, 5}}, {{4, 4, 4}});
+    shell();
+    fill_test::add_sphere(c.mesh, c.front, Point(0, 0, 0), 0.5 * diameter + thickness, 4, false);
+    c.holes.push_back(Point(0, 0, 0));
+  } else if(name == "cylinder-channel") {
+    const double diameter = 1.0;
+    shell();
+    fill_test::add_layered_cylinder_in_channel(c.mesh, c.front, diameter,
+                                               fill_test::layer_stack_thickness(1e-3 * diameter, 1.2, 10), 96, 4.0,
+                                               2.0);
+    c.holes.push_back(Point(0, 0, 1.0));
   } else
     return false;
   return true;
@@ -121,12 +143,17 @@ int main(int argc, char** argv)
   }
   write_files(c, directory + "/" + name);
   SSM::Fill_report best;
+  double best_seconds = 0;
   for(int r = 0; r < repeats; ++r) {
     Mesh mesh = c.mesh;
     try {
+      const std::clock_t start = std::clock();
       const SSM::Fill_report report = SSM::fill_with_tetrahedra(mesh, c.front);
-      if(r == 0 || report.seconds_total < best.seconds_total)
+      const double seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
+      if(r == 0 || seconds < best_seconds) {
         best = report;
+        best_seconds = seconds;
+      }
     } catch(const SSM::Error& e) {
       std::printf("{\"case\": \"%s\", \"error\": \"%s\"}\n", name.c_str(), e.what());
       return 1;
@@ -136,9 +163,10 @@ int main(int argc, char** argv)
                           double(6 * best.number_of_tetrahedra);
   std::printf("{\"case\": \"%s\", \"front_faces\": %zu, \"shells\": %zu, \"tetrahedra\": %zu, \"seconds\": %.6f, "
               "\"seconds_front\": %.6f, \"seconds_closure\": %.6f, \"seconds_optimization\": %.6f, "
-              "\"min_dihedral\": %.4f, \"mean_dihedral\": %.4f, \"below_20\": %.6f, \"retreats\": %zu}\n",
-              name.c_str(), best.number_of_front_faces, best.number_of_shells, best.number_of_tetrahedra,
-              best.seconds_total, best.seconds_advancing_front, best.seconds_closure, best.seconds_optimization,
-              best.minimum_dihedral_angle, best.mean_dihedral_angle, below_20, best.number_of_retreats);
+              "\"min_dihedral\": %.4f, \"mean_dihedral\": %.4f, \"below_20\": %.6f, \"retreats\": %zu, "
+              "\"wall_seconds\": %.6f}\n",
+              name.c_str(), best.number_of_front_faces, best.number_of_shells, best.number_of_tetrahedra, best_seconds,
+              best.seconds_advancing_front, best.seconds_closure, best.seconds_optimization,
+              best.minimum_dihedral_angle, best.mean_dihedral_angle, below_20, best.number_of_retreats, best.seconds_total);
   return 0;
 }

@@ -3,15 +3,17 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Compares fill_with_tetrahedra() with TetGen (-pYq1.4: boundary kept, radius-edge
 ratio 1.4) and Gmsh's HXT and Delaunay 3D (one thread), on the same fronts in the
-same run. Prints a markdown table (tetrahedra, seconds, tetrahedra per second, worst
-and mean dihedral angle, share of angles under 20 degrees) and the ratios.
+same run. Prints a markdown table (tetrahedra, processor seconds, tetrahedra per
+second, worst and mean dihedral angle, share of angles under 20 degrees) and the ratios.
 
 usage: fill_vs_peers.py --driver PATH/TO/fill_vs_peers [--cases sphere-4 ...] [--repeats N]
 
 The driver (benchmark/fill_vs_peers.cpp, built with -DSSM3_BUILD_BENCHMARKS=ON)
 writes each front as .smesh (TetGen) and .stl (Gmsh, one solid per shell) and
-fills it itself. Times are those of the volume meshing alone: TetGen's total
-minus its output time, Gmsh's generate(3), our Fill_report total. Needs tetgen on
+fills it itself. Times are processor times (so other work on a shared machine does
+not count) of the volume meshing alone: TetGen's total minus its output time (TetGen
+times itself with clock()), Gmsh's generate(3) (time.process_time, one thread), our
+fill_with_tetrahedra() call (std::clock in the driver). Needs tetgen on
 the PATH and the gmsh and numpy Python modules.
 """
 import argparse
@@ -71,9 +73,9 @@ def run_gmsh(stem, algorithm, front_faces, repeats):
         gmsh.model.geo.addVolume(loops)
         gmsh.model.geo.synchronize()
         gmsh.option.setNumber("Mesh.Algorithm3D", algorithm)
-        start = time.perf_counter()
+        start = time.process_time()
         gmsh.model.mesh.generate(3)
-        seconds = time.perf_counter() - start
+        seconds = time.process_time() - start
         node_tags, coordinates, _ = gmsh.model.mesh.getNodes()
         types, _, element_nodes = gmsh.model.mesh.getElements(3)
         triangle_types, _, triangle_nodes = gmsh.model.mesh.getElements(2)
@@ -92,7 +94,8 @@ def run_gmsh(stem, algorithm, front_faces, repeats):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--driver", required=True, help="the fill_vs_peers program")
-    parser.add_argument("--cases", nargs="*", default=["sphere-4", "sphere-5", "cube-24", "sphere-in-box", "graded"])
+    parser.add_argument("--cases", nargs="*", default=["sphere-4", "sphere-5", "cube-24", "sphere-in-box", "graded",
+                                                         "layered-sphere", "cylinder-channel"])
     parser.add_argument("--repeats", type=int, default=3, help="runs per mesher and case; the fastest counts")
     args = parser.parse_args()
     if shutil.which("tetgen") is None:
@@ -114,7 +117,7 @@ def main():
             results["gmsh Delaunay"] = run_gmsh(stem, 1, ours["front_faces"], args.repeats)
             rows.append((case, ours["front_faces"], results))
 
-    print("| case | front faces | mesher | tetrahedra | seconds | tetrahedra/s | min dihedral | mean dihedral | < 20 deg |")
+    print("| case | front faces | mesher | tetrahedra | CPU seconds | tetrahedra/s | min dihedral | mean dihedral | < 20 deg |")
     print("|---|---|---|---|---|---|---|---|---|")
     for case, faces, results in rows:
         for name, (tets, seconds, (worst, mean, below)) in results.items():

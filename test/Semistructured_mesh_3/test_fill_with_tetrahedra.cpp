@@ -216,6 +216,56 @@ TEST(FillWithTetrahedra, StronglyGradedFront)
   EXPECT_GT(f.report.minimum_dihedral_angle, 1.0);
 }
 
+TEST(FillWithTetrahedra, PrismTopsAroundACylinderInAChannel)
+{
+  // The front the pipeline hands over: the tops of 10 prism layers (first height 1e-3
+  // diameters, ratio 1.2) on a cylinder spanning a channel 6 diameters wide and one high,
+  // and the floor, ceiling and side walls triangulated to conform to them. Faces of a
+  // twentieth of a diameter at the layers meet faces ten times larger at the walls, and
+  // the floor meets the prism tops at a right angle all around.
+  Mesh m;
+  Front front;
+  const double diameter = 1.0;
+  const double thickness = fill_test::layer_stack_thickness(1e-3 * diameter, 1.2, 10);
+  fill_test::add_layered_cylinder_in_channel(m, front, diameter, thickness, 64, 3.0, 1.0);
+  ASSERT_GT(front.size(), 5000u);
+  const Filled f = fill(m, front);
+  expect_valid_fill(f.before, f.after, f.front, f.report);
+  EXPECT_EQ(f.report.number_of_shells, 1u);
+  EXPECT_GT(f.report.minimum_dihedral_angle, 5.0);
+}
+
+TEST(FillWithTetrahedra, ReportPrintsTheDihedralAngleHistogram)
+{
+  Mesh m;
+  Front front;
+  fill_test::add_box(m, front, {{0, 0, 0}}, {{1, 1, 1}}, {{4, 4, 4}});
+  const Filled f = fill(m, front);
+  std::ostringstream printed;
+  SSM::print_report(printed, f.report);
+  const std::string text = printed.str();
+  // One row per 10 degree bin, each with its count; the counts add up to six per tetrahedron.
+  std::size_t rows = 0, sum = 0;
+  std::istringstream lines(text);
+  for(std::string line; std::getline(lines, line);) {
+    unsigned low = 0, high = 0;
+    std::size_t count = 0;
+    char dash = 0;
+    std::istringstream row(line);
+    if(row >> low >> dash >> high >> count && dash == '-' && high == low + 10) {
+      EXPECT_EQ(count, f.report.dihedral_angle_histogram[low / 10]) << line;
+      ++rows;
+      sum += count;
+    }
+  }
+  EXPECT_EQ(rows, 18u) << text;
+  EXPECT_EQ(sum, 6 * f.report.number_of_tetrahedra) << text;
+  EXPECT_NE(text.find("dihedral angles: min"), std::string::npos) << text;
+  std::ostringstream streamed;
+  streamed << f.report;
+  EXPECT_EQ(streamed.str(), text);
+}
+
 TEST(FillWithTetrahedra, SchoenhardtPrismNeedsAnInteriorPoint)
 {
   for(double twist : {10.0, 30.0, 50.0}) {

@@ -4,7 +4,8 @@
 //
 // Closed triangulated fronts made in code, for the tests and the benchmark of
 // fill_with_tetrahedra(): boxes, icospheres, a Schoenhardt prism, random
-// star-shaped polyhedra and random bumpy tori. Each generator appends its
+// star-shaped polyhedra, random bumpy tori, and the front left around prism
+// layers on a cylinder spanning a channel. Each generator appends its
 // points to a Hybrid_mesh_3 and its triangles to a front, oriented outward
 // (or inward, for a body inside a far field).
 
@@ -13,6 +14,7 @@
 
 #include <CGAL/Hybrid_mesh_3.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -196,6 +198,117 @@ inline void add_random_torus(Mesh& mesh, Front& front, std::uint64_t seed, int a
       front.push_back({{at(i, j), at(i + 1, j), at(i + 1, j + 1)}});
       front.push_back({{at(i, j), at(i + 1, j + 1), at(i, j + 1)}});
     }
+}
+
+/// The total thickness of `layers` prism layers, the first `first_layer_height` thick,
+/// each `growth_ratio` times the one below.
+inline double layer_stack_thickness(double first_layer_height, double growth_ratio, int layers)
+{
+  return first_layer_height * (std::pow(growth_ratio, layers) - 1.0) / (growth_ratio - 1.0);
+}
+
+/// The front left for the tetrahedra around a cylinder (a viscous wall) of `diameter`
+/// that spans a channel [-half_width, half_width]^2 x [0, height] from floor to ceiling,
+/// once the prism layers on the cylinder (`layer_thickness` in all) are built: the prism
+/// tops, a cylinder of radius diameter / 2 + layer_thickness with `around` vertices per
+/// ring, and the channel's floor, ceiling and side walls, triangulated to conform to the
+/// prism tops' end rings. Floor and ceiling are rings of geometrically growing radius
+/// (edges grow from the prism-top size to about half_width * 2 pi / around), blended into
+/// the square; every triangle is close to equilateral. One shell, oriented out of the
+/// region to fill. `around` must be a multiple of 8 (the square's corners are vertices).
+inline void add_layered_cylinder_in_channel(Mesh& mesh, Front& front, double diameter, double layer_thickness,
+                                            int around, double half_width, double height)
+{
+  const double pi = 3.14159265358979323846;
+  const double top_radius = 0.5 * diameter + layer_thickness, step = 2.0 * pi / around;
+  // Staggered rows half a step apart are near-equilateral at a spacing of sqrt(3)/2 steps.
+  const double row_spacing = 0.5 * std::sqrt(3.0) * step;
+  const int rows = 2 * (std::max)(1, int(std::lround(height / (row_spacing * top_radius) / 2.0)));
+  const int rings = 2 * (std::max)(1, int(std::lround(std::log(half_width / top_radius) / std::log1p(row_spacing) / 2.0)));
+  const int wall_rows = (std::max)(1, int(std::lround(height / (1.3 * half_width * step))));
+  const double growth = std::pow(half_width / top_radius, 1.0 / rings);
+
+  // Floor and ceiling: ring k, vertex j at angle step * (j + k / 2); the same angles on both.
+  auto ring_point = [&](int k, int j, double z) {
+    const double theta = step * (j + 0.5 * k), c = std::cos(theta), s = std::sin(theta);
+    const double radius = k == rings ? half_width : top_radius * std::pow(growth, k);
+    const double blend = std::pow((radius - top_radius) / (half_width - top_radius), 2.0);
+    const double to_square = 1.0 / (std::max)(std::abs(c), std::abs(s));
+    double x = radius * (c * (1.0 - blend + blend * to_square)), y = radius * (s * (1.0 - blend + blend * to_square));
+    if(k == rings) { // exactly on the side walls, and exactly at the corners
+      if(std::abs(std::abs(c) - std::abs(s)) < 1e-9)
+        x = std::copysign(half_width, c), y = std::copysign(half_width, s);
+      else if(std::abs(c) > std::abs(s))
+        x = std::copysign(half_width, c);
+      else
+        y = std::copysign(half_width, s);
+    }
+    return Point(x, y, z);
+  };
+  std::vector<std::vector<Index>> floor(std::size_t(rings + 1)), ceiling(std::size_t(rings + 1));
+  for(int k = 0; k <= rings; ++k)
+    for(int j = 0; j < around; ++j) {
+      floor[std::size_t(k)].push_back(mesh.add_vertex(ring_point(k, j, 0.0)));
+      ceiling[std::size_t(k)].push_back(mesh.add_vertex(ring_point(k, j, height)));
+    }
+  auto at = [&](const std::vector<Index>& ring, int j) { return ring[std::size_t((j % around + around) % around)]; };
+  for(int k = 0; k < rings; ++k)
+    for(int j = 0; j < around; ++j) {
+      // a_j, a_j+1 on ring k; b_j on ring k + 1 between them. Counterclockwise seen from
+      // above, then outward radially: the normal points down, out of the channel.
+      const auto& a = floor[std::size_t(k)];
+      const auto& b = floor[std::size_t(k + 1)];
+      add_triangle(front, at(a, j), at(a, j + 1), at(b, j), true);
+      add_triangle(front, at(b, j), at(a, j + 1), at(b, j + 1), true);
+      const auto& c = ceiling[std::size_t(k)];
+      const auto& d = ceiling[std::size_t(k + 1)];
+      add_triangle(front, at(c, j), at(c, j + 1), at(d, j), false);
+      add_triangle(front, at(d, j), at(c, j + 1), at(d, j + 1), false);
+    }
+
+  // The prism tops: row m at height * m / rows, vertex j at angle step * (j + m / 2); row 0
+  // is the floor's ring 0, row `rows` (an even number of half steps on) the ceiling's.
+  std::vector<Index> below = floor[0];
+  for(int m = 1; m <= rows; ++m) {
+    std::vector<Index> above;
+    for(int j = 0; j < around; ++j) {
+      if(m == rows)
+        above.push_back(at(ceiling[0], j + rows / 2));
+      else {
+        const double theta = step * (j + 0.5 * m);
+        above.push_back(mesh.add_vertex(
+          Point(top_radius * std::cos(theta), top_radius * std::sin(theta), height * double(m) / rows)));
+      }
+    }
+    for(int j = 0; j < around; ++j) {
+      // The normal points into the cylinder, out of the region.
+      add_triangle(front, at(below, j), at(above, j), at(below, j + 1), true);
+      add_triangle(front, at(above, j), at(above, j + 1), at(below, j + 1), true);
+    }
+    below.swap(above);
+  }
+
+  // Side walls: `wall_rows` rows above the outer ring. The corners are vertices of it, so
+  // no quadrilateral between consecutive columns bends round one.
+  const auto& outer = floor[std::size_t(rings)];
+  const auto& outer_top = ceiling[std::size_t(rings)];
+  std::vector<std::vector<Index>> column(static_cast<std::size_t>(around)); // column[j][n]: above outer vertex j, row n
+  for(int j = 0; j < around; ++j) {
+    const Point& p = mesh.point(outer[std::size_t(j)]);
+    column[std::size_t(j)].push_back(outer[std::size_t(j)]);
+    for(int n = 1; n < wall_rows; ++n)
+      column[std::size_t(j)].push_back(mesh.add_vertex(Point(p.x(), p.y(), height * double(n) / wall_rows)));
+    column[std::size_t(j)].push_back(outer_top[std::size_t(j)]);
+  }
+  for(int j = 0; j < around; ++j) {
+    const auto& here = column[std::size_t(j)];
+    const auto& next = column[std::size_t((j + 1) % around)];
+    for(std::size_t n = 0; n < std::size_t(wall_rows); ++n) {
+      // Counterclockwise seen from above, then up: the normal points out of the channel.
+      add_triangle(front, here[n], next[n], next[n + 1], true);
+      add_triangle(front, here[n], next[n + 1], here[n + 1], true);
+    }
+  }
 }
 
 } // namespace fill_test

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstddef>
+#include <iomanip>
 #include <ostream>
 
 namespace CGAL {
@@ -71,8 +72,10 @@ struct Fill_report
 };
 
 /// \ingroup PkgSemistructuredMesh3Ref
-/// Writes `r` as a table for people.
-inline std::ostream& operator<<(std::ostream& os, const Fill_report& r)
+/// Prints `r` for people (the command-line program's summary of the fill): counts,
+/// closure effort, optimisation, dihedral angles with their histogram as an aligned
+/// table (10 degree bins, count and share of all angles), and the time per phase.
+inline void print_report(std::ostream& os, const Fill_report& r)
 {
   os << "front: " << r.number_of_front_faces << " faces, " << r.number_of_front_vertices << " vertices, "
      << r.number_of_shells << " shell(s), volume " << r.region_volume << "\n"
@@ -83,12 +86,31 @@ inline std::ostream& operator<<(std::ostream& os, const Fill_report& r)
      << "optimisation: " << r.number_of_flips_2_3 << " 2-3, " << r.number_of_flips_3_2 << " 3-2, "
      << r.number_of_flips_4_4 << " 4-4 flips, " << r.number_of_smoothing_moves << " smoothing moves\n"
      << "dihedral angles: min " << r.minimum_dihedral_angle << ", mean " << r.mean_dihedral_angle << ", max "
-     << r.maximum_dihedral_angle << "\n  histogram (10 degree bins):";
+     << r.maximum_dihedral_angle << "\n";
+  std::size_t total = 0;
   for(std::size_t c : r.dihedral_angle_histogram)
-    os << ' ' << c;
-  os << "\ntime (s): checks " << r.seconds_input_checks << ", sizing " << r.seconds_sizing << ", front "
+    total += c;
+  const std::ios_base::fmtflags flags = os.flags();
+  const std::streamsize precision = os.precision();
+  os << "  degrees      angles   share\n";
+  for(std::size_t i = 0; i < r.dihedral_angle_histogram.size(); ++i) {
+    const std::size_t c = r.dihedral_angle_histogram[i];
+    os << "  " << std::setw(3) << 10 * i << "-" << std::left << std::setw(3) << 10 * (i + 1) << std::right
+       << std::setw(12) << c << std::setw(7) << std::fixed << std::setprecision(2)
+       << (total > 0 ? 100.0 * double(c) / double(total) : 0.0) << "%\n";
+    os.flags(flags);
+    os.precision(precision);
+  }
+  os << "time (s): checks " << r.seconds_input_checks << ", sizing " << r.seconds_sizing << ", front "
      << r.seconds_advancing_front << ", closure " << r.seconds_closure << ", optimisation "
      << r.seconds_optimization << ", total " << r.seconds_total << "\n";
+}
+
+/// \ingroup PkgSemistructuredMesh3Ref
+/// Writes `r` as `print_report()` does.
+inline std::ostream& operator<<(std::ostream& os, const Fill_report& r)
+{
+  print_report(os, r);
   return os;
 }
 
