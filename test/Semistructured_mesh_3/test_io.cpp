@@ -385,8 +385,10 @@ TEST(WriteMesh, DispatchesOnTheExtension)
   const std::string unknown = input_error_of([&] { SIO::write_mesh(output_dir + "/io_mesh.xyz", mesh); });
   EXPECT_NE(unknown.find("'.xyz'"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find(".vtu .msh .su2 .mesh"), std::string::npos) << unknown;
-  const std::string none = input_error_of([&] { SIO::write_mesh(output_dir + "/io_mesh", mesh); });
-  EXPECT_NE(none.find("no extension"), std::string::npos) << none;
+  // No extension: a folder, written as an OpenFOAM case (tested in test_write_OpenFOAM).
+  SIO::write_mesh(output_dir + "/io_mesh", mesh);
+  EXPECT_NE(file_contents(output_dir + "/io_mesh/constant/polyMesh/boundary").find("polyBoundaryMesh"), std::string::npos)
+    << "no OpenFOAM case";
   const std::string missing_folder = output_dir + "/io_no_such_folder/mesh.vtu";
   const std::string unopenable = input_error_of([&] { SIO::write_mesh(missing_folder, mesh); });
   EXPECT_NE(unopenable.find(missing_folder), std::string::npos) << unopenable;

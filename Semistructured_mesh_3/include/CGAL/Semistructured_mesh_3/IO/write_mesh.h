@@ -10,6 +10,7 @@
 #include <CGAL/Hybrid_mesh_3.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/IO/Point_data.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_OpenFOAM.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_SU2.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_VTU.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_gmsh.h>
@@ -31,6 +32,8 @@ struct Write_options
   Gmsh_version gmsh_version = Gmsh_version::v4_1;
   /// Per-vertex arrays stored in a `.vtu` file (ignored by the other formats).
   std::vector<Point_data> point_data;
+  /// Patches written as walls in an OpenFOAM polyMesh (see `OpenFOAM_options`).
+  std::vector<std::string> openfoam_wall_patches;
 };
 
 /// \ingroup PkgSemistructuredMesh3IO
@@ -44,7 +47,9 @@ inline const char* supported_mesh_extensions()
 /// Writes `mesh` to `filename` in the format its extension names (case
 /// ignored): `.vtu` `write_VTU()`, `.msh` `write_gmsh()` (version
 /// `options.gmsh_version`, 4.1 by default), `.su2` `write_SU2()`, `.mesh`
-/// `write_medit()`.
+/// `write_medit()`. A name with no extension, ending in `/` or naming a
+/// `polyMesh` folder is a folder: `write_OpenFOAM()` (walls
+/// `options.openfoam_wall_patches`).
 ///
 /// \throws Input_error naming the extension and the supported ones if the
 /// extension is unknown, and the errors of the writer it calls.
@@ -60,7 +65,11 @@ void write_mesh(const std::string& filename, const Hybrid_mesh_3<GT>& mesh,
   std::string lower = extension;
   for(char& c : lower)
     c = char(std::tolower(static_cast<unsigned char>(c)));
-  if(lower == ".vtu")
+  const bool folder = extension.empty() || filename.back() == '/' || filename.back() == '\\' ||
+                      (slash == std::string::npos ? filename : filename.substr(slash + 1)) == "polyMesh";
+  if(folder)
+    write_OpenFOAM(filename, mesh, OpenFOAM_options{options.openfoam_wall_patches});
+  else if(lower == ".vtu")
     write_VTU(filename, mesh, options.point_data);
   else if(lower == ".msh")
     write_gmsh(filename, mesh, options.gmsh_version);
@@ -69,9 +78,8 @@ void write_mesh(const std::string& filename, const Hybrid_mesh_3<GT>& mesh,
   else if(lower == ".mesh")
     write_medit(filename, mesh);
   else
-    throw Input_error("write_mesh: '" + filename + "': " +
-                      (extension.empty() ? std::string("no extension") : "unknown extension '" + extension + "'") +
-                      "; supported: " + supported_mesh_extensions());
+    throw Input_error("write_mesh: '" + filename + "': unknown extension '" + extension +
+                      "'; supported: " + supported_mesh_extensions() + ", or a folder for OpenFOAM");
 }
 
 } // namespace IO
