@@ -7,10 +7,14 @@
 // and remove faces all the time and their sizes span decades (prism tops next to
 // a far field), which rules out a uniform grid and CGAL's static AABB tree.
 //
-// A box lives in the deepest node whose cell is at least as large as the box and
-// holds its centre; the node's loose bounds (its cell grown by half a cell on
-// every side) then contain the box. Box comparisons are on the doubles
-// themselves, so "these boxes are disjoint" is an exact statement.
+// A box lives in the deepest node whose cell is at least twice as large as the
+// box and holds its centre; the node's loose bounds (its cell grown by
+// `loose_margin` of a cell on every side, stored in the node) then contain the
+// box. Insertion checks that containment on the stored bounds, and a box that
+// rounding puts outside goes to the parent, up to the root, whose boxes every
+// query tests; a query enters a node only if it meets the stored bounds. All
+// comparisons are on the doubles themselves, so a stored box that meets the
+// query is always found and "these boxes are disjoint" is an exact statement.
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_DYNAMIC_BOX_OCTREE_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_DYNAMIC_BOX_OCTREE_H
@@ -108,8 +112,11 @@ public:
       std::int32_t child = node.child[octant];
       if(child < 0) {
         Node c;
-        for(int i = 0; i < 3; ++i)
+        for(int i = 0; i < 3; ++i) {
           c.corner[i] = node.corner[i] + ((octant >> i) & 1 ? half : 0.0);
+          c.loose.min[i] = c.corner[i] - loose_margin * half;
+          c.loose.max[i] = c.corner[i] + half + loose_margin * half;
+        }
         c.side = half;
         c.parent = n;
         child = std::int32_t(nodes_.size());
@@ -118,6 +125,8 @@ public:
       }
       n = child;
     }
+    while(n > 0 && !within_loose_bounds(nodes_[std::size_t(n)], box))
+      n = nodes_[std::size_t(n)].parent;
     Node& target = nodes_[std::size_t(n)];
     place_[id] = Place{n, std::uint32_t(target.items.size())};
     target.items.push_back(Item{id, box});
@@ -144,7 +153,7 @@ public:
   template <class F>
   void for_each_overlapping(const Box_3& query, F&& f) const
   {
-    if(nodes_.empty() || nodes_[0].count == 0 || !loose_bounds_overlap(nodes_[0].corner, nodes_[0].side, query))
+    if(nodes_.empty() || nodes_[0].count == 0)
       return;
     std::int32_t stack[8 * max_depth + 8];
     int top = 0;
@@ -154,33 +163,17 @@ public:
       for(const Item& item : node.items)
         if(item.box.overlaps(query))
           f(item.id);
-      // A child's bounds follow from its parent's: test them before touching the child.
-      const double half = 0.5 * node.side;
-      for(int octant = 0; octant < 8; ++octant) {
-        const std::int32_t c = node.child[octant];
-        if(c < 0)
-          continue;
-        const double corner[3] = {node.corner[0] + ((octant & 1) ? half : 0.0),
-                                  node.corner[1] + ((octant & 2) ? half : 0.0),
-                                  node.corner[2] + ((octant & 4) ? half : 0.0)};
-        if(loose_bounds_overlap(corner, half, query) && nodes_[std::size_t(c)].count > 0)
+      for(std::int32_t c : node.child)
+        if(c >= 0 && nodes_[std::size_t(c)].count > 0 && nodes_[std::size_t(c)].loose.overlaps(query))
           stack[top++] = c;
-      }
     }
   }
 
 private:
   static constexpr int max_depth = 40;
-
-  // A node's loose bounds: its cell grown by half a cell on every side.
-  static bool loose_bounds_overlap(const double* corner, double side, const Box_3& query)
-  {
-    const double margin = 0.5 * side;
-    for(int i = 0; i < 3; ++i)
-      if(query.max[i] < corner[i] - margin || corner[i] + side + margin < query.min[i])
-        return false;
-    return true;
-  }
+  // A box below the root has an extent of at most half its node's side and its centre
+  // in the cell, so it lies within a quarter cell of it; the rest is room for rounding.
+  static constexpr double loose_margin = 0.3;
 
   struct Item
   {
@@ -195,6 +188,7 @@ private:
     std::int32_t parent = -1;
     std::int32_t child[8] = {-1, -1, -1, -1, -1, -1, -1, -1};
     std::uint32_t count = 0; // boxes in this subtree
+    Box_3 loose;             // the cell grown by loose_margin cells (unused at the root)
     std::vector<Item> items;
   };
 
@@ -203,6 +197,15 @@ private:
     std::int32_t node = -1;
     std::uint32_t position = 0;
   };
+
+  // A node's stored loose bounds hold the box: the query test on them is then exact.
+  static bool within_loose_bounds(const Node& node, const Box_3& box)
+  {
+    for(int i = 0; i < 3; ++i)
+      if(box.min[i] < node.loose.min[i] || node.loose.max[i] < box.max[i])
+        return false;
+    return true;
+  }
 
   std::vector<Node> nodes_;
   std::vector<Place> place_;
