@@ -1,0 +1,213 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Prism_layer_report: what remove_invalid_prisms() achieved, per viscous
+// patch (prisms kept, removed and why, layer coverage, thickness reached,
+// worst quality), and the data the next stages need (the node heights, the
+// renumbering of the vertices, the wall faces left bare). print_report()
+// shows it as tables.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_PRISM_LAYER_REPORT_H
+#define CGAL_SEMISTRUCTURED_MESH_3_PRISM_LAYER_REPORT_H
+
+#include <CGAL/Hybrid_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/Quality_report.h>
+#include <CGAL/Semistructured_mesh_3/internal/Report_printing.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+
+/// \ingroup PkgSemistructuredMesh3Layers
+/// Why a prism of the inflated stack is not in the final layers.
+enum class Prism_removal_reason : int {
+  invalid_volume = 0,  ///< a tetrahedron of an admissible split is not positive (exact)
+  crossing_cell,       ///< it crosses an accepted cell of the layers (exact, front order)
+  crossing_boundary,   ///< it crosses a boundary face of the domain (exact)
+  quality,             ///< it breaks a quality bound (twist, skew, aspect ratio, split dihedral angle)
+  above_removed,       ///< a prism below it in its column was removed
+  neighbour_rings,     ///< removed with the rings of neighbours grown around a removed prism
+  stepped_front        ///< removed or collapsed (into a pyramid or tetrahedron) to make the stepped front
+};
+
+/// \ingroup PkgSemistructuredMesh3Layers
+/// Number of values of `Prism_removal_reason`.
+constexpr std::size_t number_of_prism_removal_reasons = 7;
+
+/// \ingroup PkgSemistructuredMesh3Layers
+inline const char* to_string(Prism_removal_reason reason)
+{
+  switch(reason) {
+  case Prism_removal_reason::invalid_volume: return "invalid_volume";
+  case Prism_removal_reason::crossing_cell: return "crossing_cell";
+  case Prism_removal_reason::crossing_boundary: return "crossing_boundary";
+  case Prism_removal_reason::quality: return "quality";
+  case Prism_removal_reason::above_removed: return "above_removed";
+  case Prism_removal_reason::neighbour_rings: return "neighbour_rings";
+  case Prism_removal_reason::stepped_front: return "stepped_front";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgSemistructuredMesh3Layers
+/// The layers of one viscous patch after `remove_invalid_prisms()`.
+struct Patch_layer_report
+{
+  Patch_id patch = -1;
+  std::string name;
+  std::size_t wall_faces = 0;       ///< viscous faces of the patch (prism columns)
+  std::size_t prisms_inflated = 0;  ///< `wall_faces * number_of_layers`
+  std::size_t prisms_kept = 0;      ///< prisms left unchanged
+  std::size_t pyramids = 0;         ///< cells made by collapsing one vertical edge of a prism
+  std::size_t tetrahedra = 0;       ///< cells made by collapsing two vertical edges of a prism
+  /// Prisms not kept as prisms, by the reason (indexed by `Prism_removal_reason`);
+  /// a prism collapsed into a pyramid or a tetrahedron counts under its reason too.
+  std::array<std::size_t, number_of_prism_removal_reasons> prisms_removed{};
+  std::size_t faces_with_all_layers = 0;  ///< wall faces whose column keeps all its prisms
+  std::size_t faces_with_some_layer = 0;  ///< wall faces with at least one cell above them
+  /// Per wall face: the mean height of the column's top over its wall, divided
+  /// by the same for the inflated stack (1 = the full thickness).
+  Value_statistics thickness_fraction;
+  /// The least dihedral angle (degrees) of the tetrahedra of the admissible splits of the kept cells.
+  double min_split_dihedral_angle = 180;
+  double max_prism_twist_angle = 0; ///< degrees, over the kept prisms
+  double max_prism_skew_angle = 0;  ///< degrees, over the kept prisms
+
+  std::size_t removed(Prism_removal_reason reason) const { return prisms_removed[std::size_t(reason)]; }
+  std::size_t total_removed() const
+  {
+    std::size_t n = 0;
+    for(std::size_t c : prisms_removed)
+      n += c;
+    return n;
+  }
+  /// Percentage of the wall faces with all layers.
+  double full_coverage() const { return wall_faces == 0 ? 100.0 : 100.0 * double(faces_with_all_layers) / double(wall_faces); }
+  /// Percentage of the wall faces with at least one layer.
+  double partial_coverage() const
+  {
+    return wall_faces == 0 ? 100.0 : 100.0 * double(faces_with_some_layer) / double(wall_faces);
+  }
+};
+
+/// \ingroup PkgSemistructuredMesh3Layers
+///
+/// What `remove_invalid_prisms()` found and did.
+///
+/// Besides the figures, it carries what the stages after it need, since the
+/// vertices of `Layer_stack::mesh` are renumbered (the vertices no cell uses
+/// any more are dropped, so that `check_mesh()` accepts the mesh):
+/// `new_vertex_index` maps the stack's numbering `k * number_of_nodes() + i`
+/// (`Layer_stack::vertex(i, k)` before the call) to the new one, or -1; and
+/// `removed_columns` are the columns left with no cell: their wall faces
+/// (`Layer_stack::surface_face_of_column`) are part of the interior front and
+/// of the final boundary, but not of `stack.mesh` (a face on no cell would be
+/// an orphan face there, and its vertices may be used by no cell).
+struct Prism_layer_report
+{
+  int number_of_layers = 0;
+  /// One entry per viscous patch, in patch id order.
+  std::vector<Patch_layer_report> patches;
+  /// Rounds of check, tag and removal until every cell passed.
+  int number_of_rounds = 0;
+  /// Cell pairs and cell-face pairs whose boxes overlapped and were decided exactly (all rounds).
+  std::size_t number_of_exact_tests = 0;
+  /// Seconds spent in the checks (all rounds).
+  double check_seconds = 0;
+  /// The largest aspect ratio of a triangle of the front the layers expose
+  /// (longest edge over the height onto it, times sqrt(3)/2: 1 for an
+  /// equilateral triangle).
+  double max_front_aspect_ratio = 0;
+  /// Per node: the layer its column of vertices reaches (0 = the wall).
+  std::vector<int> node_height;
+  /// Per vertex of the inflated stack: its index in the final `stack.mesh`, or -1 if it was dropped.
+  std::vector<std::int64_t> new_vertex_index;
+  /// The columns (indices into `Layer_stack::surface_face_of_column`) left with no cell.
+  std::vector<std::size_t> removed_columns;
+
+  /// The sums over the patches (`patch == -1`, `name == "all"`).
+  Patch_layer_report total() const
+  {
+    Patch_layer_report t;
+    t.name = "all";
+    for(const Patch_layer_report& p : patches) {
+      t.wall_faces += p.wall_faces;
+      t.prisms_inflated += p.prisms_inflated;
+      t.prisms_kept += p.prisms_kept;
+      t.pyramids += p.pyramids;
+      t.tetrahedra += p.tetrahedra;
+      for(std::size_t r = 0; r < number_of_prism_removal_reasons; ++r)
+        t.prisms_removed[r] += p.prisms_removed[r];
+      t.faces_with_all_layers += p.faces_with_all_layers;
+      t.faces_with_some_layer += p.faces_with_some_layer;
+      t.thickness_fraction.merge(p.thickness_fraction);
+      t.min_split_dihedral_angle = (std::min)(t.min_split_dihedral_angle, p.min_split_dihedral_angle);
+      t.max_prism_twist_angle = (std::max)(t.max_prism_twist_angle, p.max_prism_twist_angle);
+      t.max_prism_skew_angle = (std::max)(t.max_prism_skew_angle, p.max_prism_skew_angle);
+    }
+    return t;
+  }
+};
+
+/// \ingroup PkgSemistructuredMesh3Layers
+///
+/// Prints `report` for people: per viscous patch and in total, the cells kept,
+/// the prisms removed by reason, the coverage, the thickness reached and the
+/// worst quality, as aligned tables.
+inline void print_report(std::ostream& out, const Prism_layer_report& report)
+{
+  using internal::format_count;
+  using internal::format_number;
+  auto percent = [](double value) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(1) << value << " %";
+    return s.str();
+  };
+  std::vector<Patch_layer_report> rows = report.patches;
+  rows.push_back(report.total());
+  out << "Prism layers: " << report.number_of_layers << " layers, " << report.number_of_rounds
+      << " rounds of checks (" << report.number_of_exact_tests << " exact tests, " << format_number(report.check_seconds)
+      << " s)\n";
+  internal::Text_table cells({"patch", "wall faces", "prisms", "kept", "pyramids", "tetrahedra", "all layers",
+                              "some layer", "thickness min", "thickness mean"});
+  for(const Patch_layer_report& p : rows)
+    cells.add({p.name, format_count(p.wall_faces), format_count(p.prisms_inflated), format_count(p.prisms_kept),
+               format_count(p.pyramids), format_count(p.tetrahedra), percent(p.full_coverage()),
+               percent(p.partial_coverage()), internal::format_min(p.thickness_fraction),
+               internal::format_mean(p.thickness_fraction)});
+  cells.print(out);
+  out << "Prisms removed, by reason\n";
+  std::vector<std::string> header{"patch"};
+  for(std::size_t r = 0; r < number_of_prism_removal_reasons; ++r)
+    header.push_back(to_string(Prism_removal_reason(r)));
+  internal::Text_table removed(header);
+  for(const Patch_layer_report& p : rows) {
+    std::vector<std::string> row{p.name};
+    for(std::size_t r = 0; r < number_of_prism_removal_reasons; ++r)
+      row.push_back(format_count(p.prisms_removed[r]));
+    removed.add(row);
+  }
+  removed.print(out);
+  out << "Worst quality of the cells kept\n";
+  internal::Text_table quality({"patch", "min split dihedral (deg)", "max twist (deg)", "max skew (deg)"});
+  for(const Patch_layer_report& p : rows)
+    quality.add({p.name, format_number(p.min_split_dihedral_angle), format_number(p.max_prism_twist_angle),
+                 format_number(p.max_prism_skew_angle)});
+  quality.print(out);
+  out << "Front: worst triangle aspect ratio " << format_number(report.max_front_aspect_ratio) << ", "
+      << report.removed_columns.size() << " wall faces left bare\n";
+}
+
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_PRISM_LAYER_REPORT_H

@@ -1,0 +1,235 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The driver of remove_invalid_prisms(): rounds of the front-ordered check
+// (crossing_search.h), tag growth (grow_tags.h), stepped front
+// (stepped_front.h) and collapse (collapse_columns.h) until every cell
+// passes; then the layer region is written back (write_layer_region.h) and
+// the report made (layer_report.h).
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_PRISM_LAYER_CLEANER_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_PRISM_LAYER_CLEANER_H
+
+#include <CGAL/Semistructured_mesh_3/Brep.h>
+#include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/Layer_stack.h>
+#include <CGAL/Semistructured_mesh_3/Prism_layer_report.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/crossing_search.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/grow_tags.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/layer_report.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/stepped_front.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/write_layer_region.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+namespace Prism_checks {
+
+struct Removal_settings
+{
+  Quality_bounds bounds;
+  int neighbour_rings = 1;
+  int max_layer_step = 1;
+  bool parallel = true;
+};
+
+template <class K>
+class Prism_layer_cleaner
+{
+  using Point_3 = typename K::Point_3;
+  using Search = Crossing_search<K>;
+
+public:
+  Prism_layer_cleaner(Layer_stack<K>& stack, const Brep<K>& brep, const Classified_surface_mesh<K>& surface,
+                      const Removal_settings& settings)
+    : stack_(stack), brep_(brep), surface_(surface), settings_(settings)
+  {
+  }
+
+  Prism_layer_report run()
+  {
+    read_columns();
+    const int top = stack_.number_of_layers;
+    const std::size_t n = stack_.number_of_nodes();
+    height_.assign(n, top);
+    const Stack_numbering numbering{n, &height_};
+    Column_history history;
+    history.tag_layer.assign(columns_.size(), top + 1);
+    history.tag_reason.assign(columns_.size(), Prism_removal_reason::invalid_volume);
+    history.ring_layer.assign(columns_.size(), top + 1);
+
+    Search search(stack_.mesh.points(), n, sliding_, domain_faces(), settings_.parallel);
+    Prism_layer_report report;
+    report.number_of_layers = top;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<Layer_cell> cells;
+    for(;;) {
+      ++report.number_of_rounds;
+      cells.clear();
+      for(int k = 1; k <= top; ++k)
+        for(std::size_t c = 0; c < columns_.size(); ++c) {
+          const Layer_cell cell = collapsed_cell(columns_[c], std::uint32_t(c), k, numbering);
+          if(cell.size > 0)
+            cells.push_back(cell);
+        }
+      const std::vector<Cell_verdict> verdict = search.run(cells, columns_.size(), settings_.bounds);
+      std::vector<int> tag(columns_.size(), top + 1);
+      bool rejected = false;
+      for(std::size_t i = 0; i < cells.size(); ++i) {
+        if(verdict[i] == Cell_verdict::accepted || verdict[i] == Cell_verdict::skipped)
+          continue;
+        rejected = true;
+        const std::size_t c = cells[i].column;
+        const int k = cells[i].layer;
+        tag[c] = (std::min)(tag[c], k);
+        if(k < history.tag_layer[c]) {
+          history.tag_layer[c] = k;
+          history.tag_reason[c] = reason_of(verdict[i]);
+        }
+      }
+      if(!rejected)
+        break;
+      std::vector<int> grown = tag;
+      grow_tags(columns_, n, settings_.neighbour_rings, grown);
+      for(std::size_t c = 0; c < columns_.size(); ++c)
+        if(grown[c] < tag[c])
+          history.ring_layer[c] = (std::min)(history.ring_layer[c], grown[c]);
+      const std::vector<int> before = height_;
+      lower_node_heights(columns_, inner_edges_, grown, neighbors_, settings_.max_layer_step, top, height_);
+      if(height_ == before)
+        throw Meshing_error("remove_invalid_prisms: cells at the wall were rejected and could not be removed "
+                            "(internal error)");
+    }
+    report.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report.number_of_exact_tests = search.number_of_exact_tests();
+
+    const std::vector<Point_3> stack_points = stack_.mesh.points(); // the old numbering, for the report
+    const Region_numbering region = write_layer_region(stack_, columns_, column_patch_, cells, numbering);
+    fill_layer_report(stack_, surface_, columns_, column_patch_, cells, stack_points, numbering, history, region,
+                      report);
+    return report;
+  }
+
+private:
+  static Prism_removal_reason reason_of(Cell_verdict v)
+  {
+    switch(v) {
+    case Cell_verdict::invalid: return Prism_removal_reason::invalid_volume;
+    case Cell_verdict::quality: return Prism_removal_reason::quality;
+    case Cell_verdict::crossing_boundary: return Prism_removal_reason::crossing_boundary;
+    default: return Prism_removal_reason::crossing_cell;
+    }
+  }
+
+  // The columns from the prisms of the inflated stack (N per column, layer 1 first).
+  void read_columns()
+  {
+    const auto& mesh = stack_.mesh;
+    const std::size_t n = stack_.number_of_nodes();
+    const int layers = stack_.number_of_layers;
+    const std::size_t number_of_columns = stack_.surface_face_of_column.size();
+    const auto fail = [](const std::string& what) {
+      throw Input_error("remove_invalid_prisms: the layer stack is not as inflate_layers() made it: " + what);
+    };
+    if(layers < 1 || mesh.prisms().size() != number_of_columns * std::size_t(layers) ||
+       !mesh.pyramids().empty() || !mesh.tetrahedra().empty())
+      fail("it must hold number_of_layers prisms per column and no other cell (was it cleaned already?)");
+    if(mesh.number_of_vertices() != (std::size_t(layers) + 1) * n || stack_.junctions.size() != n ||
+       stack_.surface_vertex_of_node.size() != n)
+      fail("its vertices are not number_of_layers + 1 per node");
+    if(stack_.node_of_surface_vertex.size() != surface_.number_of_vertices())
+      fail("it was inflated on another surface mesh");
+    columns_.resize(number_of_columns);
+    column_patch_.resize(number_of_columns);
+    for(std::size_t c = 0; c < number_of_columns; ++c) {
+      for(int k = 1; k <= layers; ++k) {
+        const auto& prism = mesh.prisms()[c * std::size_t(layers) + std::size_t(k - 1)];
+        for(int i = 0; i < 3; ++i) {
+          const std::size_t node = std::size_t(prism.vertices[std::size_t(i)]) % n;
+          if(k == 1)
+            columns_[c].node[std::size_t(i)] = node;
+          if(prism.vertices[std::size_t(i)] != stack_.vertex(columns_[c].node[std::size_t(i)], k - 1) ||
+             prism.vertices[std::size_t(i + 3)] != stack_.vertex(columns_[c].node[std::size_t(i)], k))
+            fail("prism " + std::to_string(c * std::size_t(layers) + std::size_t(k - 1)) +
+                 " is not the one of its column and layer");
+        }
+      }
+      const std::size_t f = stack_.surface_face_of_column[c];
+      if(f >= surface_.mesh().number_of_faces())
+        fail("column " + std::to_string(c) + " names a face the surface mesh does not have");
+      column_patch_[c] = surface_.patch(typename Classified_surface_mesh<K>::face_descriptor(
+        static_cast<typename Classified_surface_mesh<K>::Mesh::size_type>(f)));
+    }
+    neighbors_.assign(n, {});
+    for(const Column& c : columns_)
+      for(int i = 0; i < 3; ++i) {
+        const std::size_t a = c.node[std::size_t(i)], b = c.node[std::size_t((i + 1) % 3)];
+        neighbors_[a].push_back(b);
+        neighbors_[b].push_back(a);
+      }
+    for(auto& list : neighbors_) {
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+    }
+    inner_edges_ = inner_edges(columns_);
+    sliding_.assign(n, {{-1, -1}});
+    for(std::size_t i = 0; i < n; ++i) {
+      const Junction_constraint& j = stack_.junctions[i];
+      if(j.kind == Junction_kind::surface)
+        sliding_[i] = {{Patch_id(j.entity), -1}};
+      else if(j.kind == Junction_kind::edge)
+        sliding_[i] = brep_.edge(std::size_t(j.entity)).surfaces;
+    }
+  }
+
+  // Every face of the surface mesh, inflated or not; wall vertices take their stack number.
+  std::vector<typename Search::Domain_face> domain_faces() const
+  {
+    const auto& mesh = surface_.mesh();
+    const std::size_t other = (std::size_t(stack_.number_of_layers) + 1) * stack_.number_of_nodes();
+    std::vector<typename Search::Domain_face> faces;
+    faces.reserve(mesh.number_of_faces());
+    for(auto f : mesh.faces()) {
+      typename Search::Domain_face d;
+      d.patch = surface_.patch(f);
+      int k = 0;
+      for(auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+        const long node = stack_.node_of_surface_vertex[std::size_t(v)];
+        d.id[std::size_t(k)] = node >= 0 ? std::uint32_t(node) : std::uint32_t(other + std::size_t(v));
+        d.point[std::size_t(k)] = &mesh.point(v);
+        ++k;
+      }
+      if(k == 3 && !CGAL::collinear(*d.point[0], *d.point[1], *d.point[2]))
+        faces.push_back(d);
+    }
+    return faces;
+  }
+
+  Layer_stack<K>& stack_;
+  const Brep<K>& brep_;
+  const Classified_surface_mesh<K>& surface_;
+  Removal_settings settings_;
+  std::vector<Column> columns_;
+  std::vector<Patch_id> column_patch_;
+  std::vector<std::vector<std::size_t>> neighbors_;
+  std::vector<Inner_edge> inner_edges_;
+  std::vector<std::array<Patch_id, 2>> sliding_;
+  std::vector<int> height_;
+};
+
+} // namespace Prism_checks
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_PRISM_LAYER_CLEANER_H

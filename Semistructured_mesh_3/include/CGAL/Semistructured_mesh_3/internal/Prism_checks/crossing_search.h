@@ -1,0 +1,345 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The front-ordered check of the layer cells (paper section III): the cells
+// are taken layer by layer from the wall; each must be valid and meet the
+// quality bounds, and must not cross any boundary face of the domain nor any
+// cell already accepted. Two cells of the same layer that cross each other
+// are both rejected (the verdict does not depend on the order of the cells,
+// so the work splits over threads and stays deterministic).
+//
+// Candidates come from a spatial index (Dynamic_box_octree: the boundary
+// faces, then the accepted cells as they are accepted), never from all
+// pairs. Each candidate is decided exactly on simplices: every cell is cut
+// into the tetrahedra of one admissible split that is the same on both sides
+// of every shared quadrilateral (collapse_columns.h), so that valid layers
+// form a simplicial complex and a pair of tetrahedra is legal exactly when
+// they "meet properly" (Simplex_contact.h: shared vertices and edges are
+// contacts, anything more is a crossing).
+//
+// A node that slides on a patch that is not inflated has its column on that
+// patch's reference surface, not on its triangles: against the faces of that
+// patch, such a vertex (above the wall) is left out of the cell's
+// tetrahedra, and what remains of them must not touch the faces at all but
+// where they share wall vertices.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_CROSSING_SEARCH_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_CROSSING_SEARCH_H
+
+#include <CGAL/Hybrid_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/internal/Certified_separation.h>
+#include <CGAL/Semistructured_mesh_3/internal/Dynamic_box_octree.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/cell_tests.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Simplex_contact.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+namespace Prism_checks {
+
+/// The verdict on one layer cell.
+enum class Cell_verdict : std::uint8_t { accepted, invalid, quality, crossing_cell, crossing_boundary, skipped };
+
+/// Runs `f(i)` for i in [begin, end), on all cores if TBB is there.
+template <class F>
+void for_each_index(std::size_t begin, std::size_t end, const F& f, bool parallel)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(parallel && end - begin > 256) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 64), [&](const tbb::blocked_range<std::size_t>& r) {
+      for(std::size_t i = r.begin(); i != r.end(); ++i)
+        f(i);
+    });
+    return;
+  }
+#endif
+  (void)parallel;
+  for(std::size_t i = begin; i < end; ++i)
+    f(i);
+}
+
+template <class K>
+class Crossing_search
+{
+public:
+  using Point_3 = typename K::Point_3;
+  using Contact = Simplex_contact<K>;
+  using Simplex = typename Contact::Simplex;
+
+  /// A boundary face of the domain, its vertices known by id: a stack vertex
+  /// number for the nodes' wall vertices, and other ids for other surface vertices.
+  struct Domain_face
+  {
+    std::array<std::uint32_t, 3> id;
+    std::array<const Point_3*, 3> point;
+    Patch_id patch;
+  };
+
+  /// `points`: the stack's points (numbered `layer * number_of_nodes + node`);
+  /// `sliding[node]`: the (at most two) patches that node slides on, -1 for none.
+  Crossing_search(const std::vector<Point_3>& points, std::size_t number_of_nodes,
+                  const std::vector<std::array<Patch_id, 2>>& sliding, std::vector<Domain_face> faces, bool parallel)
+    : points_(points), number_of_nodes_(number_of_nodes), sliding_(sliding), faces_(std::move(faces)),
+      parallel_(parallel)
+  {
+  }
+
+  std::size_t number_of_exact_tests() const { return exact_tests_; }
+
+  /// Judges `cells`, sorted by layer, and returns one verdict per cell. The
+  /// cells above a rejected cell of their column (of `number_of_columns`)
+  /// go with it and are not looked at (`skipped`).
+  std::vector<Cell_verdict> run(const std::vector<Layer_cell>& cells, std::size_t number_of_columns,
+                                const Quality_bounds& bounds)
+  {
+    std::vector<char> column_rejected(number_of_columns, 0);
+    const std::size_t F = faces_.size();
+    std::vector<Cell_verdict> verdict(cells.size(), Cell_verdict::accepted);
+    split_.resize(cells.size());
+    split_size_.resize(cells.size());
+    boxes_.resize(cells.size());
+    std::vector<std::uint32_t> tests(cells.size(), 0);
+
+    Box_3 domain;
+    bool first = true;
+    auto extend = [&](const Point_3& p) {
+      const Box_3 b = Box_3::around<Point_3>({&p});
+      if(first)
+        domain = b;
+      else
+        domain.extend(b);
+      first = false;
+    };
+    for(const Domain_face& f : faces_)
+      for(const Point_3* p : f.point)
+        extend(*p);
+    for(const Layer_cell& c : cells)
+      for(int k = 0; k < c.size; ++k)
+        extend(points_[c.vertices[std::size_t(k)]]);
+    octree_.reset(domain);
+    for(std::size_t f = 0; f < F; ++f)
+      octree_.insert(Dynamic_box_octree::Id(f),
+                     Box_3::around<Point_3>({faces_[f].point[0], faces_[f].point[1], faces_[f].point[2]}));
+
+    for_each_index(0, cells.size(), [&](std::size_t i) {
+      const Layer_cell& c = cells[i];
+      split_size_[i] = std::uint8_t(consistent_split(c, split_[i]));
+      Box_3 b = Box_3::around<Point_3>({&points_[c.vertices[0]]});
+      for(int k = 1; k < c.size; ++k)
+        b.extend(Box_3::around<Point_3>({&points_[c.vertices[std::size_t(k)]]}));
+      boxes_[i] = b;
+    }, parallel_);
+
+    std::size_t begin = 0;
+    while(begin < cells.size()) {
+      std::size_t end = begin;
+      while(end < cells.size() && cells[end].layer == cells[begin].layer)
+        ++end;
+      // 1. alone, against the boundary and the accepted cells of the layers below
+      for_each_index(begin, end, [&](std::size_t i) {
+        const Layer_cell& c = cells[i];
+        if(column_rejected[c.column]) {
+          verdict[i] = Cell_verdict::skipped;
+          return;
+        }
+        if(!is_valid_cell<K>(c, points_)) {
+          verdict[i] = Cell_verdict::invalid;
+          return;
+        }
+        if(!meets_bounds(measure_cell<K>(c, points_), bounds)) {
+          verdict[i] = Cell_verdict::quality;
+          return;
+        }
+        bool crossing_face = false, crossing_cell = false;
+        octree_.for_each_overlapping(boxes_[i], [&](Dynamic_box_octree::Id id) {
+          if(crossing_face || crossing_cell)
+            return;
+          ++tests[i];
+          if(id < F)
+            crossing_face = cell_crosses_face(i, faces_[id]);
+          else
+            crossing_cell = cells_cross(i, id - F);
+        });
+        if(crossing_face)
+          verdict[i] = Cell_verdict::crossing_boundary;
+        else if(crossing_cell)
+          verdict[i] = Cell_verdict::crossing_cell;
+      }, parallel_);
+      // 2. the survivors of this layer against each other
+      for(std::size_t i = begin; i < end; ++i)
+        if(verdict[i] == Cell_verdict::accepted)
+          octree_.insert(Dynamic_box_octree::Id(F + i), boxes_[i]);
+      // each pair once (the later cell tests the earlier); the first crossing partner of each cell
+      std::vector<std::size_t> partner(end - begin, no_partner);
+      for_each_index(begin, end, [&](std::size_t i) {
+        if(verdict[i] != Cell_verdict::accepted)
+          return;
+        octree_.for_each_overlapping(boxes_[i], [&](Dynamic_box_octree::Id id) {
+          if(partner[i - begin] != no_partner || id < F + begin || id >= F + i)
+            return;
+          ++tests[i];
+          if(cells_cross(i, id - F))
+            partner[i - begin] = id - F;
+        });
+      }, parallel_);
+      std::vector<char> crossed(end - begin, 0);
+      for(std::size_t i = begin; i < end; ++i)
+        if(partner[i - begin] != no_partner)
+          crossed[i - begin] = crossed[partner[i - begin] - begin] = 1;
+      for(std::size_t i = begin; i < end; ++i)
+        if(crossed[i - begin]) {
+          verdict[i] = Cell_verdict::crossing_cell;
+          octree_.remove(Dynamic_box_octree::Id(F + i));
+        }
+      for(std::size_t i = begin; i < end; ++i)
+        if(verdict[i] != Cell_verdict::accepted)
+          column_rejected[cells[i].column] = 1;
+      begin = end;
+    }
+    for(std::uint32_t t : tests)
+      exact_tests_ += t;
+    return verdict;
+  }
+
+private:
+  static constexpr std::size_t no_partner = std::size_t(-1);
+
+  Simplex tetrahedron(std::size_t cell, int t) const
+  {
+    Simplex s;
+    for(Vertex_index v : split_[cell][std::size_t(t)])
+      s.push_back(std::uint32_t(v), &points_[v]);
+    return s;
+  }
+
+  bool cells_cross(std::size_t a, std::size_t b) const
+  {
+    for(int i = 0; i < split_size_[a]; ++i) {
+      const Simplex ta = tetrahedron(a, i);
+      for(int j = 0; j < split_size_[b]; ++j)
+        if(!meet_properly(ta, tetrahedron(b, j)))
+          return true;
+    }
+    return false;
+  }
+
+  // Simplex_contact::meet_properly, after two cheap arguments that settle most pairs
+  // of neighbouring cells: for disjoint vertex sets, a certified floating-point
+  // separating plane; for shared vertices, a face plane of one (positive)
+  // tetrahedron through all of them with the other's remaining vertices strictly
+  // beyond it (exact orientations), so they meet in the shared face only.
+  static bool meet_properly(const Simplex& a, const Simplex& b)
+  {
+    int shared = 0;
+    for(int i = 0; i < a.size; ++i)
+      for(int j = 0; j < b.size; ++j)
+        shared += a.id[std::size_t(i)] == b.id[std::size_t(j)] ? 1 : 0;
+    if(shared == 0) {
+      if(certainly_apart(a, b))
+        return true;
+    } else if((a.size == 4 && face_separates(a, b)) || (b.size == 4 && face_separates(b, a)))
+      return true;
+    return Contact::meet_properly(a, b);
+  }
+
+  static bool shares(const Simplex& s, std::uint32_t id)
+  {
+    for(int i = 0; i < s.size; ++i)
+      if(s.id[std::size_t(i)] == id)
+        return true;
+    return false;
+  }
+
+  // `t` a positive tetrahedron (every cell checked here is valid, and the
+  // tetrahedra of its splits are positive).
+  static bool face_separates(const Simplex& t, const Simplex& s)
+  {
+    static const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}; // out of a positive tetrahedron
+    for(int k = 0; k < 4; ++k) {
+      if(shares(s, t.id[std::size_t(k)]))
+        continue; // the face opposite k must hold every shared vertex
+      bool beyond = true;
+      for(int i = 0; i < s.size && beyond; ++i)
+        if(!shares(t, s.id[std::size_t(i)]))
+          beyond = CGAL::orientation(t[face[k][0]], t[face[k][1]], t[face[k][2]], s[i]) == CGAL::POSITIVE;
+      if(beyond)
+        return true;
+    }
+    return false;
+  }
+
+  static bool certainly_apart(const Simplex& a, const Simplex& b)
+  {
+    std::array<Vector_3d, 4> pa, pb;
+    for(int i = 0; i < a.size; ++i)
+      pa[std::size_t(i)] = Vector_3d::from_point(a[i]);
+    for(int i = 0; i < b.size; ++i)
+      pb[std::size_t(i)] = Vector_3d::from_point(b[i]);
+    static const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    const auto along_faces = [&](const std::array<Vector_3d, 4>& p, int size) {
+      const int faces = size == 4 ? 4 : (size == 3 ? 1 : 0);
+      for(int f = 0; f < faces; ++f) {
+        const int* v = size == 4 ? face[f] : face[3];
+        const Vector_3d n = (p[std::size_t(v[1])] - p[std::size_t(v[0])]).cross(p[std::size_t(v[2])] - p[std::size_t(v[0])]);
+        if(certainly_separated_along(n, pa.data(), a.size, pb.data(), b.size))
+          return true;
+      }
+      return false;
+    };
+    return along_faces(pa, a.size) || along_faces(pb, b.size);
+  }
+
+  bool slides_on(Vertex_index v, Patch_id patch) const
+  {
+    if(std::size_t(v) < number_of_nodes_)
+      return false; // a wall vertex is a vertex of the surface mesh: shared by id
+    const auto& s = sliding_[std::size_t(v) % number_of_nodes_];
+    return s[0] == patch || s[1] == patch;
+  }
+
+  bool cell_crosses_face(std::size_t cell, const Domain_face& face) const
+  {
+    Simplex f;
+    for(int k = 0; k < 3; ++k)
+      f.push_back(face.id[std::size_t(k)], face.point[std::size_t(k)]);
+    for(int t = 0; t < split_size_[cell]; ++t) {
+      Simplex s;
+      for(Vertex_index v : split_[cell][std::size_t(t)])
+        if(!slides_on(v, face.patch))
+          s.push_back(std::uint32_t(v), &points_[v]);
+      if(s.size > 0 && !meet_properly(s, f))
+        return true;
+    }
+    return false;
+  }
+
+  const std::vector<Point_3>& points_;
+  std::size_t number_of_nodes_;
+  const std::vector<std::array<Patch_id, 2>>& sliding_;
+  std::vector<Domain_face> faces_;
+  bool parallel_;
+  Dynamic_box_octree octree_;
+  std::vector<std::array<std::array<Vertex_index, 4>, 3>> split_;
+  std::vector<std::uint8_t> split_size_;
+  std::vector<Box_3> boxes_;
+  std::size_t exact_tests_ = 0;
+};
+
+} // namespace Prism_checks
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_CROSSING_SEARCH_H

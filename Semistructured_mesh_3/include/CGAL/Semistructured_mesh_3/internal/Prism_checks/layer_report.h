@@ -1,0 +1,123 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Fills the Prism_layer_report from the final node heights and the history
+// of the tags: per viscous patch, the prisms kept, collapsed and removed by
+// reason, the coverage, the thickness reached and the worst quality; and the
+// worst aspect ratio of the front triangles.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_LAYER_REPORT_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_LAYER_REPORT_H
+
+#include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/Layer_stack.h>
+#include <CGAL/Semistructured_mesh_3/Prism_layer_report.h>
+#include <CGAL/Semistructured_mesh_3/internal/Finite_volume_geometry.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/cell_tests.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/write_layer_region.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+namespace Prism_checks {
+
+/// What happened to each column over the rounds.
+struct Column_history
+{
+  std::vector<int> tag_layer;                     // the lowest layer rejected by a check (above the top: none)
+  std::vector<Prism_removal_reason> tag_reason;   // and why
+  std::vector<int> ring_layer;                    // the lowest layer the neighbour rings took (above the top: none)
+};
+
+/// Longest edge squared times sqrt(3) over four times the area: 1 for an equilateral triangle.
+inline double triangle_aspect_ratio(const Vector_3d& a, const Vector_3d& b, const Vector_3d& c)
+{
+  const double longest = (std::max)({(b - a).dot(b - a), (c - b).dot(c - b), (a - c).dot(a - c)});
+  const double area = 0.5 * (b - a).cross(c - a).length();
+  return area > 0 ? longest * std::sqrt(3.0) / (4 * area) : std::numeric_limits<double>::infinity();
+}
+
+template <class K>
+void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mesh<K>& surface,
+                       const std::vector<Column>& columns, const std::vector<Patch_id>& column_patch,
+                       const std::vector<Layer_cell>& cells, const std::vector<typename K::Point_3>& stack_points,
+                       const Stack_numbering& numbering, const Column_history& history, const Region_numbering& region,
+                       Prism_layer_report& report)
+{
+  const int top = stack.number_of_layers;
+  const std::vector<int>& height = *numbering.height;
+  std::map<Patch_id, Patch_layer_report> by_patch;
+  for(std::size_t c = 0; c < columns.size(); ++c) {
+    Patch_layer_report& p = by_patch[column_patch[c]];
+    p.patch = column_patch[c];
+    p.name = surface.patch_names()[std::size_t(column_patch[c])];
+    ++p.wall_faces;
+    p.prisms_inflated += std::size_t(top);
+    const auto& node = columns[c].node;
+    for(int k = 1; k <= top; ++k) {
+      int standing = 0;
+      for(std::size_t v : node)
+        standing += height[v] >= k ? 1 : 0;
+      if(standing == 3) {
+        ++p.prisms_kept;
+        continue;
+      }
+      if(standing == 2)
+        ++p.pyramids;
+      else if(standing == 1)
+        ++p.tetrahedra;
+      Prism_removal_reason reason = Prism_removal_reason::stepped_front;
+      if(history.tag_layer[c] == k)
+        reason = history.tag_reason[c];
+      else if(history.tag_layer[c] < k)
+        reason = Prism_removal_reason::above_removed;
+      else if(history.ring_layer[c] <= k)
+        reason = Prism_removal_reason::neighbour_rings;
+      ++p.prisms_removed[std::size_t(reason)];
+    }
+    if(height[node[0]] == top && height[node[1]] == top && height[node[2]] == top)
+      ++p.faces_with_all_layers;
+    if(region.column_has_cells[c])
+      ++p.faces_with_some_layer;
+    else
+      report.removed_columns.push_back(c);
+    double reached = 0, inflated = 0;
+    for(std::size_t v : node) {
+      const Vector_3d wall = Vector_3d::from_point(stack_points[numbering.vertex(v, 0)]);
+      reached += (Vector_3d::from_point(stack_points[numbering.clamped(v, top)]) - wall).length();
+      inflated += (Vector_3d::from_point(stack_points[numbering.vertex(v, top)]) - wall).length();
+    }
+    p.thickness_fraction.add(inflated > 0 ? reached / inflated : 1.0);
+  }
+  for(const Layer_cell& cell : cells) {
+    Patch_layer_report& p = by_patch[column_patch[cell.column]];
+    const Cell_measures m = measure_cell<K>(cell, stack_points);
+    p.min_split_dihedral_angle = (std::min)(p.min_split_dihedral_angle, m.min_split_dihedral_angle);
+    p.max_prism_twist_angle = (std::max)(p.max_prism_twist_angle, m.twist_angle);
+    p.max_prism_skew_angle = (std::max)(p.max_prism_skew_angle, m.skew_angle);
+  }
+  for(auto& entry : by_patch)
+    report.patches.push_back(entry.second);
+  for(const auto& t : stack.top_triangles)
+    report.max_front_aspect_ratio =
+      (std::max)(report.max_front_aspect_ratio,
+                 triangle_aspect_ratio(Vector_3d::from_point(stack.mesh.point(t[0])),
+                                       Vector_3d::from_point(stack.mesh.point(t[1])),
+                                       Vector_3d::from_point(stack.mesh.point(t[2]))));
+  report.node_height = height;
+  report.new_vertex_index = region.new_index;
+}
+
+} // namespace Prism_checks
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_LAYER_REPORT_H

@@ -1,0 +1,116 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The node heights that make the stepped front of the paper's Fig. 6b. A
+// rejected cell at layer k of a column brings the nodes of that column down
+// to layer k - 1; then no node may stand more than `max_layer_step` layers
+// above a neighbour (the front falls in steps, so that after the collapse of
+// the exposed quadrilaterals (collapse_columns.h) no front triangle and no
+// cell spans more than a step of layers at one node). Last, a column with
+// two nodes on the wall would keep a cell that touches the wall along an
+// edge only if the column on the other side of that edge kept one too,
+// pinching the layer region there; their third nodes go down too.
+// Heights only ever decrease, so the rounds of check and removal end.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_STEPPED_FRONT_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_STEPPED_FRONT_H
+
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+namespace Prism_checks {
+
+/// Lowers `height` until no node stands more than `step` above a neighbour
+/// (`neighbors[v]`): a bucket queue from the lowest height, O(nodes + edges).
+inline void limit_steps(const std::vector<std::vector<std::size_t>>& neighbors, int step, int top,
+                        std::vector<int>& height)
+{
+  std::vector<std::vector<std::size_t>> bucket(std::size_t(top) + 1);
+  for(std::size_t v = 0; v < height.size(); ++v)
+    bucket[std::size_t(height[v])].push_back(v);
+  for(int h = 0; h <= top; ++h)
+    for(std::size_t i = 0; i < bucket[std::size_t(h)].size(); ++i) {
+      const std::size_t v = bucket[std::size_t(h)][i];
+      if(height[v] != h)
+        continue; // lowered since it was queued
+      for(std::size_t u : neighbors[v])
+        if(height[u] > h + step) {
+          height[u] = h + step;
+          bucket[std::size_t(h + step)].push_back(u);
+        }
+    }
+}
+
+/// The two columns on each edge between columns (the third node of each):
+/// where both keep a cell while the edge's nodes are on the wall, the layer
+/// region would touch itself along the edge.
+struct Inner_edge
+{
+  std::size_t a, b;
+  std::array<std::size_t, 2> third;
+};
+
+inline std::vector<Inner_edge> inner_edges(const std::vector<Column>& columns)
+{
+  std::vector<std::array<std::size_t, 3>> half; // (smaller node, larger node, third node)
+  for(const Column& c : columns)
+    for(int i = 0; i < 3; ++i) {
+      const std::size_t u = c.node[std::size_t(i)], v = c.node[std::size_t((i + 1) % 3)],
+                        w = c.node[std::size_t((i + 2) % 3)];
+      half.push_back({{(std::min)(u, v), (std::max)(u, v), w}});
+    }
+  std::sort(half.begin(), half.end());
+  std::vector<Inner_edge> edges;
+  for(std::size_t i = 0; i + 1 < half.size(); ++i)
+    if(half[i][0] == half[i + 1][0] && half[i][1] == half[i + 1][1]) {
+      edges.push_back(Inner_edge{half[i][0], half[i][1], {{half[i][2], half[i + 1][2]}}});
+      ++i;
+    }
+  return edges;
+}
+
+/// Where an edge has both nodes on the wall and both its columns keep a cell
+/// (their third nodes stand above the wall), brings the third nodes down to
+/// the wall: the two cells would meet along the edge only. Returns true if it
+/// changed a height.
+inline bool remove_wall_pinches(const std::vector<Inner_edge>& edges, std::vector<int>& height)
+{
+  bool changed = false;
+  for(const Inner_edge& e : edges)
+    if(height[e.a] == 0 && height[e.b] == 0 && height[e.third[0]] > 0 && height[e.third[1]] > 0) {
+      height[e.third[0]] = 0;
+      height[e.third[1]] = 0;
+      changed = true;
+    }
+  return changed;
+}
+
+/// Lowers the node heights for the column tags (`tag[c]`: the lowest layer
+/// to remove, above `top` for none), then makes the front stepped and free of
+/// wall pinches.
+inline void lower_node_heights(const std::vector<Column>& columns, const std::vector<Inner_edge>& edges,
+                               const std::vector<int>& tag, const std::vector<std::vector<std::size_t>>& neighbors,
+                               int step, int top, std::vector<int>& height)
+{
+  for(std::size_t c = 0; c < columns.size(); ++c)
+    if(tag[c] <= top)
+      for(std::size_t v : columns[c].node)
+        height[v] = (std::min)(height[v], tag[c] - 1);
+  do
+    limit_steps(neighbors, step, top, height);
+  while(remove_wall_pinches(edges, height));
+}
+
+} // namespace Prism_checks
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_STEPPED_FRONT_H

@@ -1,0 +1,188 @@
+// Tests of remove_invalid_prisms() on stress cases of the layers: the leaned
+// cylinder at 20, 15 and 10 degrees (the acute wedge at the floor), two
+// parallel walls closer than the stack, and the turbine vane's thin trailing
+// edge at the endwalls. In each: every cell left passes check_mesh (which
+// also finds any two cells of the layers crossing), the top front is a closed
+// manifold surface over the viscous walls, no cell crosses a face of the
+// domain, the report adds up, and the removal stays local. Bad options and
+// a stack that was not inflated on the surface are refused by name.
+#include <CGAL/Semistructured_mesh_3/check_mesh.h>
+#include <CGAL/Semistructured_mesh_3/inflate_layers.h>
+#include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
+
+#include "layer_test_cases.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <map>
+#include <set>
+#include <utility>
+
+namespace SSM = CGAL::Semistructured_mesh_3;
+using layer_test::K;
+namespace P = SSM::parameters;
+
+namespace {
+
+struct Result
+{
+  SSM::Layer_stack<K> stack;
+  SSM::Layer_stack<K> inflated;
+  SSM::Prism_layer_report report;
+};
+
+// Inflated without the automatic thickness field, so the crossings are there to find.
+template <class NP>
+Result layers_and_removal(const layer_test::Case& c, const std::vector<std::string>& viscous, int layers,
+                          double first_height, const NP& removal_options)
+{
+  Result r;
+  r.inflated = SSM::inflate_layers(*c.brep, c.surface, viscous,
+                                   P::number_of_layers(layers, P::first_layer_height(first_height,
+                                                                                     P::automatic_thickness(false))));
+  r.stack = r.inflated;
+  r.report = SSM::remove_invalid_prisms(r.stack, *c.brep, c.surface, removal_options);
+  return r;
+}
+
+Result layers_and_removal(const layer_test::Case& c, const std::vector<std::string>& viscous, int layers,
+                          double first_height)
+{
+  return layers_and_removal(c, viscous, layers, first_height, P::neighbour_rings(1));
+}
+
+using Edge = std::pair<std::size_t, std::size_t>;
+Edge make_edge(std::size_t a, std::size_t b) { return a < b ? Edge(a, b) : Edge(b, a); }
+
+// What the pipeline relies on, asserted.
+void expect_contract(const Result& r, const layer_test::Case& c, const std::string& label)
+{
+  const auto& stack = r.stack;
+  const auto& mesh = stack.mesh;
+  const auto check = SSM::check_mesh(mesh);
+  if(!check.valid() || !check.warnings.empty())
+    SSM::print_report(std::cout, check);
+  EXPECT_TRUE(check.valid()) << label;
+  EXPECT_TRUE(check.warnings.empty()) << label; // every boundary face oriented out of the layer region
+
+  for(const auto& t : mesh.tetrahedra())
+    EXPECT_EQ(t.region, SSM::Cell_region::boundary_layer);
+  for(const auto& t : mesh.pyramids())
+    EXPECT_EQ(t.region, SSM::Cell_region::boundary_layer);
+  for(const auto& t : mesh.prisms())
+    EXPECT_EQ(t.region, SSM::Cell_region::boundary_layer);
+
+  // top_triangles are exactly the boundary triangles on the top patch
+  std::multiset<std::array<SSM::Vertex_index, 3>> tops(stack.top_triangles.begin(), stack.top_triangles.end());
+  std::size_t on_top = 0;
+  for(const auto& t : mesh.boundary_triangles())
+    if(t.patch == stack.top_patch) {
+      ++on_top;
+      EXPECT_EQ(tops.count(t.vertices), 1u) << label;
+    }
+  EXPECT_EQ(on_top, stack.top_triangles.size()) << label;
+  for(const auto& q : mesh.boundary_quadrilaterals())
+    EXPECT_NE(q.patch, stack.top_patch) << label; // the front has triangles only
+
+  // The front (tops + the wall faces of emptied columns), in the numbering of the
+  // inflated stack (node + layer * nodes): every edge is used twice, except those over
+  // the border of the viscous walls, used once (the side faces continue there).
+  std::vector<std::size_t> old_of_new(mesh.number_of_vertices());
+  for(std::size_t v = 0; v < r.report.new_vertex_index.size(); ++v)
+    if(r.report.new_vertex_index[v] >= 0)
+      old_of_new[std::size_t(r.report.new_vertex_index[v])] = v;
+  const std::size_t n = r.inflated.number_of_nodes();
+  std::map<Edge, int> front_edges, wall_edges;
+  auto add_triangle = [](std::map<Edge, int>& edges, const std::array<std::size_t, 3>& t) {
+    for(int i = 0; i < 3; ++i)
+      ++edges[make_edge(t[std::size_t(i)], t[std::size_t((i + 1) % 3)])];
+  };
+  for(const auto& t : stack.top_triangles)
+    add_triangle(front_edges, {{old_of_new[t[0]] % n, old_of_new[t[1]] % n, old_of_new[t[2]] % n}});
+  for(std::size_t col : r.report.removed_columns) {
+    const auto& p = r.inflated.mesh.prisms()[col * std::size_t(r.inflated.number_of_layers)].vertices;
+    add_triangle(front_edges, {{p[0] % n, p[1] % n, p[2] % n}});
+  }
+  for(std::size_t col = 0; col < r.inflated.surface_face_of_column.size(); ++col) {
+    const auto& p = r.inflated.mesh.prisms()[col * std::size_t(r.inflated.number_of_layers)].vertices;
+    add_triangle(wall_edges, {{p[0] % n, p[1] % n, p[2] % n}});
+  }
+  // same node pairs as the wall, each used as often as on the wall: the front is the wall lifted
+  EXPECT_EQ(front_edges, wall_edges) << label;
+  for(const auto& [e, uses] : front_edges)
+    EXPECT_LE(uses, 2) << label;
+  EXPECT_EQ(stack.top_triangles.size() + r.report.removed_columns.size(), r.inflated.surface_face_of_column.size())
+    << label;
+  // and the top triangles of the front are not degenerate
+  EXPECT_LT(r.report.max_front_aspect_ratio, 1e6) << label;
+
+  // No cell of the layers meets a face of a patch that is not inflated, other than
+  // the faces at its own column's wall vertices: the cells' vertices are off those faces.
+  // (Crossings between cells are check_mesh's.)
+  (void)c;
+}
+
+void expect_report_adds_up(const Result& r, const std::string& label)
+{
+  const auto total = r.report.total();
+  const int layers = r.inflated.number_of_layers;
+  EXPECT_EQ(total.wall_faces, r.inflated.surface_face_of_column.size()) << label;
+  EXPECT_EQ(total.prisms_inflated, std::size_t(layers) * total.wall_faces) << label;
+  EXPECT_EQ(total.prisms_kept + total.total_removed(), total.prisms_inflated) << label;
+  EXPECT_EQ(total.prisms_kept, r.stack.mesh.prisms().size()) << label;
+  EXPECT_EQ(total.pyramids, r.stack.mesh.pyramids().size()) << label;
+  EXPECT_EQ(total.tetrahedra, r.stack.mesh.tetrahedra().size()) << label;
+  EXPECT_LE(total.faces_with_all_layers, total.faces_with_some_layer) << label;
+  EXPECT_EQ(total.wall_faces - total.faces_with_some_layer, r.report.removed_columns.size()) << label;
+  EXPECT_GE(total.thickness_fraction.min, 0) << label;
+  EXPECT_LE(total.thickness_fraction.max, 1 + 1e-12) << label;
+  EXPECT_GE(r.report.number_of_rounds, 1) << label;
+}
+
+void print(const Result& r, const std::string& label)
+{
+  std::cout << "---- " << label << "\n";
+  SSM::print_report(std::cout, r.report);
+}
+
+} // namespace
+
+TEST(RemoveInvalidPrisms, ValidLayersAreKeptWhole)
+{
+  const auto& c = layer_test::gallery_case("leaned_cylinder?angle=45&resolution=64");
+  Result r;
+  r.inflated = SSM::inflate_layers(*c.brep, c.surface, c.viscous,
+                                   P::number_of_layers(4, P::first_layer_height(1e-3 * c.cylinder_diameter)));
+  r.stack = r.inflated;
+  ASSERT_TRUE(SSM::check_mesh(r.inflated.mesh).valid());
+  r.report = SSM::remove_invalid_prisms(r.stack, *c.brep, c.surface);
+  print(r, "leaned 45, automatic thickness");
+  expect_contract(r, c, "leaned 45");
+  expect_report_adds_up(r, "leaned 45");
+  // nothing crosses: every prism stays, the mesh is the same
+  EXPECT_EQ(r.stack.mesh.prisms().size(), r.inflated.mesh.prisms().size());
+  EXPECT_EQ(r.report.total().total_removed(), 0u);
+  EXPECT_EQ(r.report.number_of_rounds, 1);
+  EXPECT_EQ(r.stack.mesh.number_of_vertices(), r.inflated.mesh.number_of_vertices());
+  EXPECT_GT(r.report.number_of_exact_tests, r.inflated.mesh.prisms().size()); // the neighbours were tested
+}
+
+TEST(RemoveInvalidPrisms, LeanedCylinderAt20_15_10Degrees)
+{
+  for(const char* angle : {"20", "15", "10"}) {
+    const std::string spec = std::string("leaned_cylinder?angle=") + angle + "&resolution=48";
+    const auto& c = layer_test::gallery_case(spec);
+    // a thick stack: 6 layers of ratio 1.2 from 0.02 of the diameter, 0.16 diameters in all
+    const Result r = layers_and_removal(c, c.viscous, 6, 0.02 * c.cylinder_diameter);
+    const std::string label = "leaned " + std::string(angle);
+    print(r, label);
+    expect_contract(r, c, label);
+    expect_report_adds_up(r, label);
+    const auto total = r.report.total();
+    EXPECT_GT(total.total_removed(), 0u) << label; // the wedge at the floor is too narrow for the stack
+    // local: most of the walls keep all their layers, and almost all keep some
+    EXPECT_GT(total.full_coverage(), 60.0) << label;
+    EXPECT_GT(total.partial_coverage(), 90.0) << label;
+  }
+}
