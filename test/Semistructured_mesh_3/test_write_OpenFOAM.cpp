@@ -642,6 +642,21 @@ TEST(WriteOpenFOAM, CheckMeshAcceptsAGmshHybridMesh)
   expect_check_mesh_ok(folder, mesh);
 }
 
+#ifdef SSM3_SSMESH
+// The command-line program picks OpenFOAM for an output folder.
+TEST(WriteOpenFOAM, SsmeshDemoWritesACase)
+{
+  const fs::path folder = fresh_folder("openfoam_ssmesh_demo");
+  const std::string out = run_and_capture(std::string(SSM3_SSMESH) + " demo --layers 3 -o " + folder.string() + "/");
+  EXPECT_NE(out.find("VALID"), std::string::npos) << out;
+  SSM::Layered_box_options options;
+  options.layers = 3;
+  check_poly_mesh(folder / "constant" / "polyMesh", SSM::make_layered_box_mesh(options));
+  SKIP_WITHOUT_CHECKMESH();
+  expect_check_mesh_ok(folder, SSM::make_layered_box_mesh(options));
+}
+#endif
+
 // The judge is alive: one prism turned inside out is not "Mesh OK".
 TEST(WriteOpenFOAM, CheckMeshRejectsAnInvertedCell)
 {
