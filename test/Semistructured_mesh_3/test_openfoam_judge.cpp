@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "run_command.h"
+
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -17,18 +19,7 @@ namespace SSM = CGAL::Semistructured_mesh_3;
 
 namespace {
 
-std::string run_and_capture(const std::string& command)
-{
-  std::string out;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if(!pipe)
-    return out;
-  char buffer[4096];
-  while(std::fgets(buffer, sizeof buffer, pipe))
-    out += buffer;
-  pclose(pipe);
-  return out;
-}
+using ssm3_test::run_and_capture;
 
 // The text between "#### NAME" and the next "####" marker of openfoam_check.sh.
 std::string section(const std::string& text, const std::string& name)

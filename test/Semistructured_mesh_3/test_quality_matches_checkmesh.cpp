@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "run_command.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,18 +25,7 @@ using Mesh = CGAL::Hybrid_mesh_3<>;
 
 namespace {
 
-std::string run_and_capture(const std::string& command)
-{
-  std::string out;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if(!pipe)
-    return out;
-  char buffer[4096];
-  while(std::fgets(buffer, sizeof buffer, pipe))
-    out += buffer;
-  pclose(pipe);
-  return out;
-}
+using ssm3_test::run_and_capture;
 
 // The number after `label` in the first line of `text` containing it, or NaN.
 double number_after(const std::string& text, const std::string& label)

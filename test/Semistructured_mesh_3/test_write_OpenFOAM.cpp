@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include "run_command.h"
+
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -45,18 +47,7 @@ std::string file_contents(const fs::path& file)
   return text.str();
 }
 
-std::string run_and_capture(const std::string& command)
-{
-  std::string out;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if(!pipe)
-    return out;
-  char buffer[4096];
-  while(std::fgets(buffer, sizeof buffer, pipe))
-    out += buffer;
-  pclose(pipe);
-  return out;
-}
+using ssm3_test::run_and_capture;
 
 // ---- a reader of the polyMesh files, independent of the writer ---------------
 
