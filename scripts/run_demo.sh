@@ -5,6 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_dependencies.sh
 scripts/build.sh Release
-out="${1:-layered_box.vtu}"
-build/release/bin/ssmesh demo -o "$out"
+out="${1:-box_cylinder.vtu}"
+build/release/bin/ssmesh mesh gallery:box_cylinder -o "$out"
 echo "-- wrote $out (open it in ParaView)"

@@ -130,3 +130,40 @@ TEST(SsmeshCli, CheckJudgesAGmshMesh)
   EXPECT_EQ(check.exit_code, 0) << check.output;
   EXPECT_TRUE(contains(check.output, "VALID")) << check.output;
 }
+
+TEST(SsmeshCli, MeshRunsTheWholePipelineOnAGalleryCase)
+{
+  const std::string config = output_file("mesh_config.json");
+  std::ofstream(config) << "{\"layers\": 3, \"first_height\": 0.004, \"growth\": 1.3, \"size\": 0.12,\n"
+                           " \"patches\": {\"cylinder\": {\"first_height\": 0.003}}}\n";
+  const std::string file = output_file("box_cylinder.msh");
+  std::remove(file.c_str());
+  const Cli_run mesh = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + file);
+  ASSERT_EQ(mesh.exit_code, 0) << mesh.output;
+  EXPECT_TRUE(contains(mesh.output, "summary")) << mesh.output;
+  EXPECT_TRUE(contains(mesh.output, "valid (exact)")) << mesh.output;
+  const CGAL::Hybrid_mesh_3<> read = SSM::IO::read_gmsh(file);
+  EXPECT_GT(read.prisms().size(), 0u);
+  EXPECT_GT(read.tetrahedra().size(), 0u);
+  const Cli_run check = ssmesh("check " + file);
+  EXPECT_EQ(check.exit_code, 0) << check.output;
+  // --layers 0: tetrahedra alone
+  const Cli_run tets = ssmesh("mesh gallery:box_cylinder --layers 0 --size 0.15 -o " + output_file("tets.msh"));
+  ASSERT_EQ(tets.exit_code, 0) << tets.output;
+  EXPECT_TRUE(SSM::IO::read_gmsh(output_file("tets.msh")).prisms().empty());
+}
+
+TEST(SsmeshCli, MeshNamesBadOptionsWithExitCodeTwo)
+{
+  const std::string config = output_file("bad_config.json");
+  std::ofstream(config) << "{\"layers\": 3, \"patches\": {\"cylinder\": {\"thickness\": 0.1}}}\n";
+  const Cli_run key = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + output_file("never.msh"));
+  EXPECT_EQ(key.exit_code, 2);
+  EXPECT_TRUE(contains(key.output, "patches.cylinder.thickness")) << key.output;
+  const Cli_run patch = ssmesh("mesh gallery:box_cylinder --viscous floor,wing -o " + output_file("never.msh"));
+  EXPECT_EQ(patch.exit_code, 2);
+  EXPECT_TRUE(contains(patch.output, "wing")) << patch.output;
+  const Cli_run growth = ssmesh("mesh gallery:box_cylinder --growth 7 -o " + output_file("never.msh"));
+  EXPECT_EQ(growth.exit_code, 2);
+  EXPECT_TRUE(contains(growth.output, "--growth")) << growth.output;
+}

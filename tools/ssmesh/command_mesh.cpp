@@ -1,21 +1,36 @@
-// ssmesh mesh: the end-to-end command. The stages that exist so far run up to
-// the prism layers: INPUT -> B-rep -> surface mesh -> quasinormals -> layers,
-// written with --stop-after layers as .vtu with the normals as point data.
+// ssmesh mesh: the end-to-end command: INPUT -> B-rep -> make_semistructured_mesh_3()
+// -> a checked hybrid mesh, written in the format of OUT's extension, with
+// progress lines and a summary table. --stop-after surface writes the surface
+// mesh; --stop-after layers the prism layers as .vtu with the normals and
+// thickness as point data. Options come from the command line and from a JSON
+// config (global and per-patch layer settings); the command line wins.
 #include "commands.h"
 
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/IO/read_tagged_surface.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_VTU.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_mesh.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_surface_mesh.h>
+#include <CGAL/make_semistructured_mesh_3.h>
 #include <CGAL/Semistructured_mesh_3/compute_quasinormals.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
 
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <functional>
+#include <iomanip>
 #include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -51,95 +66,204 @@ std::vector<std::string> split_names(const std::string& list)
   return names;
 }
 
-/// Prints the hooks of the layer stages as they run.
-struct Progress : SSM::Layer_inflation_default_visitor
+/// Prints the stages as they run (and the phases of the layer stage).
+struct Progress : SSM::Semistructured_mesh_default_visitor
 {
-  void on_phase_end(const char* phase, double seconds) { std::cout << "  " << phase << ": " << seconds << " s\n"; }
+  void on_stage_begin(const char* stage) { std::cout << "[" << stage << "]\n" << std::flush; }
+  void on_stage_end(const char* stage, double seconds)
+  {
+    std::cout << "[" << stage << "] done in " << std::fixed << std::setprecision(2) << seconds << " s\n"
+              << std::defaultfloat << std::flush;
+  }
+  void on_phase_end(const char* phase, double seconds)
+  {
+    std::cout << "  " << phase << ": " << std::fixed << std::setprecision(2) << seconds << " s\n"
+              << std::defaultfloat;
+  }
+  void on_retreat(std::size_t round, std::size_t stuck_faces, std::size_t deleted)
+  {
+    std::cout << "  retreat " << round << ": " << stuck_faces << " stuck faces, " << deleted
+              << " tetrahedra deleted\n";
+  }
 };
 
-int run_mesh(const Arguments& args)
+/// The options of `mesh`, from the config file and then the command line.
+struct Settings
 {
-  std::string input, output, stop_after;
   std::vector<std::string> viscous;
   int layers = 10;
-  double first_height = 0, growth = 1.2, size = 0;
-  auto value_of = [&](std::size_t& i) -> const std::string& {
-    if(i + 1 >= args.size())
-      throw SSM::Input_error("option " + args[i] + " needs a value");
-    return args[++i];
+  double first_height = 0; // 0: 1e-3 of the bounding box diagonal
+  double growth = 1.2;
+  double size = 0; // 0: the surface mesher's default
+  bool tets_only = false;
+  std::map<std::string, SSM::Layer_spec> patch_specs; // first height 0: the global one
+};
+
+int whole_number_of_layers(const std::string& where, double n)
+{
+  if(n != std::floor(n) || n < 0 || n > 1000)
+    throw SSM::Input_error(where + " needs a whole number in [0, 1000], not " + std::to_string(n));
+  return int(n);
+}
+
+double positive(const std::string& where, double value)
+{
+  if(!(value > 0) || !std::isfinite(value))
+    throw SSM::Input_error(where + " needs a positive number, not " + std::to_string(value));
+  return value;
+}
+
+double ratio(const std::string& where, double value)
+{
+  if(!(value >= 1 && value <= 5))
+    throw SSM::Input_error(where + " needs a ratio in [1, 5], not " + std::to_string(value));
+  return value;
+}
+
+/// Reads a JSON config:
+/// { "viscous": ["floor", "cylinder"] (or "floor,cylinder"), "layers": 10, "first_height": 1e-3,
+///   "growth": 1.2, "size": 0.05, "tets_only": false,
+///   "patches": { "cylinder": { "first_height": 5e-4, "growth": 1.15 } } }
+/// Unknown keys are errors naming the key.
+void read_config(const std::string& file, Settings& settings)
+{
+  namespace pt = boost::property_tree;
+  pt::ptree root;
+  try {
+    pt::read_json(file, root);
+  } catch(const pt::json_parser_error& e) {
+    throw SSM::Input_error("config " + file + ": " + e.message() + " (line " + std::to_string(e.line()) + ")");
+  }
+  const auto number = [&](const pt::ptree& node, const std::string& key) {
+    const std::string text = node.get_value<std::string>();
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if(text.empty() || *end != '\0' || !std::isfinite(value) || !node.empty())
+      throw SSM::Input_error("config " + file + ": key '" + key + "' needs a number, not '" + text + "'");
+    return value;
   };
-  for(std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if(a == "-o" || a == "--output")
-      output = value_of(i);
-    else if(a == "--viscous")
-      viscous = split_names(value_of(i));
-    else if(a == "--layers") {
-      const double n = number(a, value_of(i));
-      if(n != std::floor(n) || n < 0 || n > 1000)
-        throw SSM::Input_error("option --layers needs a whole number in [0, 1000], not '" + args[i] + "'");
-      layers = int(n);
-    } else if(a == "--first-height") {
-      first_height = number(a, value_of(i));
-      if(!(first_height > 0))
-        throw SSM::Input_error("option --first-height needs a positive number, not '" + args[i] + "'");
-    } else if(a == "--growth") {
-      growth = number(a, value_of(i));
-      if(!(growth >= 1 && growth <= 5))
-        throw SSM::Input_error("option --growth needs a ratio in [1, 5], not '" + args[i] + "'");
-    } else if(a == "--size") {
-      size = number(a, value_of(i));
-      if(!(size > 0))
-        throw SSM::Input_error("option --size needs a positive number, not '" + args[i] + "'");
-    } else if(a == "--stop-after")
-      stop_after = value_of(i);
-    else if(!a.empty() && a[0] == '-')
-      throw SSM::Input_error("unknown option '" + a + "'");
-    else if(input.empty())
-      input = a;
-    else
-      throw SSM::Input_error("more than one input given: '" + input + "' and '" + a + "'");
+  for(const auto& [key, node] : root) {
+    const std::string where = "config " + file + ": key '" + key + "'";
+    if(key == "viscous") {
+      settings.viscous.clear();
+      if(node.empty())
+        settings.viscous = split_names(node.get_value<std::string>());
+      else
+        for(const auto& item : node) {
+          if(!item.first.empty() || !item.second.empty() || item.second.get_value<std::string>().empty())
+            throw SSM::Input_error(where + " needs a list of patch names");
+          settings.viscous.push_back(item.second.get_value<std::string>());
+        }
+    } else if(key == "layers")
+      settings.layers = whole_number_of_layers(where, number(node, key));
+    else if(key == "first_height")
+      settings.first_height = positive(where, number(node, key));
+    else if(key == "growth")
+      settings.growth = ratio(where, number(node, key));
+    else if(key == "size")
+      settings.size = positive(where, number(node, key));
+    else if(key == "tets_only") {
+      const std::string text = node.get_value<std::string>();
+      if(text != "true" && text != "false")
+        throw SSM::Input_error(where + " needs true or false, not '" + text + "'");
+      settings.tets_only = text == "true";
+    } else if(key == "patches") {
+      for(const auto& [patch, spec] : node) {
+        if(patch.empty())
+          throw SSM::Input_error(where + " needs an object of patch names");
+        SSM::Layer_spec& s = settings.patch_specs[patch];
+        s.growth_ratio = 0;
+        for(const auto& [field, value] : spec) {
+          const std::string name = "patches." + patch + "." + field;
+          if(field == "first_height")
+            s.first_layer_height = positive("config " + file + ": key '" + name + "'", number(value, name));
+          else if(field == "growth")
+            s.growth_ratio = ratio("config " + file + ": key '" + name + "'", number(value, name));
+          else
+            throw SSM::Input_error("config " + file + ": unknown key '" + name +
+                                   "' (a patch takes first_height and growth)");
+        }
+      }
+    } else
+      throw SSM::Input_error("config " + file + ": unknown key '" + key +
+                             "' (known: viscous, layers, first_height, growth, size, tets_only, patches)");
   }
-  if(input.empty())
-    throw SSM::Input_error("no input: give a surface file (.stl .obj .ply .off) or gallery:NAME");
-  if(output.empty())
-    throw SSM::Input_error("no output: give -o OUT");
-  if(stop_after.empty()) {
-    std::cerr << "ssmesh mesh: the full pipeline (prism checks and removal, interior tetrahedra) is not available "
-                 "yet; run with --stop-after layers to get the prism layers\n";
-    return 2;
+}
+
+std::string fixed(double value, int digits)
+{
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << value;
+  return out.str();
+}
+
+void print_summary(const SSM::Semistructured_mesh_result<K>& result)
+{
+  const auto& mesh = result.mesh;
+  const auto& quality = result.check.quality;
+  const auto row = [](const std::string& what, const std::string& value) {
+    std::cout << "  " << std::left << std::setw(17) << what << value << "\n";
+  };
+  std::cout << "summary\n";
+  row("surface", std::to_string(result.number_of_surface_triangles) + " triangles, " +
+                   std::to_string(result.number_of_surface_vertices) + " vertices");
+  if(result.viscous_patches.empty())
+    row("layers", "none (tetrahedra alone)");
+  else {
+    std::string names;
+    for(const std::string& n : result.viscous_patches)
+      names += (names.empty() ? "" : ", ") + n;
+    row("layers", std::to_string(result.number_of_layers) + " on " + names + "; " +
+                    std::to_string(result.number_of_layer_nodes) + " nodes (" +
+                    std::to_string(result.number_of_thinned_nodes) + " thinned)");
+    const auto cells = result.layers.total();
+    row("coverage", fixed(100 * result.coverage(), 1) + "% of " + std::to_string(result.number_of_wall_faces) +
+                      " wall faces have all their layers, " + fixed(cells.partial_coverage(), 1) + "% some; " +
+                      std::to_string(result.layers.removed_columns.size()) + " left bare");
+    row("prism checks", std::to_string(cells.prisms_kept) + " of " + std::to_string(cells.prisms_inflated) +
+                          " prisms kept, " + std::to_string(cells.pyramids) + " pyramids and " +
+                          std::to_string(cells.tetrahedra) + " tetrahedra from collapses, " +
+                          std::to_string(cells.total_removed()) + " removed (" +
+                          std::to_string(result.layers.number_of_rounds) + " rounds)");
+    std::string patches;
+    for(const auto& r : result.retriangulated_patches)
+      patches += (patches.empty() ? "" : ", ") + r.patch + " (" + std::to_string(r.new_triangles) + ")";
+    row("re-triangulated", patches.empty() ? std::string("none") : patches);
   }
-  if(stop_after != "layers")
-    throw SSM::Input_error("--stop-after " + stop_after + ": the only stage available is 'layers'");
-  if(layers == 0)
+  row("cells", std::to_string(mesh.prisms().size()) + " prisms, " + std::to_string(mesh.pyramids().size()) +
+                 " pyramids, " + std::to_string(mesh.tetrahedra().size()) + " tetrahedra (" +
+                 std::to_string(mesh.number_of_vertices()) + " vertices)");
+  for(SSM::Cell_type type : {SSM::Cell_type::prism, SSM::Cell_type::pyramid, SSM::Cell_type::tetrahedron}) {
+    const auto& q = quality.of(type);
+    if(q.count == 0)
+      continue;
+    row(std::string("  ") + SSM::to_string(type),
+        "dihedral " + fixed(q.dihedral_angle.min, 1) + " - " + fixed(q.dihedral_angle.max, 1) +
+          " deg, aspect ratio max " + fixed(q.aspect_ratio.max, 1));
+  }
+  row("faces", "non-orthogonality max " + fixed(quality.max_non_orthogonality, 1) + " deg (mean " +
+                 fixed(quality.average_non_orthogonality, 1) + "), skewness max " + fixed(quality.max_skewness, 2));
+  std::string times;
+  for(const auto& t : result.stage_times)
+    times += t.stage + " " + fixed(t.seconds, 2) + ", ";
+  row("time (s)", times + "total " + fixed(result.total_seconds(), 2));
+  row("check", result.check.valid() ? "valid (exact)" : "INVALID");
+}
+
+int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>& surface_mesh,
+                 const Settings& settings, const std::string& output)
+{
+  if(settings.layers == 0)
     throw SSM::Input_error("--stop-after layers with --layers 0: there are no layers to write");
   if(output.size() < 4 || output.substr(output.size() - 4) != ".vtu")
     throw SSM::Input_error("cannot write '" + output + "': --stop-after layers writes a .vtu file");
-
-  const bool from_gallery = input.rfind("gallery:", 0) == 0;
-  const SSM::Tagged_surface_mesh<K> surface =
-    from_gallery ? SSM::make_gallery_surface<K>(input) : SSM::IO::read_tagged_surface<K>(input);
-  if(viscous.empty()) {
-    if(!from_gallery)
-      throw SSM::Input_error("no viscous patch: give --viscous P1,P2,... (patch names of " + input + ")");
-    const std::string name = input.substr(8, input.find('?') == std::string::npos ? std::string::npos
-                                                                                   : input.find('?') - 8);
-    for(const SSM::Gallery_case& c : SSM::gallery_cases())
-      if(c.name == name)
-        viscous = c.viscous_patches;
-  }
-  const SSM::Brep<K> brep(surface);
-  const SSM::Classified_surface_mesh<K> surface_mesh =
-    SSM::mesh_surface(brep, SSM::parameters::target_edge_length(size));
-  std::cout << input << ": " << surface_mesh.number_of_faces() << " surface triangles\n";
-  if(first_height == 0)
-    first_height = 1e-3 * brep.bbox_diagonal();
-
   Progress progress;
   namespace P = SSM::parameters;
   const SSM::Layer_stack<K> stack = SSM::inflate_layers(
-    brep, surface_mesh, viscous,
-    P::number_of_layers(layers, P::first_layer_height(first_height, P::growth_ratio(growth)))
+    brep, surface_mesh, settings.viscous,
+    P::number_of_layers(settings.layers,
+                        P::first_layer_height(settings.first_height,
+                                              P::growth_ratio(settings.growth, P::patch_layer_specs(settings.patch_specs))))
       .visitor(std::ref(progress)));
 
   std::size_t junctions = 0;
@@ -155,7 +279,7 @@ int run_mesh(const Arguments& args)
   }
   std::cout << "layers: " << stack.number_of_nodes() << " nodes (" << junctions << " sliding on adjacent patches, "
             << stack.number_of_thinned_nodes << " thinned), " << stack.mesh.prisms().size() << " prisms in "
-            << layers << " layers, " << invalid << " invalid (to be removed by the next stage)\n";
+            << settings.layers << " layers, " << invalid << " invalid (to be removed by the next stage)\n";
 
   // point data: the normal and the thickness of each vertex's node
   const std::size_t n = stack.number_of_nodes();
@@ -170,11 +294,134 @@ int run_mesh(const Arguments& args)
   return invalid == 0 ? 0 : 1;
 }
 
+int run_mesh(const Arguments& args)
+{
+  std::string input, output, stop_after, config;
+  // the command-line options, applied over the config
+  std::vector<std::function<void(Settings&)>> overrides;
+  auto value_of = [&](std::size_t& i) -> const std::string& {
+    if(i + 1 >= args.size())
+      throw SSM::Input_error("option " + args[i] + " needs a value");
+    return args[++i];
+  };
+  for(std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if(a == "-o" || a == "--output")
+      output = value_of(i);
+    else if(a == "--viscous") {
+      const auto names = split_names(value_of(i));
+      overrides.push_back([names](Settings& s) { s.viscous = names; });
+    } else if(a == "--layers") {
+      const int n = whole_number_of_layers("option --layers", number(a, value_of(i)));
+      overrides.push_back([n](Settings& s) { s.layers = n; });
+    } else if(a == "--first-height") {
+      const double h = positive("option --first-height", number(a, value_of(i)));
+      overrides.push_back([h](Settings& s) { s.first_height = h; });
+    } else if(a == "--growth") {
+      const double r = ratio("option --growth", number(a, value_of(i)));
+      overrides.push_back([r](Settings& s) { s.growth = r; });
+    } else if(a == "--size") {
+      const double h = positive("option --size", number(a, value_of(i)));
+      overrides.push_back([h](Settings& s) { s.size = h; });
+    } else if(a == "--tets-only")
+      overrides.push_back([](Settings& s) { s.tets_only = true; });
+    else if(a == "--config")
+      config = value_of(i);
+    else if(a == "--stop-after")
+      stop_after = value_of(i);
+    else if(!a.empty() && a[0] == '-')
+      throw SSM::Input_error("unknown option '" + a + "'");
+    else if(input.empty())
+      input = a;
+    else
+      throw SSM::Input_error("more than one input given: '" + input + "' and '" + a + "'");
+  }
+  if(input.empty())
+    throw SSM::Input_error("no input: give a surface file (.stl .obj .ply .off .msh) or gallery:NAME");
+  if(output.empty())
+    throw SSM::Input_error("no output: give -o OUT");
+  if(!stop_after.empty() && stop_after != "surface" && stop_after != "layers")
+    throw SSM::Input_error("--stop-after " + stop_after + ": the stages to stop after are 'surface' and 'layers'");
+
+  Settings settings;
+  bool viscous_from_config = false;
+  if(!config.empty()) {
+    read_config(config, settings);
+    viscous_from_config = !settings.viscous.empty();
+  }
+  bool viscous_given = viscous_from_config;
+  for(std::size_t i = 0; i < args.size(); ++i)
+    viscous_given = viscous_given || args[i] == "--viscous";
+  for(const auto& apply : overrides)
+    apply(settings);
+
+  const bool from_gallery = input.rfind("gallery:", 0) == 0;
+  const SSM::Tagged_surface_mesh<K> surface =
+    from_gallery ? SSM::make_gallery_surface<K>(input) : SSM::IO::read_tagged_surface<K>(input);
+  if(!viscous_given && from_gallery) {
+    const std::string name = input.substr(8, input.find('?') == std::string::npos ? std::string::npos
+                                                                                   : input.find('?') - 8);
+    for(const SSM::Gallery_case& c : SSM::gallery_cases())
+      if(c.name == name)
+        settings.viscous = c.viscous_patches;
+  }
+  const SSM::Brep<K> brep(surface);
+  if(settings.first_height == 0)
+    settings.first_height = 1e-3 * brep.bbox_diagonal();
+  if(settings.size == 0)
+    settings.size = brep.bbox_diagonal() / 20;
+  for(auto& [patch, spec] : settings.patch_specs) {
+    if(spec.first_layer_height == 0)
+      spec.first_layer_height = settings.first_height;
+    if(spec.growth_ratio == 0)
+      spec.growth_ratio = settings.growth;
+  }
+  namespace P = SSM::parameters;
+
+  if(stop_after == "surface" || stop_after == "layers") {
+    const SSM::Classified_surface_mesh<K> surface_mesh =
+      SSM::mesh_surface(brep, P::target_edge_length(settings.size));
+    std::cout << input << ": " << surface_mesh.number_of_faces() << " surface triangles\n";
+    if(stop_after == "layers") {
+      if(settings.viscous.empty())
+        throw SSM::Input_error("--stop-after layers: no viscous patch; give --viscous P1,P2,... (patch names of " +
+                               input + ")");
+      return write_layers(brep, surface_mesh, settings, output);
+    }
+    SSM::IO::write_surface_mesh(output, surface_mesh);
+    std::cout << "wrote " << output << "\n";
+    return 0;
+  }
+
+  if(settings.viscous.empty() || settings.layers == 0)
+    std::cout << input << ": no viscous patch, tetrahedra alone\n";
+  Progress progress;
+  const SSM::Semistructured_mesh_result<K> result = CGAL::make_semistructured_mesh_3(
+    brep, P::viscous_patches(
+            settings.viscous,
+            P::number_of_layers(
+              settings.layers,
+              P::first_layer_height(
+                settings.first_height,
+                P::growth_ratio(settings.growth,
+                                P::patch_layer_specs(settings.patch_specs,
+                                                     P::target_edge_length(
+                                                       settings.size, P::tetrahedra_only(settings.tets_only)))))))
+            .visitor(std::ref(progress)));
+  print_summary(result);
+  SSM::IO::write_mesh(output, result.mesh);
+  std::cout << "wrote " << output << "\n";
+  return 0;
+}
+
 const Registration registration(
   "mesh", {"mesh INPUT -o OUT [--viscous P1,P2] [--layers N] [--first-height H] [--growth R] [--size S]\n"
-           "          [--stop-after layers]",
-           "mesh a tagged surface file or gallery:NAME; so far only up to the prism layers (--stop-after layers, "
-           "written as .vtu with the normals and thickness as point data; exit 1 if a prism is invalid)",
+           "          [--tets-only] [--config FILE.json] [--stop-after surface|layers]",
+           "mesh a tagged surface file or gallery:NAME end to end: prism layers on the viscous patches (a gallery "
+           "case's by default), tetrahedra elsewhere, checked exactly before it is written (.vtu .msh .su2 .mesh); "
+           "no viscous patch or --layers 0: tetrahedra alone; --tets-only splits the prisms; the JSON config gives "
+           "viscous, layers, first_height, growth, size, tets_only and per-patch {first_height, growth}; "
+           "exit 1 if no valid mesh could be made",
            &run_mesh});
 
 } // namespace

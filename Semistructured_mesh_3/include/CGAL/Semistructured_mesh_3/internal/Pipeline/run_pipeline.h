@@ -1,0 +1,221 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The driver of make_semistructured_mesh_3(): the stages of DESIGN.md in
+// order, each with the caller's named parameters, and the assembly of their
+// results into one Hybrid_mesh_3.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PIPELINE_RUN_PIPELINE_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PIPELINE_RUN_PIPELINE_H
+
+#include <CGAL/Hybrid_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/Brep.h>
+#include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/Semistructured_mesh_default_visitor.h>
+#include <CGAL/Semistructured_mesh_3/Semistructured_mesh_result.h>
+#include <CGAL/Semistructured_mesh_3/check_mesh.h>
+#include <CGAL/Semistructured_mesh_3/fill_with_tetrahedra.h>
+#include <CGAL/Semistructured_mesh_3/inflate_layers.h>
+#include <CGAL/Semistructured_mesh_3/internal/Patch_retriangulation/retriangulate_patches_along_layers.h>
+#include <CGAL/Semistructured_mesh_3/internal/Pipeline/check_interior_front.h>
+#include <CGAL/Semistructured_mesh_3/internal/pipeline_named_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/prism_check_named_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/visitor_parameter.h>
+#include <CGAL/Semistructured_mesh_3/mesh_surface.h>
+#include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
+#include <CGAL/Semistructured_mesh_3/split_into_tetrahedra.h>
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <functional>
+#include <set>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+namespace Pipeline {
+
+// The first defects of a report, for a message.
+inline std::string first_defects(const Mesh_check_report& report, std::size_t count = 3)
+{
+  std::string text;
+  for(std::size_t i = 0; i < report.defects.size() && i < count; ++i)
+    text += std::string(i == 0 ? "" : "; ") + to_string(report.defects[i].kind) + ": " + report.defects[i].message;
+  return text;
+}
+
+// Removes the patch `id` (which no face uses any more) and renumbers the others.
+template <class GT>
+void erase_patch(Hybrid_mesh_3<GT>& mesh, Patch_id id)
+{
+  mesh.patch_names().erase(mesh.patch_names().begin() + id);
+  for(auto& t : mesh.boundary_triangles())
+    t.patch -= t.patch > id;
+  for(auto& q : mesh.boundary_quadrilaterals())
+    q.patch -= q.patch > id;
+}
+
+template <class K, class NamedParameters>
+Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+
+  Semistructured_mesh_result<K> result;
+  result.viscous_patches = choose_parameter(get_parameter(np, internal_np::viscous_patches), std::vector<std::string>());
+  const int layers = choose_parameter(get_parameter(np, internal_np::number_of_layers), 10);
+  const bool tetrahedra_only = choose_parameter(get_parameter(np, internal_np::tetrahedra_only), false);
+  if(layers < 0 || layers > 1000)
+    throw Input_error("make_semistructured_mesh_3: number_of_layers must lie in [0, 1000], not " +
+                      std::to_string(layers));
+  for(const std::string& name : result.viscous_patches) {
+    bool found = false;
+    for(const auto& s : brep.surfaces())
+      found = found || s.name == name;
+    if(!found) {
+      std::string known;
+      for(const auto& s : brep.surfaces())
+        known += (known.empty() ? "" : ", ") + s.name;
+      throw Input_error("make_semistructured_mesh_3: viscous patch '" + name + "' is not a patch of the input (" +
+                        known + ")");
+    }
+  }
+  const bool with_layers = !result.viscous_patches.empty() && layers > 0;
+  if(with_layers) {
+    // the layer options are checked before the surface is meshed, so a typo fails fast
+    Layer_spec spec;
+    spec.first_layer_height =
+      choose_parameter(get_parameter(np, internal_np::first_layer_height), 1e-3 * brep.bbox_diagonal());
+    spec.growth_ratio = choose_parameter(get_parameter(np, internal_np::growth_ratio), 1.2);
+    Layer_inflation::check_layer_spec(spec, "");
+  }
+  if(!with_layers)
+    result.viscous_patches.clear();
+  result.number_of_layers = with_layers ? layers : 0;
+
+  // the interior's edge length: the surface's unless the caller gives a sizing field
+  const double target_edge_length =
+    choose_parameter(get_parameter(np, internal_np::target_edge_length), brep.bbox_diagonal() / 20);
+  const auto fill = [&](Hybrid_mesh_3<K>& mesh, const std::vector<std::array<Vertex_index, 3>>& front) {
+    if constexpr(is_default_parameter<NamedParameters, internal_np::sizing_field_t>::value)
+      return fill_with_tetrahedra(
+        mesh, front,
+        parameters::sizing_field(std::function<double(const typename K::Point_3&)>(
+                                   [target_edge_length](const typename K::Point_3&) { return target_edge_length; }),
+                                 np));
+    else
+      return fill_with_tetrahedra(mesh, front, np);
+  };
+
+  return with_visitor<Semistructured_mesh_default_visitor>(np, [&](auto& visitor) {
+    const auto stage = [&](const char* name, auto&& step) {
+      visitor.on_stage_begin(name);
+      const auto start = std::chrono::steady_clock::now();
+      step();
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      result.stage_times.push_back({name, seconds});
+      visitor.on_stage_end(name, seconds);
+    };
+
+    Classified_surface_mesh<K> surface;
+    stage("surface", [&] { surface = mesh_surface(brep, np); });
+    result.number_of_surface_triangles = surface.number_of_faces();
+    result.number_of_surface_vertices = surface.number_of_vertices();
+    Hybrid_mesh_3<K>& mesh = result.mesh;
+
+    if(!with_layers) {
+      // tetrahedra alone: the surface mesh is the front
+      std::vector<std::array<Vertex_index, 3>> front;
+      stage("front", [&] {
+        mesh.patch_names() = surface.patch_names();
+        for(auto v : surface.mesh().vertices())
+          mesh.add_vertex(surface.mesh().point(v));
+        for(auto f : surface.mesh().faces()) {
+          std::array<Vertex_index, 3> t;
+          std::size_t k = 0;
+          for(auto v : CGAL::vertices_around_face(surface.mesh().halfedge(f), surface.mesh()))
+            t[k++] = Vertex_index(std::size_t(v));
+          front.push_back(t);
+          mesh.add_boundary_triangle(t[0], t[1], t[2], surface.patch(f));
+        }
+      });
+      stage("fill", [&] { result.fill = fill(mesh, front); });
+    } else {
+      Layer_stack<K> stack;
+      stage("layers", [&] { stack = inflate_layers(brep, surface, result.viscous_patches, np); });
+      result.number_of_layer_nodes = stack.number_of_nodes();
+      result.number_of_thinned_nodes = stack.number_of_thinned_nodes;
+      result.number_of_wall_faces = stack.surface_face_of_column.size();
+      stage("prism checks", [&] { result.layers = remove_invalid_prisms(stack, brep, surface, np); });
+      result.number_of_complete_columns = result.layers.total().faces_with_all_layers;
+
+      std::vector<bool> is_viscous(surface.patch_names().size(), false);
+      for(std::size_t p = 0; p < surface.patch_names().size(); ++p)
+        for(const std::string& name : result.viscous_patches)
+          is_viscous[p] = is_viscous[p] || surface.patch_names()[p] == name;
+      Patch_retriangulation::Non_viscous_triangles plain;
+      stage("patches", [&] {
+        plain = Patch_retriangulation::retriangulate_patches_along_layers(
+          brep, surface, is_viscous, stack, result.layers.new_vertex_index, result.layers.removed_columns);
+      });
+      result.retriangulated_patches = plain.reports;
+
+      std::vector<std::array<Vertex_index, 3>> front;
+      stage("front", [&] {
+        // the tops face into the layers seen from the interior: reversed, they point out of the region to fill
+        for(const auto& t : stack.top_triangles)
+          front.push_back({{t[0], t[2], t[1]}});
+        const std::size_t tops = front.size();
+        // the wall triangles no layer cell stands on (columns removed whole) face the interior directly
+        front.insert(front.end(), plain.bare_wall_triangles.begin(), plain.bare_wall_triangles.end());
+        const std::size_t walls = front.size();
+        front.insert(front.end(), plain.triangles.begin(), plain.triangles.end());
+        check_interior_front(stack.mesh, front, [&](std::size_t t) {
+          return t < tops    ? std::string("top of the layers")
+                 : t < walls ? std::string("wall of a removed column")
+                             : "patch " + surface.patch_names()[std::size_t(plain.patches[t - walls])];
+        });
+      });
+      mesh = std::move(stack.mesh);
+      stage("fill", [&] { result.fill = fill(mesh, front); });
+      // the tops are inside now; the patches that are not inflated get their triangles
+      auto& triangles = mesh.boundary_triangles();
+      triangles.erase(std::remove_if(triangles.begin(), triangles.end(),
+                                     [&](const auto& t) { return t.patch == stack.top_patch; }),
+                      triangles.end());
+      for(std::size_t t = 0; t < plain.triangles.size(); ++t)
+        mesh.add_boundary_triangle(plain.triangles[t][0], plain.triangles[t][1], plain.triangles[t][2],
+                                   plain.patches[t]);
+      for(std::size_t t = 0; t < plain.bare_wall_triangles.size(); ++t)
+        mesh.add_boundary_triangle(plain.bare_wall_triangles[t][0], plain.bare_wall_triangles[t][1],
+                                   plain.bare_wall_triangles[t][2], plain.bare_wall_patches[t]);
+      erase_patch(mesh, stack.top_patch);
+    }
+
+    if(tetrahedra_only)
+      stage("split", [&] { mesh = split_into_tetrahedra(mesh); });
+    stage("check", [&] {
+      result.check = check_mesh(mesh);
+      if(!result.check.valid())
+        throw Meshing_error("the finished mesh is not valid (" + std::to_string(result.check.number_of_defects()) +
+                            " defects): " + first_defects(result.check));
+    });
+    return std::move(result);
+  });
+}
+
+} // namespace Pipeline
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PIPELINE_RUN_PIPELINE_H

@@ -1,0 +1,255 @@
+// Tests of make_semistructured_mesh_3() end to end on the gallery's box with a
+// cylinder (upright and leaned), coarse and with few layers: the mesh passes
+// check_mesh, every boundary face lies on its input patch, every viscous wall
+// face carries its column of prisms, the tets-only and tetrahedra-alone
+// variants are valid too; the re-triangulated patches cover exactly the patch
+// minus the layer strip and conform to it; bad options are refused by name.
+#include <CGAL/make_semistructured_mesh_3.h>
+
+#include <CGAL/Semistructured_mesh_3/gallery.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+
+namespace SSM = CGAL::Semistructured_mesh_3;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+namespace P = SSM::parameters;
+
+namespace {
+
+const SSM::Brep<K>& brep_of(const std::string& spec)
+{
+  static std::map<std::string, std::unique_ptr<SSM::Brep<K>>> cache;
+  auto& b = cache[spec];
+  if(!b)
+    b = std::make_unique<SSM::Brep<K>>(SSM::make_gallery_surface<K>(spec));
+  return *b;
+}
+
+const double edge_length = 0.12;
+
+template <class NP>
+SSM::Semistructured_mesh_result<K> mesh_with_layers(const std::string& spec, const NP& np)
+{
+  return CGAL::make_semistructured_mesh_3(
+    brep_of(spec), P::viscous_patches(std::vector<std::string>{"floor", "cylinder"},
+                                      P::number_of_layers(3, P::first_layer_height(0.004, P::growth_ratio(1.3, np)))));
+}
+
+SSM::Semistructured_mesh_result<K> mesh_with_layers(const std::string& spec)
+{
+  return mesh_with_layers(spec, P::target_edge_length(edge_length));
+}
+
+double triangle_area(const Point& a, const Point& b, const Point& c)
+{
+  return std::sqrt(CGAL::to_double(CGAL::cross_product(b - a, c - a).squared_length())) / 2;
+}
+
+// Every boundary face on the reference surface of its patch, and the patch names those of the input.
+void expect_faces_on_their_patches(const SSM::Brep<K>& brep, const CGAL::Hybrid_mesh_3<K>& mesh)
+{
+  ASSERT_EQ(mesh.patch_names().size(), brep.number_of_surfaces());
+  for(std::size_t s = 0; s < brep.number_of_surfaces(); ++s)
+    EXPECT_EQ(mesh.patch_names()[s], brep.surface(s).name);
+  const double tolerance = 1e-9 * brep.bbox_diagonal();
+  double worst = 0;
+  const auto on_patch = [&](auto& face) {
+    for(auto v : face.vertices) {
+      const Point& p = mesh.point(v);
+      worst = std::max(worst, std::sqrt(CGAL::squared_distance(p, brep.closest_point_on_surface(std::size_t(face.patch), p))));
+    }
+  };
+  for(const auto& t : mesh.boundary_triangles())
+    on_patch(t);
+  for(const auto& q : mesh.boundary_quadrilaterals())
+    on_patch(q);
+  EXPECT_LE(worst, tolerance);
+}
+
+std::string message_of(const std::function<void()>& f)
+{
+  try {
+    f();
+  } catch(const SSM::Input_error& e) {
+    return e.what();
+  } catch(const std::exception& e) {
+    return std::string("not an Input_error: ") + e.what();
+  }
+  return "no exception";
+}
+
+// `min_coverage`: the least fraction of the wall faces with all their layers.
+void expect_valid_hybrid_mesh(const std::string& spec, double min_coverage)
+{
+  const auto result = mesh_with_layers(spec);
+  const auto& mesh = result.mesh;
+  EXPECT_TRUE(SSM::check_mesh(mesh).valid());
+  EXPECT_TRUE(result.check.valid());
+  EXPECT_GT(mesh.prisms().size(), 0u);
+  EXPECT_GT(mesh.tetrahedra().size(), 0u);
+  expect_faces_on_their_patches(brep_of(spec), mesh);
+  EXPECT_EQ(mesh.find_patch("layer_top"), -1);
+
+  // every viscous wall triangle carries its column: a face of a layer-1 cell, or one of the bare walls the
+  // prism removal reports
+  std::set<std::array<SSM::Vertex_index, 3>> layer_one_faces;
+  const auto add_faces = [&](const auto& cells, const auto& table) {
+    for(const auto& cell : cells)
+      if(cell.region == SSM::Cell_region::boundary_layer && cell.layer == 1)
+        for(int f = 0; f < table.number_of_faces; ++f)
+          if(table.face[f][3] < 0) {
+            std::array<SSM::Vertex_index, 3> t{{cell.vertices[std::size_t(table.face[f][0])],
+                                                cell.vertices[std::size_t(table.face[f][1])],
+                                                cell.vertices[std::size_t(table.face[f][2])]}};
+            std::sort(t.begin(), t.end());
+            layer_one_faces.insert(t);
+          }
+  };
+  add_faces(mesh.prisms(), SSM::Cell_faces<6>());
+  add_faces(mesh.pyramids(), SSM::Cell_faces<5>());
+  add_faces(mesh.tetrahedra(), SSM::Cell_faces<4>());
+  const SSM::Patch_id floor = mesh.find_patch("floor"), cylinder = mesh.find_patch("cylinder");
+  std::size_t wall = 0, with_cells = 0;
+  for(const auto& t : mesh.boundary_triangles())
+    if(t.patch == floor || t.patch == cylinder) {
+      ++wall;
+      std::array<SSM::Vertex_index, 3> key = t.vertices;
+      std::sort(key.begin(), key.end());
+      with_cells += layer_one_faces.count(key);
+    }
+  EXPECT_EQ(wall, result.number_of_wall_faces);
+  EXPECT_EQ(with_cells + result.layers.removed_columns.size(), wall);
+  EXPECT_GE(result.coverage(), min_coverage);
+  EXPECT_GT(result.layers.total().faces_with_some_layer, 0u);
+  EXPECT_EQ(result.layers.total().faces_with_all_layers, result.number_of_complete_columns);
+  // the side quads lie on the patches that are not inflated
+  for(const auto& q : mesh.boundary_quadrilaterals())
+    EXPECT_TRUE(q.patch != floor && q.patch != cylinder);
+  EXPECT_GT(mesh.boundary_quadrilaterals().size(), 0u);
+  EXPECT_FALSE(result.retriangulated_patches.empty());
+}
+
+} // namespace
+
+// The upright cylinder keeps (nearly) all its layers; the leaned one loses
+// columns to the prism checks where the cylinder meets the floor at 45 degrees.
+TEST(MakeSemistructuredMesh3, BoxCylinderEndToEndIsValid) { expect_valid_hybrid_mesh("box_cylinder", 0.9); }
+
+TEST(MakeSemistructuredMesh3, LeanedCylinderEndToEndIsValid) { expect_valid_hybrid_mesh("leaned_cylinder", 0.0); }
+
+TEST(MakeSemistructuredMesh3, TetsOnlyVariantIsValid)
+{
+  const auto result = mesh_with_layers("box_cylinder", P::target_edge_length(edge_length, P::tetrahedra_only(true)));
+  EXPECT_TRUE(result.check.valid());
+  EXPECT_TRUE(result.mesh.prisms().empty());
+  EXPECT_TRUE(result.mesh.pyramids().empty());
+  EXPECT_TRUE(result.mesh.boundary_quadrilaterals().empty());
+  std::size_t layer_tetrahedra = 0;
+  for(const auto& t : result.mesh.tetrahedra())
+    layer_tetrahedra += t.region == SSM::Cell_region::boundary_layer;
+  const auto& cells = result.layers.total();
+  EXPECT_EQ(layer_tetrahedra, 3 * cells.prisms_kept + 2 * cells.pyramids + cells.tetrahedra);
+  expect_faces_on_their_patches(brep_of("box_cylinder"), result.mesh);
+}
+
+TEST(MakeSemistructuredMesh3, NoViscousPatchGivesTetrahedraAlone)
+{
+  const auto& brep = brep_of("box_cylinder");
+  const auto result = CGAL::make_semistructured_mesh_3(brep, P::target_edge_length(edge_length));
+  EXPECT_TRUE(result.check.valid());
+  EXPECT_TRUE(result.mesh.prisms().empty());
+  EXPECT_EQ(result.mesh.boundary_triangles().size(), result.number_of_surface_triangles);
+  expect_faces_on_their_patches(brep, result.mesh);
+  // and so does --layers 0 with viscous patches
+  const auto zero = CGAL::make_semistructured_mesh_3(
+    brep, P::viscous_patches(std::vector<std::string>{"floor"}, P::number_of_layers(0, P::target_edge_length(edge_length))));
+  EXPECT_TRUE(zero.mesh.prisms().empty());
+  EXPECT_TRUE(zero.check.valid());
+}
+
+// The patches touching the layers: new triangles + the strip's faces cover
+// exactly the original patch area, and the new triangulation closes the front.
+TEST(MakeSemistructuredMesh3, RetriangulatedPatchesCoverTheirAreaAndConform)
+{
+  const auto& brep = brep_of("box_cylinder");
+  const auto surface = SSM::mesh_surface(brep, P::target_edge_length(edge_length));
+  auto stack = SSM::inflate_layers(brep, surface, {"floor", "cylinder"},
+                                   P::number_of_layers(3, P::first_layer_height(0.004, P::growth_ratio(1.3))));
+  std::vector<bool> viscous(surface.patch_names().size(), false);
+  for(std::size_t p = 0; p < viscous.size(); ++p)
+    viscous[p] = surface.patch_names()[p] == "floor" || surface.patch_names()[p] == "cylinder";
+  const auto plain = SSM::internal::Patch_retriangulation::retriangulate_patches_along_layers(brep, surface, viscous, stack);
+  ASSERT_FALSE(plain.reports.empty());
+  std::map<SSM::Patch_id, double> original, remade, strip;
+  for(auto f : surface.mesh().faces()) {
+    std::vector<Point> p;
+    for(auto v : CGAL::vertices_around_face(surface.mesh().halfedge(f), surface.mesh()))
+      p.push_back(surface.mesh().point(v));
+    original[surface.patch(f)] += triangle_area(p[0], p[1], p[2]);
+  }
+  const auto& points = stack.mesh.points();
+  for(std::size_t t = 0; t < plain.triangles.size(); ++t)
+    remade[plain.patches[t]] +=
+      triangle_area(points[plain.triangles[t][0]], points[plain.triangles[t][1]], points[plain.triangles[t][2]]);
+  for(const auto& q : stack.mesh.boundary_quadrilaterals())
+    strip[q.patch] += triangle_area(points[q.vertices[0]], points[q.vertices[1]], points[q.vertices[2]]) +
+                      triangle_area(points[q.vertices[0]], points[q.vertices[2]], points[q.vertices[3]]);
+  std::set<std::string> touched;
+  for(const auto& r : plain.reports) {
+    touched.insert(r.patch);
+    EXPECT_GT(r.new_triangles, 0u);
+    EXPECT_GT(r.strip_faces, 0u);
+    // quality: no worse than half the smallest angle of the triangles replaced
+    EXPECT_GE(r.min_angle_after, 0.5 * r.min_angle_before) << r.patch;
+  }
+  for(const std::string name : {"ceiling", "inlet", "outlet", "side_left", "side_right"})
+    EXPECT_TRUE(touched.count(name)) << name;
+  for(const auto& entry : original) {
+    const SSM::Patch_id p = entry.first;
+    if(viscous[std::size_t(p)])
+      continue;
+    EXPECT_NEAR(remade[p] + strip[p], entry.second, 1e-9 * entry.second) << surface.patch_names()[std::size_t(p)];
+  }
+  // conformity: tops + non-viscous triangles form a closed manifold front
+  std::vector<std::array<SSM::Vertex_index, 3>> front;
+  for(const auto& t : stack.top_triangles)
+    front.push_back({{t[0], t[2], t[1]}});
+  front.insert(front.end(), plain.triangles.begin(), plain.triangles.end());
+  EXPECT_NO_THROW(SSM::internal::Pipeline::check_interior_front(stack.mesh, front, [](std::size_t) { return std::string("front"); }));
+  // and a front with one triangle less is refused, naming an edge
+  front.pop_back();
+  try {
+    SSM::internal::Pipeline::check_interior_front(stack.mesh, front, [](std::size_t) { return std::string("front"); });
+    ADD_FAILURE() << "an open front was accepted";
+  } catch(const SSM::Meshing_error& e) {
+    EXPECT_NE(std::string(e.what()).find("edge"), std::string::npos);
+  }
+}
+
+TEST(MakeSemistructuredMesh3, BadOptionsAreRefusedByName)
+{
+  const auto& brep = brep_of("box_cylinder");
+  EXPECT_NE(message_of([&] {
+              CGAL::make_semistructured_mesh_3(
+                brep, P::viscous_patches(std::vector<std::string>{"floor"}, P::growth_ratio(7.0)));
+            }).find("growth_ratio"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              CGAL::make_semistructured_mesh_3(brep, P::viscous_patches(std::vector<std::string>{"wing"}));
+            }).find("wing"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              CGAL::make_semistructured_mesh_3(
+                brep, P::viscous_patches(std::vector<std::string>{"floor"}, P::number_of_layers(-1)));
+            }).find("number_of_layers"),
+            std::string::npos);
+}
