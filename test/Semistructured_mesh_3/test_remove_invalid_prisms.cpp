@@ -49,7 +49,7 @@ Result layers_and_removal(const layer_test::Case& c, const std::vector<std::stri
 Result layers_and_removal(const layer_test::Case& c, const std::vector<std::string>& viscous, int layers,
                           double first_height)
 {
-  return layers_and_removal(c, viscous, layers, first_height, P::neighbour_rings(1));
+  return layers_and_removal(c, viscous, layers, first_height, P::max_layer_step(1));
 }
 
 using Edge = std::pair<std::size_t, std::size_t>;
@@ -171,10 +171,10 @@ TEST(RemoveInvalidPrisms, ValidLayersAreKeptWhole)
 TEST(RemoveInvalidPrisms, LeanedCylinderAt20_15_10Degrees)
 {
   for(const char* angle : {"20", "15", "10"}) {
-    const std::string spec = std::string("leaned_cylinder?angle=") + angle + "&resolution=48";
-    const auto& c = layer_test::gallery_case(spec);
-    // a thick stack: 6 layers of ratio 1.2 from 0.02 of the diameter, 0.16 diameters in all
-    const Result r = layers_and_removal(c, c.viscous, 6, 0.02 * c.cylinder_diameter);
+    const std::string spec = std::string("leaned_cylinder?angle=") + angle + "&resolution=32";
+    const auto& c = layer_test::gallery_case(spec, 0.12);
+    // a thick stack: 4 layers of ratio 1.2 from 0.04 of the diameter, 0.21 diameters in all
+    const Result r = layers_and_removal(c, c.viscous, 4, 0.04 * c.cylinder_diameter);
     const std::string label = "leaned " + std::string(angle);
     print(r, label);
     expect_contract(r, c, label);
@@ -185,4 +185,91 @@ TEST(RemoveInvalidPrisms, LeanedCylinderAt20_15_10Degrees)
     EXPECT_GT(total.full_coverage(), 60.0) << label;
     EXPECT_GT(total.partial_coverage(), 90.0) << label;
   }
+}
+
+TEST(RemoveInvalidPrisms, ParallelWallsCloserThanTheStack)
+{
+  // the floor and the ceiling 0.1 apart, both inflated with a stack of 0.074 each; the
+  // layers slide on the upright cylinder and the box's sides
+  const auto& c =
+    layer_test::gallery_case("box_cylinder?angle=90&height=0.1&length=1.5&width=0.8&radius=0.1&resolution=24", 0.06);
+  const Result r = layers_and_removal(c, {"floor", "ceiling"}, 5, 0.01);
+  print(r, "parallel walls");
+  expect_contract(r, c, "parallel walls");
+  expect_report_adds_up(r, "parallel walls");
+  const auto total = r.report.total();
+  EXPECT_GT(total.removed(SSM::Prism_removal_reason::crossing_cell) +
+              total.removed(SSM::Prism_removal_reason::crossing_boundary),
+            0u);
+  EXPECT_LT(total.full_coverage(), 50.0); // the stacks cannot both be whole
+  EXPECT_GT(total.partial_coverage(), 90.0); // but the first layers stay
+}
+
+TEST(RemoveInvalidPrisms, TurbineVaneTrailingEdgeAtTheEndwalls)
+{
+  const auto& c = layer_test::gallery_case("turbine_vane?resolution=24&upstream=0.2&downstream=0.3", 0.1);
+  const Result r = layers_and_removal(c, {"vane", "hub", "shroud"}, 5, 0.006);
+  print(r, "turbine vane");
+  expect_contract(r, c, "turbine vane");
+  expect_report_adds_up(r, "turbine vane");
+  const auto total = r.report.total();
+  // a global shrink would leave no face with all layers; here the removal is local
+  EXPECT_GT(total.full_coverage(), 40.0);
+  EXPECT_GT(total.partial_coverage(), 85.0);
+}
+
+TEST(RemoveInvalidPrisms, NeighbourRingsRemoveMore)
+{
+  const auto& c = layer_test::gallery_case("leaned_cylinder?angle=20&resolution=32", 0.12);
+  const Result plain = layers_and_removal(c, c.viscous, 4, 0.04 * c.cylinder_diameter);
+  const Result ringed = layers_and_removal(c, c.viscous, 4, 0.04 * c.cylinder_diameter, P::neighbour_rings(2));
+  expect_contract(ringed, c, "two rings");
+  EXPECT_EQ(plain.report.total().removed(SSM::Prism_removal_reason::neighbour_rings), 0u);
+  EXPECT_GT(ringed.report.total().removed(SSM::Prism_removal_reason::neighbour_rings), 0u);
+  EXPECT_LT(ringed.report.total().prisms_kept, plain.report.total().prisms_kept);
+}
+
+TEST(RemoveInvalidPrisms, QualityBoundsRemoveMoreAndAreReported)
+{
+  const auto& c = layer_test::gallery_case("leaned_cylinder?angle=45&resolution=64");
+  const auto inflated = SSM::inflate_layers(*c.brep, c.surface, c.viscous,
+                                            P::number_of_layers(3, P::first_layer_height(1e-3 * c.cylinder_diameter)));
+  auto strict = inflated;
+  // a skew bound below the skew of the junction columns, which lean to slide on their patch
+  const auto report = SSM::remove_invalid_prisms(strict, *c.brep, c.surface, P::max_prism_skew_angle(20.0));
+  EXPECT_GT(report.total().removed(SSM::Prism_removal_reason::quality), 0u);
+  EXPECT_TRUE(SSM::check_mesh(strict.mesh).valid());
+  for(const auto& p : report.patches)
+    if(p.prisms_kept > 0)
+      EXPECT_LE(p.max_prism_skew_angle, 20.0) << p.name;
+}
+
+TEST(RemoveInvalidPrisms, BadOptionsAndForeignStacksAreRefusedByName)
+{
+  const auto& c = layer_test::gallery_case("leaned_cylinder?angle=45&resolution=64");
+  const auto inflated =
+    SSM::inflate_layers(*c.brep, c.surface, c.viscous, P::number_of_layers(2, P::first_layer_height(1e-3)));
+  auto expect_refused = [&](auto call, const std::string& name) {
+    try {
+      call();
+      ADD_FAILURE() << "no exception for " << name;
+    } catch(const SSM::Input_error& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
+  auto stack = inflated;
+  expect_refused([&] { SSM::remove_invalid_prisms(stack, *c.brep, c.surface, P::neighbour_rings(-1)); },
+                 "neighbour_rings");
+  expect_refused([&] { SSM::remove_invalid_prisms(stack, *c.brep, c.surface, P::max_layer_step(0)); },
+                 "max_layer_step");
+  expect_refused([&] { SSM::remove_invalid_prisms(stack, *c.brep, c.surface, P::max_prism_twist_angle(200.0)); },
+                 "max_prism_twist_angle");
+  // a stack cleaned once is not the inflated one any more
+  auto cleaned = inflated;
+  cleaned.mesh.prisms().pop_back();
+  expect_refused([&] { SSM::remove_invalid_prisms(cleaned, *c.brep, c.surface); }, "layer stack");
+  // another surface mesh
+  const auto& other = layer_test::gallery_case("leaned_cylinder?angle=45&resolution=64", 0.2);
+  auto foreign = inflated;
+  expect_refused([&] { SSM::remove_invalid_prisms(foreign, *c.brep, other.surface); }, "another surface");
 }

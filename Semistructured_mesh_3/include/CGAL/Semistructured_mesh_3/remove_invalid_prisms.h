@@ -95,7 +95,7 @@ namespace Semistructured_mesh_3 {
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{neighbour_rings}
 ///     \cgalParamDescription{rings of columns removed around a failing cell, from its layer up (>= 0)}
-///     \cgalParamType{`int`} \cgalParamDefault{1}
+///     \cgalParamType{`int`} \cgalParamDefault{0}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{max_layer_step}
 ///     \cgalParamDescription{the most layers a node may stand above a neighbour (>= 1)}
@@ -125,7 +125,7 @@ Prism_layer_report remove_invalid_prisms(Layer_stack<GT>& stack, const Brep<GT>&
   b.max_skew_angle = choose_parameter(get_parameter(np, internal_np::max_prism_skew_angle), 80.0);
   b.max_aspect_ratio = choose_parameter(get_parameter(np, internal_np::max_prism_aspect_ratio), 1e5);
   b.min_split_dihedral_angle = choose_parameter(get_parameter(np, internal_np::min_split_dihedral_angle), 0.0);
-  settings.neighbour_rings = choose_parameter(get_parameter(np, internal_np::neighbour_rings), 1);
+  settings.neighbour_rings = choose_parameter(get_parameter(np, internal_np::neighbour_rings), 0);
   settings.max_layer_step = choose_parameter(get_parameter(np, internal_np::max_layer_step), 1);
   settings.parallel = choose_parameter(get_parameter(np, internal_np::parallel_prism_checks), true);
   const auto check_range = [](const char* name, double value, double low, double high) {

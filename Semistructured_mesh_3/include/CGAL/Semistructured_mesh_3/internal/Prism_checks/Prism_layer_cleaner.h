@@ -38,7 +38,7 @@ namespace Prism_checks {
 struct Removal_settings
 {
   Quality_bounds bounds;
-  int neighbour_rings = 1;
+  int neighbour_rings = 0;
   int max_layer_step = 1;
   bool parallel = true;
 };
