@@ -17,6 +17,7 @@
 #include <CGAL/Semistructured_mesh_3/gallery.h>
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
+#include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -259,7 +260,7 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
     throw SSM::Input_error("cannot write '" + output + "': --stop-after layers writes a .vtu file");
   Progress progress;
   namespace P = SSM::parameters;
-  const SSM::Layer_stack<K> stack = SSM::inflate_layers(
+  SSM::Layer_stack<K> stack = SSM::inflate_layers(
     brep, surface_mesh, settings.viscous,
     P::number_of_layers(settings.layers,
                         P::first_layer_height(settings.first_height,
@@ -279,19 +280,25 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
   }
   std::cout << "layers: " << stack.number_of_nodes() << " nodes (" << junctions << " sliding on adjacent patches, "
             << stack.number_of_thinned_nodes << " thinned), " << stack.mesh.prisms().size() << " prisms in "
-            << settings.layers << " layers, " << invalid << " invalid (to be removed by the next stage)\n";
+            << settings.layers << " layers, " << invalid << " invalid before the prism checks\n";
+  const SSM::Prism_layer_report layer_report = SSM::remove_invalid_prisms(stack, brep, surface_mesh);
+  SSM::print_report(std::cout, layer_report);
 
-  // point data: the normal and the thickness of each vertex's node
+  // point data: the normal and the thickness of each vertex's node (the checks renumbered the vertices)
   const std::size_t n = stack.number_of_nodes();
+  std::vector<std::size_t> node_of_vertex(stack.mesh.number_of_vertices());
+  for(std::size_t v = 0; v < layer_report.new_vertex_index.size(); ++v)
+    if(layer_report.new_vertex_index[v] >= 0)
+      node_of_vertex[std::size_t(layer_report.new_vertex_index[v])] = v % n;
   SSM::IO::Point_data normals{"normal", 3, {}}, thickness{"thickness", 1, {}};
-  for(std::size_t v = 0; v < stack.mesh.number_of_vertices(); ++v) {
-    const auto& normal = stack.normals[v % n];
+  for(std::size_t node : node_of_vertex) {
+    const auto& normal = stack.normals[node];
     normals.values.insert(normals.values.end(), {normal.x(), normal.y(), normal.z()});
-    thickness.values.push_back(stack.thickness[v % n]);
+    thickness.values.push_back(stack.thickness[node]);
   }
   SSM::IO::write_VTU(output, stack.mesh, {normals, thickness});
   std::cout << "wrote " << output << "\n";
-  return invalid == 0 ? 0 : 1;
+  return 0;
 }
 
 int run_mesh(const Arguments& args)
