@@ -29,7 +29,7 @@ namespace CGAL {
 /// the patches that are not inflated re-triangulated near
 /// the layers so they conform to the prism side faces lying on them (a
 /// constrained Delaunay triangulation in the patch's plane, smoothed, its new
-/// points put back on the reference surface), the interior front (prism tops
+/// points lifted back onto the reference surface), the interior front (prism tops
 /// and the triangles of the patches that are not inflated) checked closed and
 /// manifold, the interior filled by the advancing front
 /// (`Semistructured_mesh_3::fill_with_tetrahedra()`), and the whole checked by

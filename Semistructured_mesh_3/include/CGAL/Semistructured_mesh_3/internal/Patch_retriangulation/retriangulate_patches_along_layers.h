@@ -19,6 +19,9 @@
 #include <CGAL/Semistructured_mesh_3/Patch_retriangulation_report.h>
 #include <CGAL/Semistructured_mesh_3/internal/describe_point.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -27,9 +30,11 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <list>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <utility>
@@ -99,6 +104,8 @@ class Patch_retriangulator
   using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
   using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
   using Edge_key = std::pair<Vertex_index, Vertex_index>;
+  using Patch_tree = CGAL::AABB_tree<
+    CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<typename Brep<K>::Reference_mesh>>>;
 
 public:
   // `new_vertex_index` maps the inflated numbering `layer * n + node` to the
@@ -469,7 +476,7 @@ private:
         return found->second;
       const double x = CGAL::to_double(v->point().x()), y = CGAL::to_double(v->point().y());
       const Point_3 in_plane = origin + x * e1 + y * e2;
-      const Vertex_index id = stack_.mesh.add_vertex(brep_.closest_point_on_surface(std::size_t(p), in_plane));
+      const Vertex_index id = stack_.mesh.add_vertex(lift(p, in_plane, n));
       new_vertex.emplace(v, id);
       return id;
     };
@@ -491,6 +498,35 @@ private:
       ++report.new_triangles;
     }
     return report;
+  }
+
+  // The point of the reference surface of patch `p` on the line through `q`
+  // along the plane's normal `n` nearest to `q`: a lift along the normal keeps
+  // the flat triangulation's orientation, where the closest point could shift
+  // a point of a curved patch sideways; the closest point if the line misses.
+  Point_3 lift(Patch_id p, const Point_3& q, const Vector_3& n)
+  {
+    using Line_3 = typename K::Line_3;
+    if(!patch_tree_ || patch_tree_patch_ != p) {
+      const auto& faces = brep_.surface(std::size_t(p)).faces;
+      patch_tree_ = std::make_unique<Patch_tree>(faces.begin(), faces.end(), brep_.reference_mesh());
+      patch_tree_patch_ = p;
+    }
+    std::vector<typename Patch_tree::template Intersection_and_primitive_id<Line_3>::Type> hits;
+    patch_tree_->all_intersections(Line_3(q, n), std::back_inserter(hits));
+    bool found = false;
+    Point_3 best = q;
+    double best_distance = 0;
+    for(const auto& hit : hits)
+      if(const Point_3* point = boost::get<Point_3>(&hit.first)) {
+        const double d = CGAL::to_double(CGAL::squared_distance(*point, q));
+        if(!found || d < best_distance) {
+          found = true;
+          best = *point;
+          best_distance = d;
+        }
+      }
+    return found ? best : brep_.closest_point_on_surface(std::size_t(p), q);
   }
 
   static std::size_t number_of_constrained_edges(const CDT& cdt)
@@ -603,6 +639,8 @@ private:
   std::vector<Vertex_index> hybrid_of_surface_vertex_;
   std::vector<std::int64_t> stack_vertex_;               // inflated numbering -> stack.mesh, -1 if dropped
   std::vector<std::pair<long, int>> node_layer_;        // stack.mesh vertex -> (node, layer), or -1
+  std::unique_ptr<Patch_tree> patch_tree_;              // the AABB tree of the patch being lifted onto
+  Patch_id patch_tree_patch_ = -1;
 };
 
 /// The triangles of the patches that are not inflated, those touching the
