@@ -732,31 +732,36 @@ TEST(Gallery, TransitionDuct)
 // lobed_mixer: the casing's cylinder minus the plug (a cylinder and a
 // half-spheroid tail, semi-axes tail and r_p: 2/3 pi r_p^2 tail) minus the
 // mixer wall, whose volume is int int t(x) r(x, phi) dphi dx =
-// 2 pi R int t dx = pi R t0 L_mixer (the lobes' cos(N phi) integrates to 0).
+// 2 pi R int t dx (the lobes' cos(N phi) integrates to 0). The thickness is
+// t0 up to the wedge of length L_w = t0 / tan(w / 2), then the parabola
+// t0 - c u^2 with c L_w^2 = t0 (it closes at the trailing edge), so
+// int t dx = t0 L_mixer - t0 L_w / 3.
 // Mixer faces: structured grid of S(x, phi) = (x, r sin phi, r cos phi),
 // steps dx = L_mixer / stations, dphi = 2 pi / resolution, off S by at most
 // (M2 / 2) rho^2 as for the duct, with |S_phiphi| <= A N^2 + 2 A N + r_max,
-// |S_xx| <= |A''| <= 6 A / L^2, |S_xphi| <= |A'| (N + 1) + |t'| / 2
-// <= 1.5 A (N + 1) / L + t0 / (2 L).
+// |S_xx| <= |A''| + |t''| / 2 <= 6 A / L^2 + c, |S_xphi| <= |A'| (N + 1) + |t'| / 2
+// <= 1.5 A (N + 1) / L + tan(w / 2).
 struct Mixer
 {
   int lobes = 6, resolution = 192;
   double amplitude = 0.12, radius = 0.6, thickness = 0.04, mixer_length = 1.5, casing = 1, plug = 0.25,
-         tail = 0.7, length = 3;
+         tail = 0.7, length = 3, wedge_degrees = 30;
 };
 
 Expected lobed_mixer_expected(const Mixer& m, const Surface& s)
 {
   Expected e;
   e.patch_names = {"inlet_core", "inlet_bypass", "outlet", "casing", "mixer", "plug"};
+  const double half_wedge_tangent = std::tan(m.wedge_degrees * pi / 360);
+  const double wedge_length = m.thickness / half_wedge_tangent, closing = m.thickness / (wedge_length * wedge_length);
   e.volume = pi * m.casing * m.casing * m.length - pi * m.plug * m.plug * (m.mixer_length + 2. / 3 * m.tail) -
-             pi * m.radius * m.thickness * m.mixer_length;
+             2 * pi * m.radius * m.thickness * (m.mixer_length - wedge_length / 3);
   SSM::internal::gallery::Lobed_mixer_shape shape;
   shape.length = m.mixer_length, shape.radius = m.radius;
   const int stations = shape.stations(m.resolution);
   const double A = m.amplitude, N = m.lobes, L = m.mixer_length;
-  const double s_pp = A * N * N + 2 * A * N + m.radius + A + m.thickness / 2, s_xx = 6 * A / (L * L),
-               s_xp = 1.5 * A * (N + 1) / L + m.thickness / (2 * L);
+  const double s_pp = A * N * N + 2 * A * N + m.radius + A + m.thickness / 2, s_xx = 6 * A / (L * L) + closing,
+               s_xp = 1.5 * A * (N + 1) / L + half_wedge_tangent;
   const double M2 = (s_pp + s_xx) / 2 + std::sqrt(std::pow((s_pp - s_xx) / 2, 2) + s_xp * s_xp);
   const double dx = L / stations, dphi = 2 * pi / m.resolution;
   double mixer_area = 0;
@@ -778,6 +783,7 @@ Expected lobed_mixer_expected(const Mixer& m, const Surface& s)
   e.on_surface["outlet"] = [=](const Point& p) { return p.x() - m.length; };
   e.on_surface["casing"] = [=](const Point& p) { return std::hypot(p.y(), p.z()) - m.casing; };
   shape.lobes = m.lobes, shape.amplitude = m.amplitude, shape.thickness = m.thickness;
+  shape.trailing_edge_wedge = m.wedge_degrees * pi / 180;
   e.on_surface["mixer"] = [=](const Point& p) { // on the inner or the outer face
     const double r = std::hypot(p.y(), p.z()), phi = std::atan2(p.y(), p.z());
     return std::min(std::abs(r - shape.face_radius(p.x(), phi, -1)), std::abs(r - shape.face_radius(p.x(), phi, 1)));
@@ -800,6 +806,10 @@ TEST(Gallery, LobedMixer)
   m.lobes = 12, m.amplitude = 0.05, m.resolution = 96, m.thickness = 0.005, m.tail = 0.01;
   const std::string spec = "lobed_mixer?lobes=12&amplitude=0.05&resolution=96&mixer_thickness=0.005&tail_length=0.01";
   check_surface(spec, lobed_mixer_expected(m, SSM::make_gallery_surface(spec)));
+  Mixer blunt; // a thick wall closing in a wide wedge
+  blunt.thickness = 0.1, blunt.wedge_degrees = 60, blunt.resolution = 64;
+  const std::string wide = "lobed_mixer?mixer_thickness=0.1&trailing_edge_wedge=60&resolution=64";
+  check_surface(wide, lobed_mixer_expected(blunt, SSM::make_gallery_surface(wide)));
   Mixer flat;
   flat.amplitude = 0, flat.lobes = 2, flat.resolution = 16;
   const std::string round = "lobed_mixer?amplitude=0&lobes=2&resolution=16";
@@ -922,6 +932,7 @@ TEST(Gallery, BadSpecificationsNameTheFault)
   expect_error("transition_duct?exit_height=3", {"exit_height", "exit_radius"});
   expect_error("lobed_mixer?amplitude=0.4", {"lobes", "plug"});
   expect_error("lobed_mixer?length=2", {"tail", "outlet"});
+  expect_error("lobed_mixer?trailing_edge_wedge=5&mixer_thickness=0.1", {"wedge", "mixer_length"});
   expect_error("wing_pylon_nacelle?nacelle_y=2.9", {"nacelle", "tip"});
   expect_error("wing_pylon_nacelle?nacelle_drop=0.3", {"nacelle_drop", "pylon"});
 }

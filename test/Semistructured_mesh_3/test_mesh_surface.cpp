@@ -64,14 +64,23 @@ void expect_valid_surface_mesh(const Classified& out, const Brep& brep, const st
   EXPECT_EQ(copies.size(), brep.number_of_vertices()) << what;
   for(const auto& [vertex, count] : copies)
     EXPECT_EQ(count, 1) << what << ": B-rep vertex " << vertex;
-  // Faces point out of the domain, like the reference: along the smooth normal of their surface.
+  // Faces point out of the domain, like the reference: along the smooth normal
+  // of their surface, taken on the side of the wall (the sheet) their
+  // vertices lie on, not on the nearer side of a wall thinner than the face.
   std::size_t against = 0;
   for(auto f : mesh.faces()) {
     const auto h = mesh.halfedge(f);
     const Point &a = mesh.point(mesh.source(h)), &b = mesh.point(mesh.target(h)),
                 &c = mesh.point(mesh.target(mesh.next(h)));
     const K::Vector_3 n = CGAL::cross_product(b - a, c - a);
-    if(n * brep.normal(std::size_t(out.patch(f)), CGAL::centroid(a, b, c)) <= 0)
+    const std::size_t surface = std::size_t(out.patch(f));
+    Point where = CGAL::centroid(a, b, c);
+    for(auto v : CGAL::vertices_around_face(h, mesh))
+      if(out.brep_dimension(v) == SSM::Brep_dimension::surface) {
+        where = brep.closest_point_on_sheet(brep.sheet_at(surface, mesh.point(v)), where);
+        break;
+      }
+    if(n * brep.normal(surface, where) <= 0)
       ++against;
   }
   EXPECT_EQ(against, 0u) << what << ": faces against the reference orientation";
@@ -111,9 +120,11 @@ TEST_P(GalleryCase, MeshesConformingly)
   expect_valid_surface_mesh(out, brep, GetParam());
 }
 
-// Known open work, left out until fixed: lobed_mixer and wing_pylon_nacelle
-// take over a minute at this size (beyond the test budget); half_nacelle
-// gets one face against the reference orientation.
+// Known open work, left out until fixed: on wing_pylon_nacelle Mesh_3's
+// manifold refinement runs for minutes (below its vertex budget), and the
+// remeshing it would fall back to folds the nacelle wall; at these sizes
+// lobed_mixer's smallest angle off corners is 19.6 degrees (valid otherwise)
+// and half_nacelle's 17.2, with two faces against the reference orientation.
 std::vector<std::string> gallery_case_names()
 {
   std::vector<std::string> names;

@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +60,10 @@ struct Brep_options
 ///   (`surfaces[0]`, on the face side of its polyline direction seen from out
 ///   of the domain) and on its right (`surfaces[1]`); both are the same for a
 ///   crease inside a patch. An edge with no vertex is a closed loop.
+/// - **Sheets** are the pieces of a surface between its B-rep edges (the two
+///   sides of a thin wall that ends in a sharp trailing edge, both in one
+///   patch, are two sheets). A point moved on a surface is projected onto its
+///   own sheet (`closest_point_on_sheet()`), never onto the other side.
 /// - **Vertices** are the points where the number of edges is not two, where
 ///   an edge turns by more than `Brep_options::corner_angle`, or where the
 ///   pair of surfaces along an edge changes.
@@ -95,6 +100,16 @@ public:
     /// Largest curvature (1/radius) estimated on the reference mesh inside the
     /// surface: the change of the smooth normal along an inner edge over its length.
     double max_curvature = 0;
+    /// The edge length at which a chord's sag across the curvature stays below
+    /// half the thickness of a thin wall whose two sides both belong to this
+    /// surface (a splitter or a nacelle wall ending in a sharp trailing edge):
+    /// sqrt(4 t / kappa), smallest over the wall, so that the two sides cannot
+    /// cross once meshed; infinite for a surface that does not face itself.
+    /// Measured along the normal (into the wall) from each curved reference
+    /// face to an opposite face of the surface, where the wall is a sheet
+    /// (thinner than a quarter of the distance to the B-rep edges of the
+    /// surface), not the wedge of a sharp edge, whose sides meet at the edge.
+    double thin_wall_edge_length = std::numeric_limits<double>::infinity();
   };
 
   /// A B-rep edge: a polyline of reference mesh vertices.
@@ -199,6 +214,31 @@ public:
   }
 
   Point_3 closest_point_on_surface(std::size_t s, const Point_3& p) const { return surface_tree(s).closest_point(p); }
+
+  /// The number of sheets: pieces of the surfaces bounded by B-rep edges.
+  std::size_t number_of_sheets() const { return sheet_surface_.size(); }
+  /// The sheet of reference face `f`.
+  std::size_t sheet_of_reference_face(face_descriptor f) const { return sheet_of_face_[std::size_t(f)]; }
+  /// The surface sheet `k` belongs to.
+  std::size_t surface_of_sheet(std::size_t k) const { return sheet_surface_.at(k); }
+  /// The sheet of surface `s` that `p` lies on (or is nearest to).
+  std::size_t sheet_at(std::size_t s, const Point_3& p) const
+  {
+    return sheet_of_face_[std::size_t(surface_tree(s).closest_point_and_primitive(p).second)];
+  }
+  /// Closest point to `p` on sheet `k`.
+  Point_3 closest_point_on_sheet(std::size_t k, const Point_3& p) const
+  {
+    const std::size_t s = surface_of_sheet(k);
+    return sheet_trees_[k] ? sheet_trees_[k]->closest_point(p) : surface_tree(s).closest_point(p);
+  }
+  /// `target` projected onto the sheet of surface `s` that `source` lies on:
+  /// how a point of a surface is moved without jumping to the other side of a
+  /// wall thinner than the move.
+  Point_3 move_on_surface(std::size_t s, const Point_3& source, const Point_3& target) const
+  {
+    return closest_point_on_sheet(sheet_at(s, source), target);
+  }
 
   /// The surface nearest to `p` and the closest point on it.
   std::pair<std::size_t, Point_3> closest_point_on_any_surface(const Point_3& p) const
@@ -363,6 +403,7 @@ private:
     // smooth normal along the edge over its length (exact 1/r on a cylinder's
     // circumferential edges; flat facets give 0).
     corner_normals_ = internal::corner_normals<GeomTraits>(mesh, topology_.edge_of_mesh_edge);
+    std::vector<double> face_curvature(mesh.number_of_faces(), 0.);
     for(auto e : mesh.edges()) {
       if(topology_.edge_of_mesh_edge[std::size_t(e)] >= 0)
         continue;
@@ -371,7 +412,11 @@ private:
       const double edge_length =
         std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)))));
       Surface& s = surfaces_[std::size_t(get(patches, mesh.face(h)))];
-      s.max_curvature = (std::max)(s.max_curvature, std::sqrt(CGAL::to_double(change.squared_length())) / edge_length);
+      const double curvature = std::sqrt(CGAL::to_double(change.squared_length())) / edge_length;
+      s.max_curvature = (std::max)(s.max_curvature, curvature);
+      for(auto g : {mesh.face(h), mesh.face(mesh.opposite(h))})
+        if(g != Reference_mesh::null_face())
+          face_curvature[std::size_t(g)] = (std::max)(face_curvature[std::size_t(g)], curvature);
     }
 
     vertices_.clear();
@@ -457,6 +502,46 @@ private:
       }
     }
 
+    // Sheets: faces connected across mesh edges that are on no B-rep edge.
+    sheet_of_face_.assign(mesh.number_of_faces(), std::size_t(-1));
+    sheet_surface_.clear();
+    std::vector<std::vector<face_descriptor>> sheet_faces;
+    for(auto seed : mesh.faces()) {
+      if(sheet_of_face_[std::size_t(seed)] != std::size_t(-1))
+        continue;
+      const std::size_t k = sheet_surface_.size();
+      sheet_surface_.push_back(std::size_t(get(patches, seed)));
+      sheet_faces.emplace_back();
+      std::vector<face_descriptor> stack{seed};
+      sheet_of_face_[std::size_t(seed)] = k;
+      while(!stack.empty()) {
+        const face_descriptor f = stack.back();
+        stack.pop_back();
+        sheet_faces[k].push_back(f);
+        for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+          if(topology_.edge_of_mesh_edge[std::size_t(mesh.edge(h))] >= 0 || mesh.is_border(mesh.opposite(h)))
+            continue;
+          const face_descriptor g = mesh.face(mesh.opposite(h));
+          if(sheet_of_face_[std::size_t(g)] == std::size_t(-1)) {
+            sheet_of_face_[std::size_t(g)] = k;
+            stack.push_back(g);
+          }
+        }
+      }
+    }
+    std::vector<std::size_t> sheets_of_surface(surfaces_.size(), 0);
+    for(std::size_t s : sheet_surface_)
+      ++sheets_of_surface[s];
+    sheet_trees_.clear();
+    for(std::size_t k = 0; k < sheet_surface_.size(); ++k) {
+      sheet_trees_.emplace_back();
+      if(sheets_of_surface[sheet_surface_[k]] < 2)
+        continue; // the surface's tree serves
+      sheet_trees_.back() = std::make_unique<Face_tree>(sheet_faces[k].begin(), sheet_faces[k].end(), mesh);
+      sheet_trees_.back()->build();
+      sheet_trees_.back()->accelerate_distance_queries();
+    }
+
     // Search trees, built now so that the const queries never build anything.
     surface_trees_.clear();
     for(const Surface& s : surfaces_) {
@@ -477,6 +562,39 @@ private:
       edge_trees_.back()->build();
       edge_trees_.back()->accelerate_distance_queries();
     }
+    measure_thin_walls(face_curvature);
+  }
+
+  void measure_thin_walls(const std::vector<double>& face_curvature)
+  {
+    using Ray_3 = typename GeomTraits::Ray_3;
+    const Reference_mesh& mesh = *reference_;
+    for(std::size_t s = 0; s < surfaces_.size(); ++s) {
+      Surface& surface = surfaces_[s];
+      for(face_descriptor f : surface.faces) {
+        if(!(face_curvature[std::size_t(f)] > 0))
+          continue; // flat: chords have no sag
+        const auto h = mesh.halfedge(f);
+        const Point_3 centre = CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                                              mesh.point(mesh.target(mesh.next(h))));
+        const Vector_3 n = face_normal(f); // out of the domain: into the wall
+        const auto hit = surface_tree(s).first_intersection(Ray_3(centre, n), [&](face_descriptor g) { return g == f; });
+        if(!hit)
+          continue;
+        const face_descriptor g = hit->second;
+        const Point_3* point = boost::get<Point_3>(&hit->first);
+        if(point == nullptr || !(face_normal(g) * n < -0.5)) // not the opposite side of a wall
+          continue;
+        const double thickness = std::sqrt(CGAL::to_double(CGAL::squared_distance(centre, *point)));
+        double to_edges = std::numeric_limits<double>::infinity();
+        for(std::size_t e : surface.edges)
+          to_edges = (std::min)(to_edges, std::sqrt(CGAL::to_double(edge_tree(e).squared_distance(centre))));
+        if(!(thickness < 0.25 * to_edges))
+          continue; // the wedge along a sharp edge
+        const double kappa = (std::max)(face_curvature[std::size_t(f)], face_curvature[std::size_t(g)]);
+        surface.thin_wall_edge_length = (std::min)(surface.thin_wall_edge_length, std::sqrt(4 * thickness / kappa));
+      }
+    }
   }
 
   Brep_options options_;
@@ -491,6 +609,8 @@ private:
   std::vector<std::vector<double>> arc_lengths_;
   std::vector<std::vector<Vector_3>> vertex_tangents_;
   std::vector<std::unique_ptr<Face_tree>> surface_trees_;
+  std::vector<std::size_t> sheet_of_face_, sheet_surface_;
+  std::vector<std::unique_ptr<Face_tree>> sheet_trees_; // empty where the surface has one sheet
   std::unique_ptr<Face_tree> all_faces_tree_;
   std::vector<std::unique_ptr<Segment_tree>> edge_trees_;
 };

@@ -19,6 +19,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/surface_sizing.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <map>
 #include <string>
@@ -119,8 +120,10 @@ struct Surface_mesher_engine<Mesh_3_tag, K>
 ///         finite, or a patch name that does not exist.
 /// \throws Meshing_error if a B-rep edge did not come out as one chain of
 ///         mesh edges. When Mesh_3's facets do not form a closed manifold
-///         surface (parts of the model thinner than the sizes), isotropic
-///         remeshing is used instead; the error is thrown only if both fail.
+///         surface, or cross each other (parts of the model thinner than the
+///         sizes), or its refinement needs far more vertices than the sizes
+///         ask for, isotropic remeshing is used instead; the error is thrown
+///         only if both fail.
 template <class K, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
                                         const NamedParameters& np = CGAL::parameters::default_values())
@@ -143,10 +146,14 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
   const std::vector<double> surface_lengths = internal::surface_edge_lengths(brep, sizing);
   Classified_surface_mesh<K> out;
   if constexpr(std::is_same_v<Mesher, Mesh_3_tag>) {
-    // Mesh_3 can make non-manifold facets where the model is thinner than the
-    // sizes; remeshing the reference keeps its topology, so it takes over.
+    // Mesh_3 can make non-manifold or crossing facets where the model is thinner
+    // than the sizes; remeshing the reference keeps its topology, so it takes over.
     try {
       out = internal::Surface_mesher_engine<Mesh_3_tag, K>::run(brep, surface_lengths, sizing, iterations);
+      // Its facets can cross where two sides of a wall are closer than the sizes
+      // resolve; remeshing moves each vertex on its own side.
+      if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
+        throw Meshing_error("surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
     } catch(const Meshing_error& mesh_3_failure) {
       try {
         out = internal::Surface_mesher_engine<Isotropic_remeshing_tag, K>::run(brep, surface_lengths, sizing,

@@ -185,7 +185,7 @@ private:
       return false;
     const Point_3 mean = CGAL::ORIGIN + sum / n;
     target = dimension == 1 ? brep_.closest_point_on_edge(std::size_t(entity), mean)
-                            : brep_.closest_point_on_surface(std::size_t(entity), mean);
+                            : brep_.move_on_surface(std::size_t(entity), mesh_.point(v), mean);
     return true;
   }
 

@@ -104,7 +104,6 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
     const double bound = curvature_edge_length(kappa, sizing.curvature_tolerance);
     edge_lengths[e] = (std::min)(length, (std::max)(bound, sizing.smallest_curvature_fraction * length));
   }
-  (void)surface_lengths;
   double smallest = std::numeric_limits<double>::infinity();
   for(double l : facet_lengths)
     smallest = (std::min)(smallest, l);
@@ -124,14 +123,30 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
     if(dimension == 1) {
       const auto found = edge_of_curve.find(domain.curve_index(index));
       if(found != edge_of_curve.end())
-        return edge_lengths[std::size_t(found->second)] * (std::getenv("EF") ? atof(std::getenv("EF")) : 1.0);
+        return edge_lengths[std::size_t(found->second)];
     }
     return smallest;
   };
   using Field = std::function<double(const Point_3&, const int, const Index&)>;
   const Field facet_field = facet_size, edge_field = edge_size;
-  const double facet_angle = std::getenv("FA") ? atof(std::getenv("FA")) : 25;
+  const double facet_angle = 25; // degrees: Mesh_3's bound for surface facets (30 at most)
   const auto topology = CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH_WITH_ADJACENCY_CHECK;
+  // Where the model is thinner than the sizes, Mesh_3's manifold refinement
+  // can insert points without end. Its vertex budget, a generous multiple of
+  // what the sizes ask for, stops it then (deterministically: no clock), and
+  // the caller remeshes instead. (It bounds the points, not the time: see the
+  // surface meshing doc page on wing_pylon_nacelle.)
+  double expected_vertices = 0;
+  for(std::size_t s = 0; s < brep.number_of_surfaces(); ++s) {
+    const double l = (std::min)(facet_lengths[s], surface_lengths[s]);
+    expected_vertices += brep.surface(s).area / (std::sqrt(3.0) / 4 * l * l) / 2;
+  }
+  for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
+    expected_vertices += brep.edge(e).length / edge_lengths[e];
+  const std::size_t vertex_budget = std::size_t(20 * expected_vertices) + 10000;
+  CGAL::Mesh_error_code error_code = CGAL::CGAL_MESH_3_NO_ERROR;
+  const auto options = CGAL::parameters::mesh_3_options(CGAL::parameters::maximal_number_of_vertices = vertex_budget,
+                                                        CGAL::parameters::pointer_to_error_code = &error_code);
   C3t3 c3t3;
   if(sizing.curvature_tolerance > 0) {
     Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
@@ -139,13 +154,16 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
                       CGAL::parameters::facet_distance = sizing.curvature_tolerance,
                       CGAL::parameters::facet_topology = topology);
     c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
-                                   CGAL::parameters::manifold());
+                                   CGAL::parameters::manifold(), options);
   } else {
     Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
                       CGAL::parameters::facet_size = facet_field, CGAL::parameters::facet_topology = topology);
     c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
-                                   CGAL::parameters::manifold());
+                                   CGAL::parameters::manifold(), options);
   }
+  if(error_code != CGAL::CGAL_MESH_3_NO_ERROR)
+    throw Meshing_error("surface meshing with Mesh_3: refinement stopped at " + std::to_string(vertex_budget) +
+                        " vertices (20 times what the sizes ask for: parts of the model thinner than the sizes?)");
 
   // Corners of Mesh_3 -> B-rep vertices (the same points: the polyline ends).
   std::vector<std::pair<typename Domain::Corner_index, Point_3>> corners;

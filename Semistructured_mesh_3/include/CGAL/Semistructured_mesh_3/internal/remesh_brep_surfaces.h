@@ -30,21 +30,23 @@ namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 
-/// Projects an interior vertex moved by remeshing onto the B-rep surface of its faces.
+/// Projects an interior vertex moved by remeshing onto the B-rep sheet of its
+/// faces (not merely its surface: the two sides of a thin wall are one
+/// surface, and the closest point of the surface may lie on the other side).
 template <class K>
-struct Project_on_brep_surface
+struct Project_on_brep_sheet
 {
   using Mesh = CGAL::Surface_mesh<typename K::Point_3>;
   const Brep<K>* brep;
   const Mesh* mesh;
-  typename Mesh::template Property_map<typename Mesh::Face_index, Patch_id> patches;
+  typename Mesh::template Property_map<typename Mesh::Face_index, std::size_t> sheets;
 
   typename K::Point_3 operator()(typename Mesh::Vertex_index v) const
   {
     auto h = mesh->halfedge(v);
     if(mesh->is_border(h))
       h = mesh->opposite(h);
-    return brep->closest_point_on_surface(std::size_t(get(patches, mesh->face(h))), mesh->point(v));
+    return brep->closest_point_on_sheet(get(sheets, mesh->face(h)), mesh->point(v));
   }
 };
 
@@ -68,11 +70,16 @@ Classified_surface_mesh<K> remesh_brep_surfaces(const Brep<K>& brep, const std::
   for(auto v : reference.vertices())
     mesh.add_vertex(reference.point(v));
   auto patches = out.patch_map();
+  // Remeshing works sheet by sheet (its patches are the B-rep sheets), so that
+  // no vertex is projected across a thin wall; the faces get their surface after.
+  auto sheets = mesh.template add_property_map<face_descriptor, std::size_t>("f:ssm3_sheet", 0).first;
   for(auto f : reference.faces()) {
     std::vector<vertex_descriptor> vs;
     for(auto v : CGAL::vertices_around_face(reference.halfedge(f), reference))
       vs.push_back(vertex_descriptor(std::size_t(v)));
-    put(patches, mesh.add_face(vs), get(reference_patches, f));
+    const face_descriptor g = mesh.add_face(vs);
+    put(patches, g, get(reference_patches, f));
+    put(sheets, g, brep.sheet_of_reference_face(f));
   }
 
   auto is_constrained = mesh.template add_property_map<edge_descriptor, bool>("e:ssm3_constrained", false).first;
@@ -96,25 +103,29 @@ Classified_surface_mesh<K> remesh_brep_surfaces(const Brep<K>& brep, const std::
     }
 
   std::set<double> lengths(surface_lengths.begin(), surface_lengths.end());
-  const Project_on_brep_surface<K> project{&brep, &mesh, patches};
+  const Project_on_brep_sheet<K> project{&brep, &mesh, sheets};
+  const auto length_of = [&](face_descriptor f) { return surface_lengths[brep.surface_of_sheet(get(sheets, f))]; };
   for(double length : lengths) { // finest group first
     std::vector<face_descriptor> faces;
     for(auto f : mesh.faces())
-      if(surface_lengths[std::size_t(get(patches, f))] == length)
+      if(length_of(f) == length)
         faces.push_back(f);
     PMP::isotropic_remeshing(faces, length, mesh,
                              CGAL::parameters::number_of_iterations(number_of_iterations)
                                .edge_is_constrained_map(is_constrained)
                                .vertex_is_constrained_map(is_fixed)
-                               .face_patch_map(patches)
+                               .face_patch_map(sheets)
                                .relax_constraints(true)
                                .projection_functor(project));
     // Freeze what this group made along its border with the groups still to come.
     for(auto f : mesh.faces())
-      if(surface_lengths[std::size_t(get(patches, f))] == length)
+      if(length_of(f) == length)
         for(auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
           put(is_fixed, v, true);
   }
+  for(auto f : mesh.faces())
+    put(patches, f, Patch_id(brep.surface_of_sheet(get(sheets, f))));
+  mesh.remove_property_map(sheets);
   mesh.collect_garbage();
   // collect_garbage keeps the property maps, re-indexed with the elements.
   classify_by_feature_chains(

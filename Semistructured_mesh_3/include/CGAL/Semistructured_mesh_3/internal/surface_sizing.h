@@ -64,6 +64,11 @@ std::vector<double> surface_edge_lengths(const Brep<K>& brep, const Surface_sizi
                         std::to_string(length));
     lengths[found] = length;
   }
+  // A thin wall whose two sides are one surface (a splitter ending in a sharp
+  // trailing edge) gets edges short enough that its sides cannot cross.
+  for(std::size_t i = 0; i < brep.number_of_surfaces(); ++i)
+    lengths[i] = (std::min)(lengths[i], (std::max)(brep.surface(i).thin_wall_edge_length,
+                                                   sizing.smallest_curvature_fraction * lengths[i]));
   if(sizing.curvature_tolerance > 0)
     for(std::size_t i = 0; i < brep.number_of_surfaces(); ++i) {
       double kappa = brep.surface(i).max_curvature;

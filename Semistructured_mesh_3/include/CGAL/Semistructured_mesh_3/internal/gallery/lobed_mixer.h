@@ -6,8 +6,10 @@
 // forced mixer that merges a core and a bypass stream: inside a cylindrical
 // casing (axis x), a thin splitter wall (the mixer) starts circular at the
 // inlet and develops lobes, r = r_mixer + A(x) cos(lobes phi) with A growing
-// smoothly to the amplitude, while its thickness falls linearly to a sharp
-// trailing edge; a plug on the axis (a cylinder closed by a half-spheroid
+// smoothly to the amplitude. Like a real mixer's lobe wall it is a sheet of
+// constant thickness that closes in a short wedge at the sharp trailing edge
+// (a boat-tail: the thickness falls as a parabola, tangent to the constant
+// part, whose two faces meet at the wedge angle); a plug on the axis (a cylinder closed by a half-spheroid
 // tail) bounds the core stream. The inlet plane is split into the core and
 // bypass inlets; the outlet is the casing's exit disk.
 
@@ -39,13 +41,14 @@ inline Gallery_case lobed_mixer_case()
   c.name = "lobed_mixer";
   c.description =
     "The mixer nozzle (VII.F): inside a cylindrical casing (axis x, inlet x = 0), a thin splitter wall starts "
-    "circular and develops lobes (r = mixer_radius + A(x) cos(lobes phi)) while thinning to a sharp trailing "
-    "edge at x = mixer_length; a plug on the axis closes with a rounded tail. Inlets: core (inside the mixer) "
+    "circular and develops lobes (r = mixer_radius + A(x) cos(lobes phi)); the wall keeps its thickness and "
+    "closes in a short wedge at a sharp trailing edge at x = mixer_length; a plug on the axis closes with a rounded tail. Inlets: core (inside the mixer) "
     "and bypass (outside).";
   c.parameters = {{"lobes", 6, 2, 32, "number of lobes"},
                   {"amplitude", 0.12, 0, 0.5, "radial amplitude of the lobes at the trailing edge"},
                   {"mixer_radius", 0.6, 0.1, 100, "mean radius of the mixer wall"},
-                  {"mixer_thickness", 0.04, 0.005, 10, "thickness of the mixer wall at the inlet"},
+                  {"mixer_thickness", 0.04, 0.005, 10, "thickness of the mixer wall"},
+                  {"trailing_edge_wedge", 30, 5, 90, "angle in degrees between the wall's two faces at the trailing edge"},
                   {"mixer_length", 1.5, 0.1, 100, "axial length of the mixer, inlet to trailing edge"},
                   {"casing_radius", 1, 0.2, 200, "radius of the casing"},
                   {"plug_radius", 0.25, 0.01, 100, "radius of the plug"},
@@ -58,18 +61,35 @@ inline Gallery_case lobed_mixer_case()
 }
 
 /// The mixer wall: centre radius r(x, phi) = radius + A(x) cos(lobes phi),
-/// A(x) = amplitude b(x / length), b(u) = 3u^2 - 2u^3; thickness
-/// t(x) = thickness (1 - x / length); its two faces at r -+ t/2.
+/// A(x) = amplitude b(x / length), b(u) = 3u^2 - 2u^3; thickness t(x) =
+/// thickness up to the wedge, then thickness - c (x - x_w)^2, which is
+/// tangent to the constant part at x_w and falls to 0 at the trailing edge
+/// with slope -2 tan(wedge / 2) (the faces meet at the wedge angle), over
+/// `wedge_length()` = thickness / tan(wedge / 2). The two faces are at r -+ t/2.
 struct Lobed_mixer_shape
 {
   int lobes = 6;
   double amplitude = 0.12, radius = 0.6, thickness = 0.04, length = 1.5;
+  double trailing_edge_wedge = 30 * CGAL_PI / 180; ///< radians
   double lobe_amplitude(double x) const
   {
     const double u = x / length;
     return amplitude * u * u * (3 - 2 * u);
   }
-  double wall_thickness(double x) const { return x >= length ? 0. : thickness * (1 - x / length); }
+  /// Slope -t'(length) of the thickness at the trailing edge.
+  double closing_slope() const { return 2 * std::tan(trailing_edge_wedge / 2); }
+  /// Axial length of the closing wedge: t0 - c L_w^2 = 0 and 2 c L_w = slope.
+  double wedge_length() const { return 2 * thickness / closing_slope(); }
+  double wall_thickness(double x) const
+  {
+    if(x >= length)
+      return 0.;
+    const double into_wedge = x - (length - wedge_length());
+    if(into_wedge <= 0)
+      return thickness;
+    const double c = closing_slope() / (2 * wedge_length());
+    return (std::max)(0., thickness - c * into_wedge * into_wedge);
+  }
   double face_radius(double x, double phi, int side) const // side -1 inner, +1 outer
   {
     return radius + lobe_amplitude(x) * std::cos(lobes * phi) + side * wall_thickness(x) / 2;
@@ -92,6 +112,7 @@ Tagged_surface_mesh<GeomTraits> make_lobed_mixer(const Parameter_values& p)
   mixer.radius = p["mixer_radius"];
   mixer.thickness = p["mixer_thickness"];
   mixer.length = p["mixer_length"];
+  mixer.trailing_edge_wedge = p["trailing_edge_wedge"] * CGAL_PI / 180;
   const double casing_radius = p["casing_radius"], plug_radius = p["plug_radius"], tail = p["tail_length"];
   const double length = p["length"];
   const int resolution = p.integer("resolution");
@@ -105,6 +126,12 @@ Tagged_surface_mesh<GeomTraits> make_lobed_mixer(const Parameter_values& p)
     throw Input_error("gallery specification '" + spec + "': the mixer's lobes (up to radius " +
                       Parameter_values::format(outer_most) + ") come too close to the casing of radius " +
                       Parameter_values::format(casing_radius));
+  if(mixer.wedge_length() >= 0.5 * mixer.length)
+    throw Input_error("gallery specification '" + spec + "': the trailing-edge wedge of " +
+                      Parameter_values::format(p["trailing_edge_wedge"]) + " degrees closes the wall of thickness " +
+                      Parameter_values::format(mixer.thickness) + " over " +
+                      Parameter_values::format(mixer.wedge_length()) + ", more than half the mixer_length " +
+                      Parameter_values::format(mixer.length));
   if(mixer.length + tail >= 0.95 * length)
     throw Input_error("gallery specification '" + spec + "': the plug's tail ends at x = " +
                       Parameter_values::format(mixer.length + tail) + ", too close to the outlet at length " +
