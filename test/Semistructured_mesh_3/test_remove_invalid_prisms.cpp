@@ -12,6 +12,8 @@
 
 #include "layer_test_cases.h"
 
+#include <CGAL/Side_of_triangle_mesh.h>
+
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -117,10 +119,30 @@ void expect_contract(const Result& r, const layer_test::Case& c, const std::stri
   // and the top triangles of the front are not degenerate
   EXPECT_LT(r.report.max_front_aspect_ratio, 1e6) << label;
 
-  // No cell of the layers meets a face of a patch that is not inflated, other than
-  // the faces at its own column's wall vertices: the cells' vertices are off those faces.
-  // (Crossings between cells are check_mesh's.)
-  (void)c;
+  // An independent look at the domain's boundary (crossings between cells are
+  // check_mesh's): every vertex of the layers above the wall whose node slides on
+  // nothing lies strictly inside the domain the surface mesh bounds (exact).
+  const CGAL::Side_of_triangle_mesh<SSM::Classified_surface_mesh<K>::Mesh, K> side(c.surface.mesh());
+  std::size_t outside = 0, tested = 0;
+  std::vector<char> used(mesh.number_of_vertices(), 0);
+  for(const auto& cell : mesh.prisms())
+    for(auto v : cell.vertices)
+      used[v] = 1;
+  for(const auto& cell : mesh.pyramids())
+    for(auto v : cell.vertices)
+      used[v] = 1;
+  for(const auto& cell : mesh.tetrahedra())
+    for(auto v : cell.vertices)
+      used[v] = 1;
+  for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v) {
+    const std::size_t old = old_of_new[v];
+    if(!used[v] || old < n || r.inflated.junctions[old % n].kind != SSM::Junction_kind::none)
+      continue;
+    ++tested;
+    outside += side(mesh.point(SSM::Vertex_index(v))) != CGAL::ON_BOUNDED_SIDE;
+  }
+  EXPECT_GT(tested, 0u) << label;
+  EXPECT_EQ(outside, 0u) << label;
 }
 
 void expect_report_adds_up(const Result& r, const std::string& label)
