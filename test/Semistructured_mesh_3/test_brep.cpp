@@ -4,6 +4,7 @@
 // (closest points, smooth normals, tangents, arc length), also from several
 // threads at once.
 #include <CGAL/Semistructured_mesh_3/Brep.h>
+#include <CGAL/Semistructured_mesh_3/gallery.h>
 #include <CGAL/Semistructured_mesh_3/internal/validate_tagged_surface.h>
 
 #include <CGAL/Aff_transformation_3.h>
@@ -119,6 +120,48 @@ TEST(Brep, OnePatchBoxHasCreasesInsideItsSurface)
   const Brep smooth(surface, blunt);
   EXPECT_EQ(smooth.number_of_edges(), 0u);
   EXPECT_EQ(smooth.number_of_vertices(), 0u);
+}
+
+// The lobed mixer's wall is one patch whose two sides meet at the sharp
+// trailing edge: two sheets, each closest point taken on its own side, and a
+// thin-wall length that grows with the wall's thickness; surfaces that do not
+// face themselves have none.
+TEST(Brep, ThinWallSidesAreSeparateSheets)
+{
+  const auto thin = SSM::make_gallery_surface<K>("lobed_mixer?resolution=96");
+  const auto thick = SSM::make_gallery_surface<K>("lobed_mixer?resolution=96&mixer_thickness=0.08");
+  const Brep brep(thin), thick_brep(thick);
+  const std::size_t mixer = std::size_t(thin.find_patch("mixer"));
+  std::set<std::size_t> mixer_sheets;
+  for(auto f : brep.surface(mixer).faces) {
+    mixer_sheets.insert(brep.sheet_of_reference_face(f));
+    EXPECT_EQ(brep.surface_of_sheet(brep.sheet_of_reference_face(f)), mixer);
+  }
+  EXPECT_EQ(mixer_sheets.size(), 2u);
+  EXPECT_EQ(brep.number_of_sheets(), brep.number_of_surfaces() + 1);
+  // A point inside the wall (radius 0.63 at x = 0.5, on a lobe's crest, where
+  // the sides are at 0.611 and 0.651): each sheet gives a point on its own side.
+  const Point inside(0.5, 0, 0.63);
+  std::set<double> radii;
+  for(std::size_t k : mixer_sheets) {
+    const Point p = brep.closest_point_on_sheet(k, inside);
+    EXPECT_EQ(brep.sheet_at(mixer, p), k);
+    radii.insert(std::hypot(p.y(), p.z()));
+  }
+  ASSERT_EQ(radii.size(), 2u);
+  EXPECT_GT(*radii.rbegin() - *radii.begin(), 0.03); // the wall is 0.04 thick, lobes start flat
+  const double thin_length = brep.surface(mixer).thin_wall_edge_length;
+  const double thick_length = thick_brep.surface(mixer).thin_wall_edge_length;
+  EXPECT_TRUE(std::isfinite(thin_length));
+  EXPECT_GT(thick_length, 1.2 * thin_length);
+  // The casing and the flat ends do not face themselves; the plug (a solid
+  // of radius 0.25) is thicker than the wall.
+  for(const char* name : {"casing", "inlet_core", "inlet_bypass", "outlet"})
+    EXPECT_FALSE(std::isfinite(brep.surface(std::size_t(thin.find_patch(name))).thin_wall_edge_length)) << name;
+  EXPECT_GT(brep.surface(std::size_t(thin.find_patch("plug"))).thin_wall_edge_length, 2 * thin_length);
+  const Brep box(brep_test::box(2));
+  for(const auto& s : box.surfaces())
+    EXPECT_FALSE(std::isfinite(s.thin_wall_edge_length)) << s.name;
 }
 
 TEST(Brep, CylinderRimsAreClosedEdgesWithoutVertices)
