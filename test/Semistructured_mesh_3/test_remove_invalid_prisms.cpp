@@ -261,9 +261,11 @@ TEST(RemoveInvalidPrisms, QualityBoundsRemoveMoreAndAreReported)
   const auto report = SSM::remove_invalid_prisms(strict, *c.brep, c.surface, P::max_prism_skew_angle(20.0));
   EXPECT_GT(report.total().removed(SSM::Prism_removal_reason::quality), 0u);
   EXPECT_TRUE(SSM::check_mesh(strict.mesh).valid());
-  for(const auto& p : report.patches)
-    if(p.prisms_kept > 0)
+  for(const auto& p : report.patches) {
+    if(p.prisms_kept > 0) {
       EXPECT_LE(p.max_prism_skew_angle, 20.0) << p.name;
+    }
+  }
 }
 
 TEST(RemoveInvalidPrisms, BadOptionsAndForeignStacksAreRefusedByName)
