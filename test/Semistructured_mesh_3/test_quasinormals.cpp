@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -141,4 +142,73 @@ TEST(Quasinormals, BadInputIsRefusedByName)
   broken.classify(*broken.mesh().vertices().begin(), SSM::Brep_dimension::edge, 100000);
   EXPECT_NE(input_error_message([&] { SSM::compute_quasinormals(*c.brep, broken, c.viscous); }).find("classified"),
             std::string::npos);
+}
+
+// The vane's sharp trailing edge is a crease inside the patch "vane" (both
+// sides are one patch). Along it the normal is the mean of the two sides'
+// normals (the bisector, pointing downstream), and where it meets the hub the
+// rule of the paper's Fig. 7 applies: the mean of the hub normal (n1) and of
+// that bisector (n2), about 45 degrees from each. Taking the patch's normals
+// as one surface would give the hub normal there (the two sides cancel).
+TEST(Quasinormals, KnifeTrailingEdgeInsideOnePatchFollowsFigure7AtTheEndwall)
+{
+  const auto& c = layer_test::gallery_case("turbine_vane?resolution=32", 0.1);
+  const auto& brep = *c.brep;
+  const auto field = SSM::compute_quasinormals(brep, c.surface, {"vane", "hub", "shroud"});
+  const auto& mesh = c.surface.mesh();
+  const auto vane = SSM::Patch_id(std::find(c.surface.patch_names().begin(), c.surface.patch_names().end(), "vane") -
+                                  c.surface.patch_names().begin());
+  const auto hub = SSM::Patch_id(std::find(c.surface.patch_names().begin(), c.surface.patch_names().end(), "hub") -
+                                 c.surface.patch_names().begin());
+  // the trailing edge: the sharp crease of the vane with itself
+  int trailing_edge = -1;
+  for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
+    if(brep.edge(e).surfaces[0] == vane && brep.edge(e).surfaces[1] == vane && brep.edge(e).sharp)
+      trailing_edge = int(e);
+  ASSERT_GE(trailing_edge, 0) << "the vane has no sharp crease";
+  const auto& te = brep.edge(std::size_t(trailing_edge));
+  const auto angle = [](const Vector& a, const Vector& b) {
+    return std::acos((std::max)(-1.0, (std::min)(1.0, a * b / (length(a) * length(b))))) * 180 / 3.14159265358979323846;
+  };
+  std::size_t edge_nodes = 0, corner_nodes = 0;
+  for(auto v : mesh.vertices()) {
+    const Vector& n = field.normals[std::size_t(v)];
+    const Point& p = mesh.point(v);
+    // the two sides' normals next to p: sampled a little away from the crease on each face along it
+    std::vector<Vector> sides;
+    for(auto h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
+      if(c.surface.patch(mesh.face(h)) == vane) {
+        const Point q = CGAL::centroid(mesh.point(mesh.source(h)), p, mesh.point(mesh.target(mesh.next(h))));
+        sides.push_back(-brep.normal(std::size_t(vane), p + (q - p) * 0.05));
+      }
+    if(c.surface.brep_dimension(v) == SSM::Brep_dimension::edge && c.surface.entity(v) == trailing_edge) {
+      ++edge_nodes;
+      // as far from the pressure side as from the suction side: find the two most different side normals
+      double widest = 0;
+      Vector a, b;
+      for(const Vector& x : sides)
+        for(const Vector& y : sides)
+          if(angle(x, y) > widest) {
+            widest = angle(x, y);
+            a = x;
+            b = y;
+          }
+      ASSERT_GT(widest, 90) << "the sides of the trailing edge at " << p;
+      EXPECT_NEAR(angle(n, a), angle(n, b), 10) << "trailing-edge node at " << p;
+    }
+    if(c.surface.brep_dimension(v) == SSM::Brep_dimension::vertex &&
+       (c.surface.entity(v) == te.start_vertex || c.surface.entity(v) == te.end_vertex)) {
+      bool on_hub = false;
+      for(auto f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+        on_hub = on_hub || c.surface.patch(f) == hub;
+      if(!on_hub)
+        continue;
+      ++corner_nodes;
+      const Vector hub_normal = -brep.normal(std::size_t(hub), p);
+      EXPECT_GT(angle(n, hub_normal), 25) << "the trailing edge meets the hub at " << p;
+      EXPECT_LT(angle(n, hub_normal), 65) << "the trailing edge meets the hub at " << p;
+    }
+  }
+  EXPECT_GT(edge_nodes, 3u);
+  EXPECT_EQ(corner_nodes, 1u);
 }

@@ -13,6 +13,7 @@
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/internal/improve_surface_mesh.h>
 
 #include <algorithm>
 #include <cmath>
@@ -130,6 +131,65 @@ struct Viscous_surface
     const Point_3 centroid = CGAL::centroid(m.point(m.source(h)), p, m.point(m.target(m.next(h))));
     const Point_3 sample = p + (centroid - p) * 0.05;
     return -brep.normal(std::size_t(surface.patch(m.face(h))), sample);
+  }
+
+  /// True iff the mesh edge of `h` runs along a B-rep edge (a patch boundary
+  /// or a crease inside a patch, such as a sharp trailing edge).
+  bool on_brep_edge(halfedge_descriptor h) const
+  {
+    const Mesh& m = mesh();
+    return m.is_border(h) || m.is_border(m.opposite(h)) || surface.patch(m.face(h)) != surface.patch(m.face(m.opposite(h))) ||
+           brep_edge_of_segment(brep, surface, m.source(h), m.target(h)) >= 0;
+  }
+
+  /// A side of the surface around a node: the viscous faces around it between
+  /// two B-rep edges, with their angle-weighted inward model normal. The two
+  /// sides of a knife edge inside one patch are two sides.
+  struct Side
+  {
+    Patch_id patch = -1;
+    Vector_3 normal_sum = Vector_3(0, 0, 0);
+  };
+
+  /// The sides around node `v`, and for each halfedge into `v` the side of its face (-1 if none).
+  std::vector<Side> sides_around(vertex_descriptor v, std::vector<std::pair<halfedge_descriptor, int>>* side_of = nullptr) const
+  {
+    const Mesh& m = mesh();
+    std::vector<halfedge_descriptor> fan; // halfedges into v, in order around it
+    for(halfedge_descriptor h : CGAL::halfedges_around_target(m.halfedge(v), m))
+      fan.push_back(h);
+    const std::size_t n = fan.size();
+    std::vector<int> side(n, -1);
+    // start the walk just after a B-rep edge, so that a side is never cut in two
+    std::size_t start = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(on_brep_edge(fan[i])) {
+        start = i;
+        break;
+      }
+    std::vector<Side> sides;
+    int current = -1;
+    for(std::size_t k = 0; k < n; ++k) {
+      const std::size_t i = (start + k) % n;
+      const halfedge_descriptor h = fan[i];
+      // face(h) lies between edge(h) and the next halfedge of the fan
+      if(on_brep_edge(h))
+        current = -1;
+      if(m.is_border(h) || !viscous(m.face(h))) {
+        current = -1;
+        continue;
+      }
+      if(current < 0) {
+        current = int(sides.size());
+        sides.push_back(Side{surface.patch(m.face(h)), Vector_3(0, 0, 0)});
+      }
+      sides[std::size_t(current)].normal_sum = sides[std::size_t(current)].normal_sum + inward_normal_seen_from(h) * corner_angle(h);
+      side[i] = current;
+    }
+    if(side_of)
+      for(std::size_t i = 0; i < n; ++i)
+        side_of->emplace_back(fan[i], side[i]);
+    return sides;
   }
 };
 

@@ -15,7 +15,6 @@
 #include <CGAL/Semistructured_mesh_3/internal/Quasinormals/Viscous_nodes.h>
 
 #include <algorithm>
-#include <map>
 #include <vector>
 
 namespace CGAL {
@@ -23,60 +22,45 @@ namespace Semistructured_mesh_3 {
 namespace internal {
 namespace Quasinormals {
 
-/// Angle-weighted model normal of each viscous patch around `v`, by patch.
-template <class K>
-std::map<Patch_id, typename K::Vector_3> patch_normals_around(const Viscous_surface<K>& vs,
-                                                             typename Viscous_surface<K>::vertex_descriptor v)
-{
-  using Vector_3 = typename K::Vector_3;
-  const auto& mesh = vs.mesh();
-  std::map<Patch_id, Vector_3> sums;
-  for(auto h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
-    if(mesh.is_border(h) || !vs.viscous(mesh.face(h)))
-      continue;
-    const Patch_id p = vs.surface.patch(mesh.face(h));
-    const Vector_3 n = vs.inward_normal_seen_from(h) * vs.corner_angle(h);
-    auto found = sums.find(p);
-    if(found == sums.end())
-      sums.emplace(p, n);
-    else
-      found->second = found->second + n;
-  }
-  return sums;
-}
-
 /// Stage 1 at a B-rep vertex node. `sharp_edge_angle` (degrees): a B-rep edge
-/// between two viscous surfaces whose domain dihedral angle exceeds it is a
-/// sharp leading or trailing edge (a knife edge seen from the fluid).
+/// between two viscous sides whose domain dihedral angle exceeds it is a
+/// sharp leading or trailing edge (a knife edge seen from the fluid), also
+/// when both sides belong to one patch. Fig. 7: n1 is the angle-weighted
+/// average of the sides away from sharp edges, n2 the mean of the two side
+/// normals of each sharp edge, and the node normal the mean of n1 and n2.
 template <class K>
 typename K::Vector_3 vertex_normal(const Viscous_surface<K>& vs, typename Viscous_surface<K>::vertex_descriptor v,
                                    double sharp_edge_angle)
 {
   using Vector_3 = typename K::Vector_3;
-  const auto sums = patch_normals_around(vs, v);
-  const auto& brep_vertex = vs.brep.vertex(std::size_t(vs.surface.entity(v)));
-  std::vector<Patch_id> sharp_surfaces;
-  Vector_3 edge_part(0, 0, 0); // n2 of Fig. 7: the average of the two surface normals of each sharp edge
-  for(std::size_t e : brep_vertex.edges) {
-    const auto& edge = vs.brep.edge(e);
-    const auto s = edge.surfaces;
-    if(s[0] < 0 || s[1] < 0 || s[0] == s[1] || !vs.is_viscous_patch[std::size_t(s[0])] ||
-       !vs.is_viscous_patch[std::size_t(s[1])])
+  const auto& mesh = vs.mesh();
+  std::vector<std::pair<typename Viscous_surface<K>::halfedge_descriptor, int>> side_of;
+  const auto sides = vs.sides_around(v, &side_of);
+  std::vector<bool> at_sharp_edge(sides.size(), false);
+  Vector_3 edge_part(0, 0, 0); // n2 of Fig. 7, summed over the sharp edges at the vertex
+  for(const auto& [h, side] : side_of) {
+    if(side < 0 || !vs.on_brep_edge(h) || mesh.is_border(mesh.opposite(h)))
       continue;
-    if(!(vs.brep.dihedral_angle(e, vs.point(v)) > sharp_edge_angle))
+    // the side across edge(h): the face of opposite(h) is the previous face of the fan
+    const auto o = mesh.opposite(h);
+    int other = -1;
+    for(const auto& [g, side_g] : side_of)
+      if(mesh.face(g) == mesh.face(o))
+        other = side_g;
+    if(other < 0 || other == side)
       continue;
-    const auto a = sums.find(s[0]), b = sums.find(s[1]);
-    if(a == sums.end() || b == sums.end())
+    const int e = brep_edge_of_segment(vs.brep, vs.surface, mesh.source(h), mesh.target(h));
+    if(e < 0 || !(vs.brep.dihedral_angle(std::size_t(e), vs.point(v)) > sharp_edge_angle))
       continue;
-    edge_part = edge_part + normalized(normalized(a->second) + normalized(b->second));
-    sharp_surfaces.push_back(s[0]);
-    sharp_surfaces.push_back(s[1]);
+    edge_part = edge_part + normalized(normalized(sides[std::size_t(side)].normal_sum) +
+                                       normalized(sides[std::size_t(other)].normal_sum));
+    at_sharp_edge[std::size_t(side)] = at_sharp_edge[std::size_t(other)] = true;
   }
-  Vector_3 rest(0, 0, 0); // n1: the angle-weighted average of the other surfaces
-  for(const auto& [patch, sum] : sums)
-    if(std::find(sharp_surfaces.begin(), sharp_surfaces.end(), patch) == sharp_surfaces.end())
-      rest = rest + sum; // the sum is already weighted by the corner angles
-  if(sharp_surfaces.empty())
+  Vector_3 rest(0, 0, 0); // n1: the angle-weighted average of the other sides
+  for(std::size_t i = 0; i < sides.size(); ++i)
+    if(!at_sharp_edge[i])
+      rest = rest + sides[i].normal_sum; // the sum is already weighted by the corner angles
+  if(CGAL::to_double(edge_part.squared_length()) == 0)
     return normalized(rest);
   if(CGAL::to_double(rest.squared_length()) == 0)
     return normalized(edge_part);
@@ -99,11 +83,10 @@ std::vector<typename K::Vector_3> initial_normals(const Viscous_surface<K>& vs, 
       n = vertex_normal(vs, v, sharp_edge_angle);
     } else if(dimension == 1) {
       // the average of the two surface normals, each side counting the same
+      // (the two sides of a crease inside one patch too)
       Vector_3 sum(0, 0, 0);
-      for(const auto& [patch, s] : patch_normals_around(vs, v)) {
-        (void)patch;
-        sum = sum + normalized(s);
-      }
+      for(const auto& side : vs.sides_around(v))
+        sum = sum + normalized(side.normal_sum);
       n = normalized(sum);
     } else {
       n = -vs.brep.normal(std::size_t(vs.surface.entity(v)), vs.point(v));

@@ -49,12 +49,25 @@ std::vector<std::vector<std::size_t>> edge_chains(const Viscous_surface<K>& vs)
 /// mean of the inward normals of its viscous surfaces, made tangent to the
 /// one that is not inflated, without its part along the edge.
 template <class K>
-typename K::Vector_3 edge_normal_direction(const Viscous_surface<K>& vs, std::size_t e, const typename K::Point_3& p,
+typename K::Vector_3 edge_normal_direction(const Viscous_surface<K>& vs, std::size_t e,
+                                           typename Viscous_surface<K>::vertex_descriptor node,
                                            const typename K::Vector_3& tangent)
 {
   using Vector_3 = typename K::Vector_3;
   const auto s = vs.brep.edge(e).surfaces;
+  const auto& p = vs.point(node);
   Vector_3 sum(0, 0, 0);
+  if(s[0] == s[1] && s[0] >= 0 && vs.is_viscous_patch[std::size_t(s[0])]) {
+    // A crease inside one patch: the normals of the two faces along it at the node
+    // (the closest point of the patch would see one side only).
+    const auto& mesh = vs.mesh();
+    for(auto h : CGAL::halfedges_around_target(mesh.halfedge(node), mesh))
+      if(!mesh.is_border(h) && !mesh.is_border(mesh.opposite(h)) &&
+         brep_edge_of_segment(vs.brep, vs.surface, mesh.source(h), mesh.target(h)) == int(e)) {
+        sum = vs.inward_normal_seen_from(h) + vs.inward_normal_seen_from(mesh.prev(mesh.opposite(h)));
+        return normalized(sum - tangent * CGAL::to_double(sum * tangent));
+      }
+  }
   int fixed = -1;
   for(Patch_id surface : {s[0], s[1]}) {
     if(surface < 0)
@@ -120,7 +133,8 @@ void smooth_edge_normals(const Viscous_surface<K>& vs, const std::vector<Junctio
       const bool end = i == 0 || i + 1 == n;
       const Vector_3& own = normals[std::size_t(nodes[i])];
       // inner nodes: their own first estimate; vertices: what the edge's surfaces give there
-      u[i] = end && !loop ? edge_normal_direction(vs, e, p, t[i]) : normalized(own - t[i] * CGAL::to_double(own * t[i]));
+      u[i] = end && !loop ? edge_normal_direction(vs, e, vs.vertex(std::size_t(nodes[i])), t[i])
+                          : normalized(own - t[i] * CGAL::to_double(own * t[i]));
       if(CGAL::to_double(u[i].squared_length()) == 0)
         u[i] = normalized(own - t[i] * CGAL::to_double(own * t[i]));
       w[i] = CGAL::cross_product(t[i], u[i]);
