@@ -1,14 +1,18 @@
 // Tests of remove_invalid_prisms() on stress cases of the layers: the leaned
 // cylinder at 20, 15 and 10 degrees (the acute wedge at the floor), two
-// parallel walls closer than the stack, and the turbine vane's thin trailing
-// edge at the endwalls. In each: every cell left passes check_mesh (which
-// also finds any two cells of the layers crossing), the top front is a closed
-// manifold surface over the viscous walls, no cell crosses a face of the
-// domain, the report adds up, and the removal stays local. Bad options and
-// a stack that was not inflated on the surface are refused by name.
+// parallel walls closer than the stack, the turbine vane's thin trailing edge
+// at the endwalls, a sharp concave V-groove deeper than the stack and a tight
+// convex corner (the apex of a thin pyramid). In each: every cell left passes
+// check_mesh (which also finds any two cells of the layers crossing), the top
+// front is a closed manifold surface over the viscous walls, no cell crosses
+// a face of the domain, the report adds up, and the removal stays local. Bad
+// options and a stack that was not inflated on the surface are refused by
+// name.
 #include <CGAL/Semistructured_mesh_3/check_mesh.h>
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
 #include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
+
+#include <CGAL/Semistructured_mesh_3/internal/gallery/box_faces.h>
 
 #include "layer_test_cases.h"
 
@@ -16,6 +20,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <set>
@@ -296,4 +302,270 @@ TEST(RemoveInvalidPrisms, BadOptionsAndForeignStacksAreRefusedByName)
   const auto& other = layer_test::gallery_case("leaned_cylinder?angle=45&resolution=64", 0.2);
   auto foreign = inflated;
   expect_refused([&] { SSM::remove_invalid_prisms(foreign, *c.brep, other.surface); }, "another surface");
+}
+
+namespace {
+
+namespace G = CGAL::Semistructured_mesh_3::internal::gallery;
+using Point_3 = K::Point_3;
+using Vector_3 = K::Vector_3;
+
+Vector_3 unit(const Vector_3& v)
+{
+  return v / std::sqrt(v.squared_length());
+}
+
+// A channel over a wall profile: the closed polygon `profile` in the (x, z)
+// plane, counterclockwise, with the patch of each of its segments
+// (`segment_patch[i]` from vertex i to i + 1), extruded along y over [0,
+// width]; the two ends are on "symmetry". Faces point out of the domain.
+SSM::Tagged_surface_mesh<K> extruded_profile(const std::vector<std::array<double, 2>>& profile,
+                                             const std::vector<std::string>& segment_patch, double width,
+                                             double spacing)
+{
+  G::Surface_builder<K> b("extruded_profile");
+  const std::size_t m = profile.size();
+  std::vector<std::size_t> low(m), high(m);
+  std::vector<G::Polyline> along_y(m), at_low(m), at_high(m);
+  for(std::size_t i = 0; i < m; ++i) {
+    low[i] = b.add_point(profile[i][0], 0, profile[i][1]);
+    high[i] = b.add_point(profile[i][0], width, profile[i][1]);
+    along_y[i] = b.add_segment_with_spacing(low[i], high[i], spacing);
+  }
+  for(std::size_t i = 0; i < m; ++i) {
+    at_low[i] = b.add_segment_with_spacing(low[i], low[(i + 1) % m], spacing);
+    at_high[i] = b.add_segment_with_spacing(high[i], high[(i + 1) % m], spacing);
+  }
+  for(std::size_t i = 0; i < m; ++i) {
+    const std::size_t j = (i + 1) % m;
+    const G::Polyline loop =
+        G::join_loop({at_low[i], along_y[j], G::reversed(at_high[i]), G::reversed(along_y[i])}, "strip");
+    // u x v is the inward normal of a counterclockwise profile
+    G::add_planar_face(b, {loop}, b.point(low[i]), unit(b.point(low[j]) - b.point(low[i])), Vector_3(0, 1, 0), spacing,
+                       true, b.patch(segment_patch[i]), segment_patch[i]);
+  }
+  const SSM::Patch_id symmetry = b.patch("symmetry");
+  G::add_planar_face(b, {G::join_loop(at_low, "end y = 0")}, Point_3(0, 0, 0), Vector_3(1, 0, 0), Vector_3(0, 0, 1),
+                     spacing, false, symmetry, "symmetry");
+  G::add_planar_face(b, {G::join_loop(at_high, "end y = width")}, Point_3(0, width, 0), Vector_3(1, 0, 0),
+                     Vector_3(0, 0, 1), spacing, true, symmetry, "symmetry");
+  return b.build();
+}
+
+// The box [0, length] x [0, width] x [0, height] with a square pyramid on
+// its floor (patch "spike"), base half-width `half_base` around (cx, cy),
+// apex `apex_height` above the floor.
+SSM::Tagged_surface_mesh<K> box_with_spike(double length, double width, double height, double cx, double cy,
+                                           double half_base, double apex_height, double spacing)
+{
+  G::Surface_builder<K> b("box_with_spike");
+  for(const char* name : {"inlet", "outlet", "symmetry", "floor", "farfield", "spike"})
+    b.patch(name);
+  // base counterclockwise seen from above
+  const std::array<std::array<double, 2>, 4> corner{{{{cx - half_base, cy - half_base}},
+                                                     {{cx + half_base, cy - half_base}},
+                                                     {{cx + half_base, cy + half_base}},
+                                                     {{cx - half_base, cy + half_base}}}};
+  std::array<std::size_t, 4> base;
+  for(int i = 0; i < 4; ++i)
+    base[std::size_t(i)] = b.add_point(corner[std::size_t(i)][0], corner[std::size_t(i)][1], 0);
+  const std::size_t apex = b.add_point(cx, cy, apex_height);
+  std::array<G::Polyline, 4> edge, ridge;
+  for(std::size_t i = 0; i < 4; ++i) {
+    edge[i] = b.add_segment_with_spacing(base[i], base[(i + 1) % 4], spacing);
+    ridge[i] = b.add_segment_with_spacing(base[i], apex, spacing);
+  }
+  for(std::size_t i = 0; i < 4; ++i) {
+    const std::size_t j = (i + 1) % 4;
+    const Point_3 origin = b.point(base[i]);
+    const Vector_3 u = unit(b.point(base[j]) - origin);
+    const Vector_3 up = b.point(apex) - origin;
+    const Vector_3 v = unit(up - u * (up * u));
+    // u x v points out of the pyramid, into the fluid
+    G::add_planar_face(b, {G::join_loop({edge[i], ridge[j], G::reversed(ridge[i])}, "spike face")}, origin, u, v,
+                       spacing, true, b.patch("spike"), "spike");
+  }
+  G::add_box_faces(b, {{0., 0., 0.}}, {{length, width, height}},
+                   {{{"inlet", {}},
+                     {"outlet", {}},
+                     {"symmetry", {}},
+                     {"symmetry", {}},
+                     {"floor", {G::join_loop({edge[0], edge[1], edge[2], edge[3]}, "spike base")}},
+                     {"farfield", {}}}},
+                   spacing);
+  return b.build();
+}
+
+layer_test::Case case_of(const SSM::Tagged_surface_mesh<K>& input, double edge_length,
+                         const std::vector<std::string>& viscous)
+{
+  layer_test::Case c;
+  c.brep = std::make_unique<SSM::Brep<K>>(input);
+  c.surface = SSM::mesh_surface(*c.brep, P::target_edge_length(edge_length));
+  c.viscous = viscous;
+  return c;
+}
+
+// Per column of the inflated stack: the wall face's centroid and the layers
+// it keeps everywhere (the least height of its nodes).
+struct Column_geometry
+{
+  std::vector<Point_3> centroid;
+  std::vector<int> layers_kept;
+  std::vector<SSM::Patch_id> patch;
+  double longest_wall_edge = 0;
+  double thickest_stack = 0;
+};
+
+Column_geometry column_geometry(const Result& r, const layer_test::Case& c)
+{
+  Column_geometry g;
+  const auto& mesh = r.inflated.mesh;
+  const std::size_t n = r.inflated.number_of_nodes();
+  const std::size_t layers = std::size_t(r.inflated.number_of_layers);
+  EXPECT_EQ(r.report.node_height.size(), n);
+  for(std::size_t col = 0; col < r.inflated.surface_face_of_column.size(); ++col) {
+    const auto& p = mesh.prisms()[col * layers].vertices;
+    std::array<Point_3, 3> q;
+    int kept = int(layers);
+    for(int i = 0; i < 3; ++i) {
+      q[std::size_t(i)] = mesh.point(p[std::size_t(i)]);
+      kept = (std::min)(kept, r.report.node_height[std::size_t(p[std::size_t(i)]) % n]);
+    }
+    for(int i = 0; i < 3; ++i)
+      g.longest_wall_edge = (std::max)(
+          g.longest_wall_edge, std::sqrt(CGAL::squared_distance(q[std::size_t(i)], q[std::size_t((i + 1) % 3)])));
+    g.centroid.push_back(CGAL::centroid(q[0], q[1], q[2]));
+    g.layers_kept.push_back(kept);
+    g.patch.push_back(c.surface.patch(SSM::Classified_surface_mesh<K>::face_descriptor(
+        static_cast<SSM::Classified_surface_mesh<K>::Mesh::size_type>(r.inflated.surface_face_of_column[col]))));
+  }
+  for(double t : r.inflated.thickness)
+    g.thickest_stack = (std::max)(g.thickest_stack, t);
+  return g;
+}
+
+} // namespace
+
+TEST(RemoveInvalidPrisms, SharpConcaveVGrooveDeeperThanTheStack)
+{
+  for(const double opening : {30.0, 45.0, 60.0}) {
+    // A floor z = 0 with a groove along y, `opening` degrees between its flanks,
+    // 0.6 deep: more than ten times the stack's thickness.
+    const double depth = 0.6, groove_x = 0.5, length = 1.0, height = 0.5, width = 0.4;
+    const double half_top = depth * std::tan(opening / 2 * CGAL_PI / 180);
+    const auto c =
+        case_of(extruded_profile({{{0, 0}},
+                                  {{groove_x - half_top, 0}},
+                                  {{groove_x, -depth}},
+                                  {{groove_x + half_top, 0}},
+                                  {{length, 0}},
+                                  {{length, height}},
+                                  {{0, height}}},
+                                 {"wall", "wall", "wall", "wall", "outlet", "farfield", "inlet"}, width, 0.1),
+                0.025, {"wall"});
+    const int layers = 4;
+    const Result r = layers_and_removal(c, c.viscous, layers, 0.0065); // 0.035 thick in all
+    const std::string label = "V-groove " + std::to_string(int(opening));
+    print(r, label);
+    expect_contract(r, c, label);
+    expect_report_adds_up(r, label);
+    const auto total = r.report.total();
+    // the stacks of the two flanks meet above the groove's bottom
+    EXPECT_GT(total.removed(SSM::Prism_removal_reason::crossing_cell) +
+                  total.removed(SSM::Prism_removal_reason::invalid_volume),
+              0u)
+        << label;
+
+    // Local: a stack of thickness T on a flank reaches the bisector of the groove
+    // T / tan(opening / 2) from the bottom (normals square to the flank; taken
+    // twice, for the smoothing that tilts them); the stepped front then lowers
+    // nodes at most `layers` edges farther. Every wall face beyond that keeps all
+    // its layers (removing a failing layer everywhere would leave none with all).
+    const Column_geometry g = column_geometry(r, c);
+    const double reach =
+        2 * g.thickest_stack / std::tan(opening / 2 * CGAL_PI / 180) + (layers + 1) * g.longest_wall_edge;
+    std::size_t far = 0, far_on_flanks = 0, far_not_whole = 0, near_not_whole = 0;
+    for(std::size_t col = 0; col < g.centroid.size(); ++col) {
+      const Point_3& p = g.centroid[col];
+      const double from_bottom = std::sqrt(CGAL::square(p.x() - groove_x) + CGAL::square(p.z() + depth));
+      const bool whole = g.layers_kept[col] == layers;
+      if(from_bottom > reach) {
+        ++far;
+        far_on_flanks += p.z() < -0.01 ? 1 : 0;
+        far_not_whole += whole ? 0 : 1;
+      } else
+        near_not_whole += whole ? 0 : 1;
+    }
+    std::cout << label << ": reach " << reach << " (stack " << g.thickest_stack << ", wall edges up to "
+              << g.longest_wall_edge << "), " << far << " faces beyond it (" << far_on_flanks << " on the flanks), "
+              << near_not_whole << " faces within it lost layers\n";
+    EXPECT_GT(far_on_flanks, 0u) << label; // the bound says something about the flanks too
+    EXPECT_EQ(far_not_whole, 0u) << label;
+    EXPECT_GT(near_not_whole, 0u) << label;
+    EXPECT_GE(total.full_coverage(), 100.0 * double(far) / double(g.centroid.size())) << label;
+    EXPECT_GT(total.partial_coverage(), 90.0) << label;
+  }
+}
+
+TEST(RemoveInvalidPrisms, TightConvexCornerAtTheApexOfAThinPyramid)
+{
+  // A square pyramid on the floor, 0.3 high on a base 0.12 wide: opposite faces
+  // meet at 22.6 degrees at the apex, the ridges at 31.6; stacks 0.035 and 0.07
+  // thick (more than half the base's width).
+  const double cx = 0.5, cy = 0.4, half_base = 0.06, apex_height = 0.3;
+  const auto c = case_of(box_with_spike(1.0, 0.8, 0.6, cx, cy, half_base, apex_height, 0.1), 0.025, {"floor", "spike"});
+  const int layers = 4;
+  std::size_t kept_at_thickest = 0;
+  for(const double first_height : {0.0065, 0.013}) {
+    const std::string label = "convex corner, first height " + std::to_string(first_height);
+    const Result r = layers_and_removal(c, c.viscous, layers, first_height);
+    print(r, label);
+    expect_contract(r, c, label);
+    expect_report_adds_up(r, label);
+    const auto total = r.report.total();
+    // the fan at the apex and the ridges: the kept prisms meet the default bounds,
+    // and every kept cell has a positive least dihedral angle
+    const SSM::Patch_layer_report* spike = nullptr;
+    for(const auto& p : r.report.patches)
+      if(p.name == "spike")
+        spike = &p;
+    ASSERT_NE(spike, nullptr);
+    EXPECT_GT(spike->faces_with_some_layer, 0u);
+    EXPECT_LE(total.max_prism_twist_angle, 60.0);
+    EXPECT_LE(total.max_prism_skew_angle, 80.0);
+    EXPECT_GT(total.min_split_dihedral_angle, 0.0);
+    std::cout << label << ": worst kept cells: twist " << total.max_prism_twist_angle << ", skew "
+              << total.max_prism_skew_angle << ", least split dihedral " << total.min_split_dihedral_angle
+              << " degrees; spike all layers " << spike->full_coverage() << " %, some " << spike->partial_coverage()
+              << " %\n";
+
+    // Local: only the spike and the floor around its foot can lose layers; every
+    // floor face farther from the spike's axis than its base's half-diagonal, the
+    // stack's thickness and the stepped front's reach keeps them all.
+    const Column_geometry g = column_geometry(r, c);
+    const double reach = half_base * std::sqrt(2.0) + g.thickest_stack + (layers + 1) * g.longest_wall_edge;
+    std::size_t far = 0, far_not_whole = 0;
+    for(std::size_t col = 0; col < g.centroid.size(); ++col) {
+      const Point_3& p = g.centroid[col];
+      if(std::hypot(p.x() - cx, p.y() - cy) > reach) {
+        ++far;
+        far_not_whole += g.layers_kept[col] == layers ? 0 : 1;
+      }
+    }
+    EXPECT_GT(far, g.centroid.size() / 3); // the bound covers a good part of the floor
+    EXPECT_EQ(far_not_whole, 0u);
+    EXPECT_GT(total.partial_coverage(), 90.0);
+    kept_at_thickest = total.prisms_kept;
+  }
+
+  // A bound on the split tetrahedra's dihedral angles removes more and holds on what is kept.
+  auto strict =
+      SSM::inflate_layers(*c.brep, c.surface, c.viscous,
+                          P::number_of_layers(layers, P::first_layer_height(0.013, P::automatic_thickness(false))));
+  const auto bounded = SSM::remove_invalid_prisms(strict, *c.brep, c.surface, P::min_split_dihedral_angle(5.0));
+  EXPECT_TRUE(SSM::check_mesh(strict.mesh).valid());
+  EXPECT_GE(bounded.total().min_split_dihedral_angle, 5.0);
+  EXPECT_GT(bounded.total().removed(SSM::Prism_removal_reason::quality), 0u);
+  EXPECT_LT(bounded.total().prisms_kept, kept_at_thickest);
 }
