@@ -3,9 +3,13 @@
 // cylinder diameter, ratio 1.2. The prism region is closed and passes
 // check_mesh at 45 degrees; junction columns lie on the patch they slide on;
 // heights follow the ratio (1.0 and 5.0 too); the layers turn with the input
-// (rotation invariance); bad options are refused by name.
+// (rotation invariance); bad options are refused by name. Per-patch numbers
+// of layers (or total thickness): each patch gets its count, the lower one
+// rising toward the higher by one layer per ring of nodes, the stack valid
+// and its top closed, also through remove_invalid_prisms().
 #include <CGAL/Semistructured_mesh_3/check_mesh.h>
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
+#include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
 
 #include "layer_test_cases.h"
 
@@ -13,8 +17,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <deque>
 #include <iostream>
+#include <limits>
+#include <map>
+#include <set>
 
 namespace SSM = CGAL::Semistructured_mesh_3;
 using layer_test::K;
@@ -236,6 +246,20 @@ TEST(InflateLayers, BadOptionsAreRefusedByName)
   EXPECT_NE(message([&] { SSM::inflate_layers(*c.brep, c.surface, c.viscous, P::patch_layer_specs(specs)); })
               .find("not viscous"),
             std::string::npos);
+  const auto per_patch = [&](SSM::Layer_spec spec) {
+    return message([&] {
+      SSM::inflate_layers(*c.brep, c.surface, c.viscous,
+                          P::patch_layer_specs(std::map<std::string, SSM::Layer_spec>{{"floor", spec}}));
+    });
+  };
+  SSM::Layer_spec too_many, negative_thickness, both;
+  too_many.number_of_layers = 1001;
+  negative_thickness.total_thickness = -1;
+  both.number_of_layers = 3;
+  both.total_thickness = 0.01;
+  EXPECT_NE(per_patch(too_many).find("number_of_layers of patch 'floor'"), std::string::npos);
+  EXPECT_NE(per_patch(negative_thickness).find("total_thickness of patch 'floor'"), std::string::npos);
+  EXPECT_NE(per_patch(both).find("not both"), std::string::npos);
 }
 
 TEST(InflateLayers, TotalThicknessPicksTheNumberOfLayers)
@@ -248,3 +272,207 @@ TEST(InflateLayers, TotalThicknessPicksTheNumberOfLayers)
   EXPECT_EQ(stack.mesh.prisms().size(), 3 * stack.surface_face_of_column.size());
 }
 
+
+namespace {
+
+/// The node (stack numbering) of each corner of a column, in prism order, as inflate_layers() builds them.
+std::array<std::size_t, 3> column_nodes(const layer_test::Case& c, const SSM::Layer_stack<K>& stack, std::size_t column)
+{
+  const auto& mesh = c.surface.mesh();
+  const auto h = mesh.halfedge(SSM::Classified_surface_mesh<K>::face_descriptor(
+    SSM::Classified_surface_mesh<K>::Mesh::size_type(stack.surface_face_of_column[column])));
+  const auto node = [&](auto v) { return std::size_t(stack.node_of_surface_vertex[std::size_t(v)]); };
+  return {{node(mesh.source(h)), node(mesh.target(mesh.next(h))), node(mesh.target(h))}};
+}
+
+/// The rule of Layer_stack, computed here by a breadth-first search: the
+/// number of layers of a node is the largest of count(p) - (hops to a node
+/// of patch p) over the viscous patches p.
+std::vector<int> expected_node_layers(const layer_test::Case& c, const SSM::Layer_stack<K>& stack,
+                                      const std::map<std::string, int>& count)
+{
+  const std::size_t n = stack.number_of_nodes();
+  std::vector<std::vector<std::size_t>> neighbors(n);
+  for(std::size_t col = 0; col < stack.surface_face_of_column.size(); ++col) {
+    const auto t = column_nodes(c, stack, col);
+    for(int a = 0; a < 3; ++a) {
+      neighbors[t[std::size_t(a)]].push_back(t[std::size_t((a + 1) % 3)]);
+      neighbors[t[std::size_t((a + 1) % 3)]].push_back(t[std::size_t(a)]);
+    }
+  }
+  std::vector<int> expected(n, 0);
+  for(const auto& [patch, layers] : count) {
+    std::vector<int> hops(n, std::numeric_limits<int>::max());
+    std::deque<std::size_t> queue;
+    for(std::size_t col = 0; col < stack.surface_face_of_column.size(); ++col) {
+      const auto f = SSM::Classified_surface_mesh<K>::face_descriptor(
+        SSM::Classified_surface_mesh<K>::Mesh::size_type(stack.surface_face_of_column[col]));
+      if(c.surface.patch_names()[std::size_t(c.surface.patch(f))] != patch)
+        continue;
+      for(std::size_t v : column_nodes(c, stack, col))
+        if(hops[v] != 0) {
+          hops[v] = 0;
+          queue.push_back(v);
+        }
+    }
+    while(!queue.empty()) {
+      const std::size_t v = queue.front();
+      queue.pop_front();
+      for(std::size_t u : neighbors[v])
+        if(hops[u] == std::numeric_limits<int>::max()) {
+          hops[u] = hops[v] + 1;
+          queue.push_back(u);
+        }
+    }
+    for(std::size_t v = 0; v < n; ++v)
+      if(hops[v] != std::numeric_limits<int>::max())
+        expected[v] = std::max(expected[v], layers - hops[v]);
+  }
+  return expected;
+}
+
+/// Per column: its prisms (layer 1 up, all nodes below their top) and its other cells.
+struct Column_cells
+{
+  int prisms = 0, collapsed = 0;
+};
+
+std::vector<Column_cells> cells_per_column(const layer_test::Case& c, const SSM::Layer_stack<K>& stack)
+{
+  std::set<std::array<SSM::Vertex_index, 6>> prisms;
+  for(const auto& p : stack.mesh.prisms())
+    prisms.insert(p.vertices);
+  std::set<std::vector<SSM::Vertex_index>> others;
+  const auto sorted = [](auto first, auto last) {
+    std::vector<SSM::Vertex_index> v(first, last);
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  for(const auto& p : stack.mesh.pyramids())
+    others.insert(sorted(p.vertices.begin(), p.vertices.end()));
+  for(const auto& t : stack.mesh.tetrahedra())
+    others.insert(sorted(t.vertices.begin(), t.vertices.end()));
+  std::vector<Column_cells> result(stack.surface_face_of_column.size());
+  for(std::size_t col = 0; col < result.size(); ++col) {
+    const auto t = column_nodes(c, stack, col);
+    for(int k = 1; k <= stack.number_of_layers; ++k) {
+      const std::array<SSM::Vertex_index, 6> prism{{stack.vertex(t[0], k - 1), stack.vertex(t[1], k - 1),
+                                                    stack.vertex(t[2], k - 1), stack.vertex(t[0], k),
+                                                    stack.vertex(t[1], k), stack.vertex(t[2], k)}};
+      if(prisms.count(prism))
+        ++result[col].prisms;
+      else {
+        std::set<SSM::Vertex_index> distinct(prism.begin(), prism.end());
+        if(distinct.size() >= 4 && others.count(std::vector<SSM::Vertex_index>(distinct.begin(), distinct.end())))
+          ++result[col].collapsed;
+      }
+    }
+  }
+  return result;
+}
+
+} // namespace
+
+TEST(InflateLayers, PerPatchNumbersOfLayersMeetInARampAndStayValid)
+{
+  const auto& c = layer_test::gallery_case(leaned_45);
+  std::map<std::string, SSM::Layer_spec> specs;
+  specs["floor"].number_of_layers = 3;
+  specs["cylinder"].number_of_layers = 9;
+  const auto stack = SSM::inflate_layers(
+    *c.brep, c.surface, c.viscous,
+    P::patch_layer_specs(specs, P::first_layer_height(1e-3 * c.cylinder_diameter, P::growth_ratio(1.2))));
+  const SSM::Patch_id floor = SSM::Patch_id(std::find(c.surface.patch_names().begin(), c.surface.patch_names().end(),
+                                                      "floor") - c.surface.patch_names().begin());
+  const SSM::Patch_id cylinder = SSM::Patch_id(std::find(c.surface.patch_names().begin(),
+                                                         c.surface.patch_names().end(), "cylinder") -
+                                               c.surface.patch_names().begin());
+  EXPECT_EQ(stack.number_of_layers, 9);
+  EXPECT_EQ(stack.patch_number_of_layers[std::size_t(floor)], 3);
+  EXPECT_EQ(stack.patch_number_of_layers[std::size_t(cylinder)], 9);
+  const std::vector<int> expected = expected_node_layers(c, stack, {{"floor", 3}, {"cylinder", 9}});
+  EXPECT_EQ(stack.node_layers, expected);
+
+  // every column: prisms up to its lowest node, collapsed cells up to its highest; each patch gets its count,
+  // the cylinder exactly, the floor away from the cylinder exactly
+  const auto cells = cells_per_column(c, stack);
+  std::size_t floor_exact = 0, floor_columns = 0, cells_in_columns = 0;
+  for(std::size_t col = 0; col < cells.size(); ++col) {
+    const auto t = column_nodes(c, stack, col);
+    const int low = std::min({stack.node_layers[t[0]], stack.node_layers[t[1]], stack.node_layers[t[2]]});
+    const int high = std::max({stack.node_layers[t[0]], stack.node_layers[t[1]], stack.node_layers[t[2]]});
+    EXPECT_EQ(cells[col].prisms, low) << "column " << col;
+    EXPECT_EQ(cells[col].collapsed, high - low) << "column " << col;
+    EXPECT_LE(high - low, 1) << "column " << col;
+    cells_in_columns += std::size_t(cells[col].prisms + cells[col].collapsed);
+    const auto f = SSM::Classified_surface_mesh<K>::face_descriptor(
+      SSM::Classified_surface_mesh<K>::Mesh::size_type(stack.surface_face_of_column[col]));
+    if(c.surface.patch(f) == cylinder)
+      EXPECT_EQ(cells[col].prisms, 9);
+    else {
+      EXPECT_GE(cells[col].prisms, 3);
+      ++floor_columns;
+      floor_exact += cells[col].prisms == 3 && high == 3;
+    }
+  }
+  EXPECT_EQ(cells_in_columns, stack.mesh.number_of_cells()); // no cell outside the columns
+  EXPECT_GT(stack.mesh.pyramids().size() + stack.mesh.tetrahedra().size(), 0u);
+  EXPECT_GT(floor_exact, 0u);
+  std::cout << "per-patch layers: " << stack.mesh.prisms().size() << " prisms, " << stack.mesh.pyramids().size()
+            << " pyramids, " << stack.mesh.tetrahedra().size() << " tetrahedra; " << floor_exact << " of "
+            << floor_columns << " floor columns with exactly 3 layers\n";
+
+  // conforming, closed (wall, top and side faces bound the region) and valid; one top face per column
+  const auto report = check(stack);
+  if(!report.valid())
+    SSM::print_report(std::cout, report);
+  EXPECT_TRUE(report.valid());
+  EXPECT_TRUE(report.warnings.empty());
+  std::size_t side_triangles = 0;
+  for(const auto& t : stack.mesh.boundary_triangles())
+    side_triangles += t.patch != stack.top_patch && t.patch != floor && t.patch != cylinder;
+  std::cout << "side triangles where a column collapses at a junction: " << side_triangles << "\n";
+  std::set<std::array<SSM::Vertex_index, 3>> tops;
+  for(auto t : stack.top_triangles) {
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+    EXPECT_TRUE(tops.insert(t).second);
+    EXPECT_TRUE(t[0] != t[1] && t[1] != t[2] && t[0] != t[2]);
+  }
+  EXPECT_EQ(tops.size(), stack.surface_face_of_column.size());
+  // above its count a node's vertex is its top vertex (the collapse)
+  for(std::size_t i = 0; i < stack.number_of_nodes(); ++i)
+    EXPECT_EQ(stack.vertex(i, stack.node_layers[i]), stack.vertex(i, stack.number_of_layers));
+
+  // the prism checks start from these counts: nothing removed here at 45 degrees, the report gives each
+  // patch's count, and the front they leave is valid and closed
+  auto cleaned = stack;
+  const auto layers = SSM::remove_invalid_prisms(cleaned, *c.brep, c.surface);
+  ASSERT_EQ(layers.patches.size(), 2u);
+  for(const auto& p : layers.patches) {
+    EXPECT_EQ(p.number_of_layers, p.name == "floor" ? 3 : 9) << p.name;
+    EXPECT_GE(p.prisms_inflated, std::size_t(p.number_of_layers) * p.wall_faces) << p.name;
+  }
+  EXPECT_EQ(layers.total().prisms_inflated, stack.mesh.prisms().size());
+  EXPECT_EQ(layers.node_height, stack.node_layers);
+  EXPECT_EQ(layers.total().faces_with_all_layers, stack.surface_face_of_column.size());
+  EXPECT_EQ(cleaned.mesh.number_of_cells(), stack.mesh.number_of_cells());
+  EXPECT_TRUE(SSM::check_mesh(cleaned.mesh).valid());
+  SSM::print_report(std::cout, layers);
+}
+
+TEST(InflateLayers, PerPatchTotalThicknessPicksEachPatchsCount)
+{
+  const auto& c = layer_test::gallery_case(leaned_45);
+  std::map<std::string, SSM::Layer_spec> specs;
+  // 1e-3 * (1 + 1.2 + 1.44 + 1.728) = 5.368e-3: four layers are closest on the floor
+  specs["floor"].total_thickness = 5.4e-3;
+  specs["floor"].first_layer_height = 1e-3;
+  const auto stack = SSM::inflate_layers(*c.brep, c.surface, c.viscous,
+                                         P::number_of_layers(6, P::patch_layer_specs(specs, P::growth_ratio(1.2))));
+  const SSM::Patch_id floor = SSM::Patch_id(std::find(c.surface.patch_names().begin(), c.surface.patch_names().end(),
+                                                      "floor") - c.surface.patch_names().begin());
+  EXPECT_EQ(stack.patch_number_of_layers[std::size_t(floor)], 4);
+  EXPECT_EQ(stack.number_of_layers, 6);
+  EXPECT_EQ(stack.node_layers, expected_node_layers(c, stack, {{"floor", 4}, {"cylinder", 6}}));
+  EXPECT_TRUE(check(stack).valid());
+}

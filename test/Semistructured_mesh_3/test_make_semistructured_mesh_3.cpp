@@ -3,7 +3,9 @@
 // check_mesh, every boundary face lies on its input patch, every viscous wall
 // face carries its column of prisms, the tets-only and tetrahedra-alone
 // variants are valid too; the re-triangulated patches cover exactly the patch
-// minus the layer strip and conform to it; bad options are refused by name.
+// minus the layer strip and conform to it; per-patch numbers of layers
+// (floor vs cylinder) end valid with each patch's count; bad options are
+// refused by name.
 #include <CGAL/make_semistructured_mesh_3.h>
 
 #include <CGAL/Semistructured_mesh_3/gallery.h>
@@ -14,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <set>
 #include <string>
@@ -145,6 +148,50 @@ void expect_valid_hybrid_mesh(const std::string& spec, double min_coverage)
 TEST(MakeSemistructuredMesh3, BoxCylinderEndToEndIsValid) { expect_valid_hybrid_mesh("box_cylinder", 0.9); }
 
 TEST(MakeSemistructuredMesh3, LeanedCylinderEndToEndIsValid) { expect_valid_hybrid_mesh("leaned_cylinder", 0.0); }
+
+// Two viscous patches with different numbers of layers meet along the
+// cylinder's foot: the floor's stack rises to the cylinder's count there.
+// The fill closes the front the layers leave (it is checked closed and
+// manifold before), the result is valid, the cylinder is inflated with 5
+// layers and the floor with 2 (more near the cylinder), nearly all kept.
+TEST(MakeSemistructuredMesh3, PerPatchNumbersOfLayersEndToEnd)
+{
+  std::map<std::string, SSM::Layer_spec> specs;
+  specs["floor"].number_of_layers = 2;
+  specs["cylinder"].number_of_layers = 5;
+  const auto result = mesh_with_layers("box_cylinder", P::patch_layer_specs(specs, P::target_edge_length(edge_length)));
+  EXPECT_TRUE(result.check.valid());
+  EXPECT_TRUE(SSM::check_mesh(result.mesh).valid());
+  expect_faces_on_their_patches(brep_of("box_cylinder"), result.mesh);
+  EXPECT_EQ(result.number_of_layers, 5);
+  ASSERT_EQ(result.layers.patches.size(), 2u);
+  std::map<std::string, SSM::Patch_layer_report> by_name;
+  for(const auto& p : result.layers.patches)
+    by_name[p.name] = p;
+  const auto& floor = by_name["floor"];
+  const auto& cylinder = by_name["cylinder"];
+  EXPECT_EQ(floor.number_of_layers, 2);
+  EXPECT_EQ(cylinder.number_of_layers, 5);
+  EXPECT_EQ(cylinder.prisms_inflated, 5 * cylinder.wall_faces);
+  EXPECT_GE(floor.prisms_inflated, 2 * floor.wall_faces);
+  EXPECT_LT(floor.prisms_inflated, 5 * floor.wall_faces); // the rise stays near the cylinder
+  // the upright cylinder keeps (nearly) all its layers, as with one count
+  EXPECT_GE(double(cylinder.faces_with_all_layers), 0.9 * double(cylinder.wall_faces));
+  EXPECT_GE(double(floor.faces_with_all_layers), 0.9 * double(floor.wall_faces));
+  // the layers of the mesh: 5 at most, the highest only next to the cylinder
+  int highest = 0;
+  std::size_t prisms_above_two = 0;
+  for(const auto& p : result.mesh.prisms())
+    if(p.region == SSM::Cell_region::boundary_layer) {
+      highest = std::max(highest, p.layer);
+      prisms_above_two += p.layer > 2;
+    }
+  EXPECT_EQ(highest, 5);
+  EXPECT_GE(prisms_above_two, 3 * cylinder.wall_faces);
+  std::cout << "per-patch layers end to end: " << result.mesh.prisms().size() << " prisms, "
+            << result.mesh.pyramids().size() << " pyramids, " << result.mesh.tetrahedra().size() << " tetrahedra\n";
+  SSM::print_report(std::cout, result.layers);
+}
 
 TEST(MakeSemistructuredMesh3, TetsOnlyVariantIsValid)
 {

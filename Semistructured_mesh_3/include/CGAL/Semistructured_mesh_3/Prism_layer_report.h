@@ -15,6 +15,7 @@
 #include <CGAL/Semistructured_mesh_3/Quality_report.h>
 #include <CGAL/Semistructured_mesh_3/internal/Report_printing.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -64,15 +65,18 @@ struct Patch_layer_report
 {
   Patch_id patch = -1;
   std::string name;
+  int number_of_layers = 0;         ///< the number of layers asked for on the patch
   std::size_t wall_faces = 0;       ///< viscous faces of the patch (prism columns)
-  std::size_t prisms_inflated = 0;  ///< `wall_faces * number_of_layers`
+  /// The prisms of the inflated stack: `wall_faces * number_of_layers`, and more where the patch meets a
+  /// patch with more layers (the cells a column has above its lowest node are pyramids and tetrahedra).
+  std::size_t prisms_inflated = 0;
   std::size_t prisms_kept = 0;      ///< prisms left unchanged
   std::size_t pyramids = 0;         ///< cells made by collapsing one vertical edge of a prism
   std::size_t tetrahedra = 0;       ///< cells made by collapsing two vertical edges of a prism
   /// Prisms not kept as prisms, by the reason (indexed by `Prism_removal_reason`);
   /// a prism collapsed into a pyramid or a tetrahedron counts under its reason too.
   std::array<std::size_t, number_of_prism_removal_reasons> prisms_removed{};
-  std::size_t faces_with_all_layers = 0;  ///< wall faces whose column keeps all its prisms
+  std::size_t faces_with_all_layers = 0;  ///< wall faces whose column keeps all the cells it was inflated with
   std::size_t faces_with_some_layer = 0;  ///< wall faces with at least one cell above them
   /// Per wall face: the mean height of the column's top over its wall, divided
   /// by the same for the inflated stack (1 = the full thickness).
@@ -140,6 +144,7 @@ struct Prism_layer_report
     Patch_layer_report t;
     t.name = "all";
     for(const Patch_layer_report& p : patches) {
+      t.number_of_layers = (std::max)(t.number_of_layers, p.number_of_layers);
       t.wall_faces += p.wall_faces;
       t.prisms_inflated += p.prisms_inflated;
       t.prisms_kept += p.prisms_kept;
@@ -177,10 +182,11 @@ inline void print_report(std::ostream& out, const Prism_layer_report& report)
   out << "Prism layers: " << report.number_of_layers << " layers, " << report.number_of_rounds
       << " rounds of checks (" << report.number_of_exact_tests << " exact tests, " << format_number(report.check_seconds)
       << " s)\n";
-  internal::Text_table cells({"patch", "wall faces", "prisms", "kept", "pyramids", "tetrahedra", "all layers",
-                              "some layer", "thickness min", "thickness mean"});
+  internal::Text_table cells({"patch", "layers", "wall faces", "prisms", "kept", "pyramids", "tetrahedra",
+                              "all layers", "some layer", "thickness min", "thickness mean"});
   for(const Patch_layer_report& p : rows)
-    cells.add({p.name, format_count(p.wall_faces), format_count(p.prisms_inflated), format_count(p.prisms_kept),
+    cells.add({p.name, p.number_of_layers > 0 ? std::to_string(p.number_of_layers) : std::string("-"),
+               format_count(p.wall_faces), format_count(p.prisms_inflated), format_count(p.prisms_kept),
                format_count(p.pyramids), format_count(p.tetrahedra), percent(p.full_coverage()),
                percent(p.partial_coverage()), internal::format_min(p.thickness_fraction),
                internal::format_mean(p.thickness_fraction)});

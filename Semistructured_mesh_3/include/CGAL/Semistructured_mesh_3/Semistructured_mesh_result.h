@@ -47,7 +47,7 @@ struct Semistructured_mesh_result
   /// \name Layers
   /// @{
   std::vector<std::string> viscous_patches; ///< empty for a mesh of tetrahedra alone
-  int number_of_layers = 0;
+  int number_of_layers = 0; ///< the largest number of layers of a node (each patch's in `layers.patches`)
   std::size_t number_of_layer_nodes = 0;
   std::size_t number_of_thinned_nodes = 0;
   std::size_t number_of_wall_faces = 0;       ///< faces of the surface mesh on the viscous patches

@@ -41,6 +41,7 @@ namespace Semistructured_mesh_3 {
 ///
 /// Each node (vertex of a viscous face) gets its quasinormal
 /// (`compute_quasinormals()`, or the field passed as `quasinormals`), its
+/// number of layers (that of its patches, see `Layer_stack`), its
 /// thickness (the layer heights' sum, lowered by the thickness field), and
 /// then, layer after layer, a new point at height
 /// `s * first_layer_height * growth_ratio^(k-1)` along its normal, `s` being
@@ -57,7 +58,7 @@ namespace Semistructured_mesh_3 {
 /// distance along the normal) and where the thickness would change by more
 /// than 0.2 per unit length from node to node. Then the prisms are built and
 /// judged exactly as `check_mesh()` does (every tetrahedron of every
-/// admissible split positive); the columns with an invalid prism above a
+/// admissible split positive); the columns with an invalid cell above a
 /// valid first prism are thinned (by 0.7, at most 12 rounds, neighbours
 /// following through the gradient limit). A column whose first prism is
 /// invalid is kept: its normal is at fault, and the prism removal stage
@@ -72,7 +73,7 @@ namespace Semistructured_mesh_3 {
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{number_of_layers}
-///     \cgalParamDescription{the number of prism layers (>= 1)}
+///     \cgalParamDescription{the number of prism layers (in [1, 1000]) of the patches that do not set their own}
 ///     \cgalParamType{`int`} \cgalParamDefault{10, or from `total_thickness`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{first_layer_height}
@@ -89,8 +90,11 @@ namespace Semistructured_mesh_3 {
 ///     \cgalParamType{`double`} \cgalParamDefault{unused}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{patch_layer_specs}
-///     \cgalParamDescription{first height and ratio for some viscous patches, by name; a node on several
-///                           viscous patches takes the smallest of each}
+///     \cgalParamDescription{first height, ratio and number of layers (or total thickness) for some viscous
+///                           patches, by name (a field left at 0 takes the global value); a node on several
+///                           viscous patches takes the smallest first height and ratio and the largest number
+///                           of layers, and the number of layers rises by one per ring of nodes toward a patch
+///                           with more (see `Layer_stack`)}
 ///     \cgalParamType{`std::map<std::string, Layer_spec>`} \cgalParamDefault{empty}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{thickness_factors}
@@ -169,7 +173,10 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
       L::patch_specs(surface.patch_names(), field.is_viscous_patch, default_spec, per_patch);
 
     Layer_stack<K> stack;
-    stack.number_of_layers = layers;
+    stack.patch_number_of_layers.assign(specs.size(), 0);
+    for(std::size_t p = 0; p < specs.size(); ++p)
+      if(field.is_viscous_patch[p])
+        stack.patch_number_of_layers[p] = L::patch_number_of_layers(specs[p], layers);
     const auto& mesh = surface.mesh();
     stack.node_of_surface_vertex.assign(mesh.number_of_vertices(), -1);
     for(std::size_t v = 0; v < field.is_node.size(); ++v)
@@ -181,6 +188,7 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
     std::vector<Point_3> wall(n);
     std::vector<Layer_spec> node_spec(n);
     std::vector<bool> spec_set(n, false);
+    stack.node_layers.assign(n, 0);
     for(std::size_t i = 0; i < n; ++i) {
       const auto v = internal::Quasinormals::Viscous_surface<K>::vertex(stack.surface_vertex_of_node[i]);
       wall[i] = mesh.point(v);
@@ -194,8 +202,9 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
           spec_set[i] ? (std::min)(node_spec[i].first_layer_height, s.first_layer_height) : s.first_layer_height;
         node_spec[i].growth_ratio = spec_set[i] ? (std::min)(node_spec[i].growth_ratio, s.growth_ratio) : s.growth_ratio;
         spec_set[i] = true;
+        stack.node_layers[i] =
+          (std::max)(stack.node_layers[i], stack.patch_number_of_layers[std::size_t(surface.patch(f))]);
       }
-      stack.nominal_thickness.push_back(L::stack_height(node_spec[i], layers));
     }
 
     // prism bottoms (node indices, prism order) and the neighbourhoods the thickness field works on
@@ -214,6 +223,12 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
       }
       bottoms.push_back(t);
     }
+    L::ramp_node_layers(neighbors, stack.node_layers);
+    stack.number_of_layers =
+      n == 0 ? layers : *std::max_element(stack.node_layers.begin(), stack.node_layers.end());
+    const int top = stack.number_of_layers;
+    for(std::size_t i = 0; i < n; ++i)
+      stack.nominal_thickness.push_back(L::stack_height(node_spec[i], stack.node_layers[i]));
     const L::Thickness_settings settings;
 
     internal::run_phase(visitor, "thickness", [&] {
@@ -254,16 +269,20 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
     });
 
     internal::run_phase(visitor, "layers", [&] {
+      // every column holds top + 1 points, its own top repeated above its layers (the collapse)
       const auto column = [&](std::size_t i) {
-        return L::make_column(brep, wall[i], stack.normals[i],
-                              node_spec[i].first_layer_height * stack.thickness[i] / stack.nominal_thickness[i],
-                              node_spec[i].growth_ratio, layers, stack.junctions[i]);
+        std::vector<Point_3> points =
+          L::make_column(brep, wall[i], stack.normals[i],
+                         node_spec[i].first_layer_height * stack.thickness[i] / stack.nominal_thickness[i],
+                         node_spec[i].growth_ratio, stack.node_layers[i], stack.junctions[i]);
+        points.resize(std::size_t(top) + 1, points.back());
+        return points;
       };
       std::vector<std::vector<Point_3>> columns;
       if(automatic) {
         columns = L::thin_invalid_columns<K>(wall, bottoms, node_faces, neighbors, settings.max_thickness_gradient,
                                              settings.thinning_factor, settings.max_thinning_rounds, column,
-                                             stack.thickness);
+                                             stack.node_layers, stack.thickness);
       } else {
         columns.resize(n);
         for(std::size_t i = 0; i < n; ++i)
@@ -272,13 +291,25 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
       for(std::size_t i = 0; i < n; ++i)
         if(stack.thickness[i] < stack.nominal_thickness[i] * (factors.empty() ? 1 : factors[stack.surface_vertex_of_node[i]]))
           ++stack.number_of_thinned_nodes;
+      // layer after layer, the nodes whose column reaches the layer; above its top a node keeps its top vertex
       auto& points = stack.mesh.points();
-      points.reserve(n * std::size_t(layers + 1));
-      for(int k = 0; k <= layers; ++k) {
-        for(std::size_t i = 0; i < n; ++i)
-          points.push_back(columns[i][std::size_t(k)]);
+      bool uniform = true;
+      for(std::size_t i = 0; i < n; ++i)
+        uniform = uniform && stack.node_layers[i] == top;
+      if(!uniform)
+        stack.vertex_of_node_layer.resize(n * std::size_t(top + 1));
+      for(int k = 0; k <= top; ++k) {
+        for(std::size_t i = 0; i < n; ++i) {
+          if(uniform)
+            points.push_back(columns[i][std::size_t(k)]);
+          else if(k <= stack.node_layers[i]) {
+            stack.vertex_of_node_layer[std::size_t(k) * n + i] = Vertex_index(points.size());
+            points.push_back(columns[i][std::size_t(k)]);
+          } else
+            stack.vertex_of_node_layer[std::size_t(k) * n + i] = stack.vertex(i, k - 1);
+        }
         if(k > 0)
-          visitor.on_layer(k, layers);
+          visitor.on_layer(k, top);
       }
     });
     internal::run_phase(visitor, "prisms",

@@ -45,6 +45,10 @@ namespace Semistructured_mesh_3 {
 ///   not on its triangles: its vertices above the wall are left out of the
 ///   test against that patch's faces.
 ///
+/// Each node starts at its own number of layers (`Layer_stack::node_layers`:
+/// with per-patch numbers of layers the stack is already collapsed where
+/// they differ, and those cells are checked as the others).
+///
 /// A failing cell goes with every cell above it in its column; the tags then
 /// grow by `neighbour_rings` rings of columns through their nodes; each node
 /// comes down to the lowest layer its columns keep, then no node stands more
@@ -63,7 +67,9 @@ namespace Semistructured_mesh_3 {
 ///   of every column (its nodes at their heights) on `stack.top_patch`. It
 ///   passes `check_mesh()`. Its vertices are renumbered (the vertices no
 ///   cell uses are dropped): `Prism_layer_report::new_vertex_index` maps the
-///   old numbering `stack.vertex(node, layer)` to the new one;
+///   uniform numbering `layer * stack.number_of_nodes() + node` (that of
+///   `stack.vertex(node, layer)` where every node has all the layers) to the
+///   new one;
 /// - `stack.top_triangles` are the top faces, oriented out of the layer
 ///   region, all triangles: with the wall faces of the columns left with no
 ///   cell (`Prism_layer_report::removed_columns`, not in `stack.mesh`) and

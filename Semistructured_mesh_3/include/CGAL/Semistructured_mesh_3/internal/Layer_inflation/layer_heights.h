@@ -4,8 +4,10 @@
 //
 // The layer heights of each node: the layer spec of its viscous patches
 // (the thinnest first layer and the smallest ratio where patches meet, so a
-// junction between two patches never gets the coarser spacing), and the
-// number of layers from a count or from a total thickness.
+// junction between two patches never gets the coarser spacing); the number
+// of layers of each patch from a count or from a total thickness, and of
+// each node (the largest of its patches', rising toward the patches with
+// more layers by one layer per ring of nodes).
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_LAYER_INFLATION_LAYER_HEIGHTS_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_LAYER_INFLATION_LAYER_HEIGHTS_H
@@ -13,6 +15,7 @@
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -31,6 +34,14 @@ inline void check_layer_spec(const Layer_spec& spec, const std::string& where)
   if(!(spec.growth_ratio >= 1 && spec.growth_ratio <= 5))
     throw Input_error("inflate_layers: growth_ratio" + where + " must lie in [1, 5], not " +
                       std::to_string(spec.growth_ratio));
+  if(spec.number_of_layers != 0 && (spec.number_of_layers < 1 || spec.number_of_layers > 1000))
+    throw Input_error("inflate_layers: number_of_layers" + where + " must lie in [1, 1000], not " +
+                      std::to_string(spec.number_of_layers));
+  if(spec.total_thickness != 0 && (!(spec.total_thickness > 0) || !std::isfinite(spec.total_thickness)))
+    throw Input_error("inflate_layers: total_thickness" + where + " must be positive and finite, not " +
+                      std::to_string(spec.total_thickness));
+  if(spec.number_of_layers != 0 && spec.total_thickness != 0)
+    throw Input_error("inflate_layers: give number_of_layers or total_thickness" + where + ", not both");
 }
 
 /// Sum of the heights of `layers` layers.
@@ -62,6 +73,44 @@ inline int layers_for_thickness(const Layer_spec& spec, double total_thickness)
   return best;
 }
 
+/// The number of layers of a patch: its own count, or the one closest to its
+/// total thickness, or the global count.
+inline int patch_number_of_layers(const Layer_spec& spec, int global_count)
+{
+  if(spec.number_of_layers != 0)
+    return spec.number_of_layers;
+  if(spec.total_thickness != 0)
+    return layers_for_thickness(spec, spec.total_thickness);
+  return global_count;
+}
+
+/// The number of layers of each node: the largest of its patches'
+/// (`node_layers` on input), then raised so that no node stands more than
+/// one layer below a neighbour (`neighbors[i]`): a bucket sweep from the
+/// highest count, O(nodes + edges). The stepped front of the prism checks
+/// allows one layer between neighbours; a ramp that meets it leaves nothing
+/// for them to remove, and keeps every patch's own count.
+inline void ramp_node_layers(const std::vector<std::vector<std::size_t>>& neighbors, std::vector<int>& node_layers)
+{
+  if(node_layers.empty())
+    return;
+  const int top = *std::max_element(node_layers.begin(), node_layers.end());
+  std::vector<std::vector<std::size_t>> bucket(std::size_t(top) + 1);
+  for(std::size_t v = 0; v < node_layers.size(); ++v)
+    bucket[std::size_t(node_layers[v])].push_back(v);
+  for(int h = top; h >= 2; --h)
+    for(std::size_t i = 0; i < bucket[std::size_t(h)].size(); ++i) {
+      const std::size_t v = bucket[std::size_t(h)][i];
+      if(node_layers[v] != h)
+        continue; // raised since it was queued
+      for(std::size_t u : neighbors[v])
+        if(node_layers[u] < h - 1) {
+          node_layers[u] = h - 1;
+          bucket[std::size_t(h - 1)].push_back(u);
+        }
+    }
+}
+
 /// The spec of each patch id (unset entries for patches that are not viscous).
 inline std::vector<Layer_spec> patch_specs(const std::vector<std::string>& names, const std::vector<bool>& viscous,
                                            const Layer_spec& default_spec,
@@ -76,8 +125,13 @@ inline std::vector<Layer_spec> patch_specs(const std::vector<std::string>& names
       throw Input_error("inflate_layers: patch_layer_specs names the patch '" + name + "', which does not exist");
     if(!viscous[p])
       throw Input_error("inflate_layers: patch_layer_specs names the patch '" + name + "', which is not viscous");
-    check_layer_spec(spec, " of patch '" + name + "'");
-    specs[p] = spec;
+    Layer_spec& s = specs[p];
+    s = spec;
+    if(s.first_layer_height == 0)
+      s.first_layer_height = default_spec.first_layer_height;
+    if(s.growth_ratio == 0)
+      s.growth_ratio = default_spec.growth_ratio;
+    check_layer_spec(s, " of patch '" + name + "'");
   }
   return specs;
 }

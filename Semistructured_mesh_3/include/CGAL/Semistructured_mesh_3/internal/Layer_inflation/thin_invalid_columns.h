@@ -14,6 +14,7 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_LAYER_INFLATION_THIN_INVALID_COLUMNS_H
 
 #include <CGAL/Semistructured_mesh_3/internal/Cell_splits.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/thickness_field.h>
 
 #include <algorithm>
@@ -38,19 +39,44 @@ bool is_valid_prism(const std::array<const typename K::Point_3*, 6>& p)
   return true;
 }
 
+/// True if every tetrahedron of every admissible split of the cell of `N`
+/// vertices is positive (exact); `point(v)` gives the point of a vertex.
+template <int N, class PointOf>
+bool is_valid_cell(const std::array<Vertex_index, 6>& vertices, const PointOf& point)
+{
+  using Splits = Cell_splits<N>;
+  for(int t = 0; t < Splits::number_of_tetrahedra; ++t) {
+    const int* v = Splits::tetrahedron[t];
+    if(CGAL::orientation(point(vertices[std::size_t(v[0])]), point(vertices[std::size_t(v[1])]),
+                         point(vertices[std::size_t(v[2])]), point(vertices[std::size_t(v[3])])) != CGAL::POSITIVE)
+      return false;
+  }
+  return true;
+}
+
 /// The first invalid layer (1..N) of the column over the prism bottom
-/// `bottom` (node indices in prism order), or 0 if all are valid.
+/// `bottom` (node indices in prism order), or 0 if all are valid. Each
+/// node's column holds N + 1 points (its top repeated above `node_layers`);
+/// the cells are those of the collapse above a node's top (a prism, a
+/// pyramid or a tetrahedron), as `Layer_stack` describes.
 template <class K>
 int first_invalid_layer(const std::vector<std::vector<typename K::Point_3>>& columns,
-                        const std::array<std::size_t, 3>& bottom)
+                        const std::vector<int>& node_layers, const std::array<std::size_t, 3>& bottom)
 {
+  const std::size_t n = columns.size();
   const int layers = int(columns[bottom[0]].size()) - 1;
+  const Prism_checks::Stack_numbering numbering{n, &node_layers};
+  const auto point = [&](Vertex_index v) -> const typename K::Point_3& {
+    return columns[std::size_t(v) % n][std::size_t(v) / n];
+  };
   for(int k = 1; k <= layers; ++k) {
-    const std::array<const typename K::Point_3*, 6> p{
-      {&columns[bottom[0]][std::size_t(k - 1)], &columns[bottom[1]][std::size_t(k - 1)],
-       &columns[bottom[2]][std::size_t(k - 1)], &columns[bottom[0]][std::size_t(k)], &columns[bottom[1]][std::size_t(k)],
-       &columns[bottom[2]][std::size_t(k)]}};
-    if(!is_valid_prism<K>(p))
+    const Prism_checks::Layer_cell cell = collapsed_cell(Prism_checks::Column{bottom}, 0, k, numbering);
+    if(cell.size == 0)
+      break; // above the column
+    const bool valid = cell.size == 6   ? is_valid_cell<6>(cell.vertices, point)
+                       : cell.size == 5 ? is_valid_cell<5>(cell.vertices, point)
+                                        : is_valid_cell<4>(cell.vertices, point);
+    if(!valid)
       return k;
   }
   return 0;
@@ -58,14 +84,16 @@ int first_invalid_layer(const std::vector<std::vector<typename K::Point_3>>& col
 
 /// Thins `thickness` until every column whose first prism is valid is valid
 /// (or `max_rounds` rounds); `make_column(i)` gives node i's points for its
-/// current thickness. `bottoms` are the prism bottoms, `node_faces[i]` the
-/// bottoms around node i. Returns the columns.
+/// current thickness (N + 1 of them, see `first_invalid_layer()`). `bottoms`
+/// are the prism bottoms, `node_faces[i]` the bottoms around node i. Returns
+/// the columns.
 template <class K, class MakeColumn>
 std::vector<std::vector<typename K::Point_3>>
 thin_invalid_columns(const std::vector<typename K::Point_3>& wall, const std::vector<std::array<std::size_t, 3>>& bottoms,
                      const std::vector<std::vector<std::size_t>>& node_faces,
                      const std::vector<std::vector<std::size_t>>& neighbors, double gradient, double factor,
-                     int max_rounds, const MakeColumn& make_column, std::vector<double>& thickness)
+                     int max_rounds, const MakeColumn& make_column, const std::vector<int>& node_layers,
+                     std::vector<double>& thickness)
 {
   const std::size_t n = wall.size();
   std::vector<std::vector<typename K::Point_3>> columns(n);
@@ -78,7 +106,7 @@ thin_invalid_columns(const std::vector<typename K::Point_3>& wall, const std::ve
   for(int round = 0; round < max_rounds && !to_check.empty(); ++round) {
     std::vector<std::size_t> thin;
     for(std::size_t f : to_check) {
-      const int bad = first_invalid_layer<K>(columns, bottoms[f]);
+      const int bad = first_invalid_layer<K>(columns, node_layers, bottoms[f]);
       if(bad > 1) // a bad first layer is a normal problem, not a thickness one
         for(std::size_t v : bottoms[f])
           if(!marked[v]) {

@@ -152,6 +152,7 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
     } else {
       Layer_stack<K> stack;
       stage("layers", [&] { stack = inflate_layers(brep, surface, result.viscous_patches, np); });
+      result.number_of_layers = stack.number_of_layers; // the largest, with per-patch numbers
       result.number_of_layer_nodes = stack.number_of_nodes();
       result.number_of_thinned_nodes = stack.number_of_thinned_nodes;
       result.number_of_wall_faces = stack.surface_face_of_column.size();

@@ -16,6 +16,7 @@
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
 #include <CGAL/Semistructured_mesh_3/Prism_layer_report.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/uniform_numbering.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/crossing_search.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/grow_tags.h>
@@ -61,7 +62,9 @@ public:
     read_columns();
     const int top = stack_.number_of_layers;
     const std::size_t n = stack_.number_of_nodes();
-    height_.assign(n, top);
+    // each node starts at its own number of layers (per-patch counts)
+    height_ = stack_.node_layers.empty() ? std::vector<int>(n, top) : stack_.node_layers;
+    const std::vector<int> inflated_height = height_;
     const Stack_numbering numbering{n, &height_};
     Column_history history;
     history.tag_layer.assign(columns_.size(), top + 1);
@@ -115,8 +118,8 @@ public:
 
     const std::vector<Point_3> stack_points = stack_.mesh.points(); // the old numbering, for the report
     const Region_numbering region = write_layer_region(stack_, columns_, column_patch_, cells, numbering);
-    fill_layer_report(stack_, surface_, columns_, column_patch_, cells, stack_points, numbering, history, region,
-                      report);
+    fill_layer_report(stack_, surface_, columns_, column_patch_, cells, stack_points, numbering, inflated_height,
+                      history, region, report);
     return report;
   }
 
@@ -131,45 +134,75 @@ private:
     }
   }
 
-  // The columns from the prisms of the inflated stack (N per column, layer 1 first).
+  // The columns from the wall faces of the inflated stack; its cells must be
+  // those of each column, layer 1 first, collapsed above each node's layers.
   void read_columns()
   {
-    const auto& mesh = stack_.mesh;
-    const std::size_t n = stack_.number_of_nodes();
-    const int layers = stack_.number_of_layers;
-    const std::size_t number_of_columns = stack_.surface_face_of_column.size();
     const auto fail = [](const std::string& what) {
       throw Input_error("remove_invalid_prisms: the layer stack is not as inflate_layers() made it: " + what);
     };
-    if(layers < 1 || mesh.prisms().size() != number_of_columns * std::size_t(layers) ||
-       !mesh.pyramids().empty() || !mesh.tetrahedra().empty())
-      fail("it must hold number_of_layers prisms per column and no other cell (was it cleaned already?)");
+    if(stack_.node_of_surface_vertex.size() != surface_.number_of_vertices())
+      fail("it was inflated on another surface mesh");
+    Layer_inflation::to_uniform_numbering(stack_, surface_);
+    const auto& mesh = stack_.mesh;
+    const auto& surface_mesh = surface_.mesh();
+    const std::size_t n = stack_.number_of_nodes();
+    const int layers = stack_.number_of_layers;
+    const std::size_t number_of_columns = stack_.surface_face_of_column.size();
     if(mesh.number_of_vertices() != (std::size_t(layers) + 1) * n || stack_.junctions.size() != n ||
        stack_.surface_vertex_of_node.size() != n)
       fail("its vertices are not number_of_layers + 1 per node");
-    if(stack_.node_of_surface_vertex.size() != surface_.number_of_vertices())
-      fail("it was inflated on another surface mesh");
+    std::vector<int> inflated(n, layers);
+    if(!stack_.node_layers.empty()) {
+      if(stack_.node_layers.size() != n)
+        fail("node_layers has not one value per node");
+      for(int h : stack_.node_layers)
+        if(h < 1 || h > layers)
+          fail("a node's number of layers is not in [1, number_of_layers]");
+      inflated = stack_.node_layers;
+    }
+    const Stack_numbering numbering{n, &inflated};
     columns_.resize(number_of_columns);
     column_patch_.resize(number_of_columns);
+    std::array<std::size_t, 3> next{{0, 0, 0}}; // the next tetrahedron, pyramid, prism to read
     for(std::size_t c = 0; c < number_of_columns; ++c) {
-      for(int k = 1; k <= layers; ++k) {
-        const auto& prism = mesh.prisms()[c * std::size_t(layers) + std::size_t(k - 1)];
-        for(int i = 0; i < 3; ++i) {
-          const std::size_t node = std::size_t(prism.vertices[std::size_t(i)]) % n;
-          if(k == 1)
-            columns_[c].node[std::size_t(i)] = node;
-          if(prism.vertices[std::size_t(i)] != stack_.vertex(columns_[c].node[std::size_t(i)], k - 1) ||
-             prism.vertices[std::size_t(i + 3)] != stack_.vertex(columns_[c].node[std::size_t(i)], k))
-            fail("prism " + std::to_string(c * std::size_t(layers) + std::size_t(k - 1)) +
-                 " is not the one of its column and layer");
-        }
-      }
       const std::size_t f = stack_.surface_face_of_column[c];
-      if(f >= surface_.mesh().number_of_faces())
+      if(f >= surface_mesh.number_of_faces())
         fail("column " + std::to_string(c) + " names a face the surface mesh does not have");
-      column_patch_[c] = surface_.patch(typename Classified_surface_mesh<K>::face_descriptor(
-        static_cast<typename Classified_surface_mesh<K>::Mesh::size_type>(f)));
+      const typename Classified_surface_mesh<K>::face_descriptor face(
+        static_cast<typename Classified_surface_mesh<K>::Mesh::size_type>(f));
+      column_patch_[c] = surface_.patch(face);
+      // as inflate_layers(): the face (a, b, c) is oriented out of the domain, the bottom is (a, c, b)
+      const auto h = surface_mesh.halfedge(face);
+      const long a = stack_.node_of_surface_vertex[std::size_t(surface_mesh.source(h))],
+                 b = stack_.node_of_surface_vertex[std::size_t(surface_mesh.target(h))],
+                 d = stack_.node_of_surface_vertex[std::size_t(surface_mesh.target(surface_mesh.next(h)))];
+      if(a < 0 || b < 0 || d < 0)
+        fail("column " + std::to_string(c) + " stands on a face whose vertices are not all nodes");
+      columns_[c].node = {{std::size_t(a), std::size_t(d), std::size_t(b)}};
+      for(int k = 1; k <= layers; ++k) {
+        const Layer_cell expected = collapsed_cell(columns_[c], std::uint32_t(c), k, numbering);
+        if(expected.size == 0)
+          break;
+        const auto matches = [&](const auto& cells, std::size_t& i) {
+          if(i >= cells.size() || cells[i].layer != k)
+            return false;
+          for(int j = 0; j < expected.size; ++j)
+            if(cells[i].vertices[std::size_t(j)] != expected.vertices[std::size_t(j)])
+              return false;
+          ++i;
+          return true;
+        };
+        const bool found = expected.size == 6   ? matches(mesh.prisms(), next[2])
+                           : expected.size == 5 ? matches(mesh.pyramids(), next[1])
+                                                : matches(mesh.tetrahedra(), next[0]);
+        if(!found)
+          fail("the cell of column " + std::to_string(c) + " at layer " + std::to_string(k) +
+               " is not the one of its column and layer (was it cleaned already?)");
+      }
     }
+    if(next[2] != mesh.prisms().size() || next[1] != mesh.pyramids().size() || next[0] != mesh.tetrahedra().size())
+      fail("it holds cells that are in no column (was it cleaned already?)");
     neighbors_.assign(n, {});
     for(const Column& c : columns_)
       for(int i = 0; i < 3; ++i) {

@@ -48,8 +48,8 @@ template <class K>
 void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mesh<K>& surface,
                        const std::vector<Column>& columns, const std::vector<Patch_id>& column_patch,
                        const std::vector<Layer_cell>& cells, const std::vector<typename K::Point_3>& stack_points,
-                       const Stack_numbering& numbering, const Column_history& history, const Region_numbering& region,
-                       Prism_layer_report& report)
+                       const Stack_numbering& numbering, const std::vector<int>& inflated_height,
+                       const Column_history& history, const Region_numbering& region, Prism_layer_report& report)
 {
   const int top = stack.number_of_layers;
   const std::vector<int>& height = *numbering.height;
@@ -58,9 +58,15 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
     Patch_layer_report& p = by_patch[column_patch[c]];
     p.patch = column_patch[c];
     p.name = surface.patch_names()[std::size_t(column_patch[c])];
+    if(std::size_t(column_patch[c]) < stack.patch_number_of_layers.size())
+      p.number_of_layers = stack.patch_number_of_layers[std::size_t(column_patch[c])];
+    else
+      p.number_of_layers = top;
     ++p.wall_faces;
-    p.prisms_inflated += std::size_t(top);
     const auto& node = columns[c].node;
+    // the column was inflated with prisms up to its lowest node, collapsed cells above (per-patch counts)
+    const int inflated_prisms = (std::min)({inflated_height[node[0]], inflated_height[node[1]], inflated_height[node[2]]});
+    p.prisms_inflated += std::size_t(inflated_prisms);
     for(int k = 1; k <= top; ++k) {
       int standing = 0;
       for(std::size_t v : node)
@@ -73,6 +79,8 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
         ++p.pyramids;
       else if(standing == 1)
         ++p.tetrahedra;
+      if(k > inflated_prisms)
+        continue; // not a prism of the inflated stack
       Prism_removal_reason reason = Prism_removal_reason::stepped_front;
       if(history.tag_layer[c] == k)
         reason = history.tag_reason[c];
@@ -82,7 +90,8 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
         reason = Prism_removal_reason::neighbour_rings;
       ++p.prisms_removed[std::size_t(reason)];
     }
-    if(height[node[0]] == top && height[node[1]] == top && height[node[2]] == top)
+    if(height[node[0]] == inflated_height[node[0]] && height[node[1]] == inflated_height[node[1]] &&
+       height[node[2]] == inflated_height[node[2]])
       ++p.faces_with_all_layers;
     if(region.column_has_cells[c])
       ++p.faces_with_some_layer;
