@@ -1,5 +1,6 @@
 # Examples: one small, readable program per feature; each also runs as a test.
-set(SSM3_EXAMPLES layered_box read_mesh_and_print_quality write_OpenFOAM_case mesh_gallery_case_with_tetrahedra)
+set(SSM3_EXAMPLES layered_box read_mesh_and_print_quality write_OpenFOAM_case mesh_gallery_case_with_tetrahedra
+                 per_patch_layers)
 # Command-line arguments of an example's test run, if it takes any.
 set(SSM3_EXAMPLE_ARGUMENTS_read_mesh_and_print_quality ${CMAKE_CURRENT_SOURCE_DIR}/data/gmsh_hybrid_box.msh)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)

@@ -135,13 +135,15 @@ TEST(SsmeshCli, MeshRunsTheWholePipelineOnAGalleryCase)
 {
   const std::string config = output_file("mesh_config.json");
   std::ofstream(config) << "{\"layers\": 3, \"first_height\": 0.004, \"growth\": 1.3, \"size\": 0.12,\n"
-                           " \"patches\": {\"cylinder\": {\"first_height\": 0.003}}}\n";
+                           " \"patches\": {\"cylinder\": {\"first_height\": 0.003, \"layers\": 5}}}\n";
   const std::string file = output_file("box_cylinder.msh");
   std::remove(file.c_str());
   const Cli_run mesh = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + file);
   ASSERT_EQ(mesh.exit_code, 0) << mesh.output;
   EXPECT_TRUE(contains(mesh.output, "summary")) << mesh.output;
   EXPECT_TRUE(contains(mesh.output, "valid (exact)")) << mesh.output;
+  // the cylinder's own number of layers, the largest, and the floor's in the summary and the layer table
+  EXPECT_TRUE(contains(mesh.output, "5 on floor, cylinder (floor 3)")) << mesh.output;
   const CGAL::Hybrid_mesh_3<> read = SSM::IO::read_gmsh(file);
   EXPECT_GT(read.prisms().size(), 0u);
   EXPECT_GT(read.tetrahedra().size(), 0u);
@@ -156,10 +158,18 @@ TEST(SsmeshCli, MeshRunsTheWholePipelineOnAGalleryCase)
 TEST(SsmeshCli, MeshNamesBadOptionsWithExitCodeTwo)
 {
   const std::string config = output_file("bad_config.json");
-  std::ofstream(config) << "{\"layers\": 3, \"patches\": {\"cylinder\": {\"thickness\": 0.1}}}\n";
+  std::ofstream(config) << "{\"layers\": 3, \"patches\": {\"cylinder\": {\"height\": 0.1}}}\n";
   const Cli_run key = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + output_file("never.msh"));
   EXPECT_EQ(key.exit_code, 2);
-  EXPECT_TRUE(contains(key.output, "patches.cylinder.thickness")) << key.output;
+  EXPECT_TRUE(contains(key.output, "patches.cylinder.height")) << key.output;
+  std::ofstream(config) << "{\"patches\": {\"cylinder\": {\"layers\": 4, \"thickness\": 0.1}}}\n";
+  const Cli_run both = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + output_file("never.msh"));
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_TRUE(contains(both.output, "both layers and thickness")) << both.output;
+  std::ofstream(config) << "{\"patches\": {\"floor\": {\"layers\": 2.5}}}\n";
+  const Cli_run fraction = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + output_file("never.msh"));
+  EXPECT_EQ(fraction.exit_code, 2);
+  EXPECT_TRUE(contains(fraction.output, "patches.floor.layers")) << fraction.output;
   const Cli_run patch = ssmesh("mesh gallery:box_cylinder --viscous floor,wing -o " + output_file("never.msh"));
   EXPECT_EQ(patch.exit_code, 2);
   EXPECT_TRUE(contains(patch.output, "wing")) << patch.output;

@@ -97,7 +97,7 @@ struct Settings
   double growth = 1.2;
   double size = 0; // 0: the surface mesher's default
   bool tets_only = false;
-  std::map<std::string, SSM::Layer_spec> patch_specs; // first height 0: the global one
+  std::map<std::string, SSM::Layer_spec> patch_specs; // a field left at 0: the global value
 };
 
 int whole_number_of_layers(const std::string& where, double n)
@@ -124,7 +124,9 @@ double ratio(const std::string& where, double value)
 /// Reads a JSON config:
 /// { "viscous": ["floor", "cylinder"] (or "floor,cylinder"), "layers": 10, "first_height": 1e-3,
 ///   "growth": 1.2, "size": 0.05, "tets_only": false,
-///   "patches": { "cylinder": { "first_height": 5e-4, "growth": 1.15 } } }
+///   "patches": { "cylinder": { "first_height": 5e-4, "growth": 1.15, "layers": 12 },
+///                "floor": { "thickness": 0.02 } } }
+/// (per patch: "layers" or "thickness", the total height the number of layers is chosen for)
 /// Unknown keys are errors naming the key.
 void read_config(const std::string& file, Settings& settings)
 {
@@ -173,17 +175,25 @@ void read_config(const std::string& file, Settings& settings)
         if(patch.empty())
           throw SSM::Input_error(where + " needs an object of patch names");
         SSM::Layer_spec& s = settings.patch_specs[patch];
-        s.growth_ratio = 0;
         for(const auto& [field, value] : spec) {
           const std::string name = "patches." + patch + "." + field;
+          const std::string key = "config " + file + ": key '" + name + "'";
           if(field == "first_height")
-            s.first_layer_height = positive("config " + file + ": key '" + name + "'", number(value, name));
+            s.first_layer_height = positive(key, number(value, name));
           else if(field == "growth")
-            s.growth_ratio = ratio("config " + file + ": key '" + name + "'", number(value, name));
+            s.growth_ratio = ratio(key, number(value, name));
+          else if(field == "layers") {
+            s.number_of_layers = whole_number_of_layers(key, number(value, name));
+            if(s.number_of_layers == 0)
+              throw SSM::Input_error(key + " needs at least 1 layer (leave the patch out of viscous for none)");
+          } else if(field == "thickness")
+            s.total_thickness = positive(key, number(value, name));
           else
             throw SSM::Input_error("config " + file + ": unknown key '" + name +
-                                   "' (a patch takes first_height and growth)");
+                                   "' (a patch takes first_height, growth, layers and thickness)");
         }
+        if(s.number_of_layers != 0 && s.total_thickness != 0)
+          throw SSM::Input_error("config " + file + ": patch '" + patch + "' gives both layers and thickness");
       }
     } else
       throw SSM::Input_error("config " + file + ": unknown key '" + key +
@@ -214,7 +224,14 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
     std::string names;
     for(const std::string& n : result.viscous_patches)
       names += (names.empty() ? "" : ", ") + n;
-    row("layers", std::to_string(result.number_of_layers) + " on " + names + "; " +
+    // the number of layers of each viscous patch, where they differ from the global one
+    std::string counts;
+    for(const auto& p : result.layers.patches)
+      if(p.number_of_layers != result.number_of_layers)
+        counts += (counts.empty() ? " (" : ", ") + p.name + " " + std::to_string(p.number_of_layers);
+    if(!counts.empty())
+      counts += ")";
+    row("layers", std::to_string(result.number_of_layers) + " on " + names + counts + "; " +
                     std::to_string(result.number_of_layer_nodes) + " nodes (" +
                     std::to_string(result.number_of_thinned_nodes) + " thinned)");
     const auto cells = result.layers.total();
@@ -280,7 +297,9 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
   }
   std::cout << "layers: " << stack.number_of_nodes() << " nodes (" << junctions << " sliding on adjacent patches, "
             << stack.number_of_thinned_nodes << " thinned), " << stack.mesh.prisms().size() << " prisms in "
-            << settings.layers << " layers, " << invalid << " invalid before the prism checks\n";
+            << stack.number_of_layers << " layers (" << stack.mesh.pyramids().size() << " pyramids and "
+            << stack.mesh.tetrahedra().size() << " tetrahedra where the patches' numbers differ), " << invalid
+            << " invalid prisms before the prism checks\n";
   const SSM::Prism_layer_report layer_report = SSM::remove_invalid_prisms(stack, brep, surface_mesh);
   SSM::print_report(std::cout, layer_report);
 
@@ -377,12 +396,6 @@ int run_mesh(const Arguments& args)
     settings.first_height = 1e-3 * brep.bbox_diagonal();
   if(settings.size == 0)
     settings.size = brep.bbox_diagonal() / 20;
-  for(auto& [patch, spec] : settings.patch_specs) {
-    if(spec.first_layer_height == 0)
-      spec.first_layer_height = settings.first_height;
-    if(spec.growth_ratio == 0)
-      spec.growth_ratio = settings.growth;
-  }
   namespace P = SSM::parameters;
 
   if(stop_after == "surface" || stop_after == "layers") {
@@ -427,7 +440,8 @@ const Registration registration(
            "mesh a tagged surface file or gallery:NAME end to end: prism layers on the viscous patches (a gallery "
            "case's by default), tetrahedra elsewhere, checked exactly before it is written (.vtu .msh .su2 .mesh); "
            "no viscous patch or --layers 0: tetrahedra alone; --tets-only splits the prisms; the JSON config gives "
-           "viscous, layers, first_height, growth, size, tets_only and per-patch {first_height, growth}; "
+           "viscous, layers, first_height, growth, size, tets_only and per-patch {first_height, growth, layers or "
+           "thickness}; "
            "exit 1 if no valid mesh could be made",
            &run_mesh});
 
