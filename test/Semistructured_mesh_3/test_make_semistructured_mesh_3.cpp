@@ -299,4 +299,18 @@ TEST(MakeSemistructuredMesh3, BadOptionsAreRefusedByName)
                 brep, P::viscous_patches(std::vector<std::string>{"floor"}, P::number_of_layers(-1)));
             }).find("number_of_layers"),
             std::string::npos);
+  // per-patch settings are refused by name too (before the surface is meshed)
+  std::map<std::string, SSM::Layer_spec> ceiling, too_many;
+  ceiling["ceiling"].number_of_layers = 3;
+  too_many["floor"].number_of_layers = 2000;
+  EXPECT_NE(message_of([&] {
+              CGAL::make_semistructured_mesh_3(
+                brep, P::viscous_patches(std::vector<std::string>{"floor"}, P::patch_layer_specs(ceiling)));
+            }).find("'ceiling', which is not viscous"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              CGAL::make_semistructured_mesh_3(
+                brep, P::viscous_patches(std::vector<std::string>{"floor"}, P::patch_layer_specs(too_many)));
+            }).find("number_of_layers of patch 'floor'"),
+            std::string::npos);
 }

@@ -32,6 +32,7 @@
 #include <array>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <type_traits>
@@ -97,6 +98,20 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
       choose_parameter(get_parameter(np, internal_np::first_layer_height), 1e-3 * brep.bbox_diagonal());
     spec.growth_ratio = choose_parameter(get_parameter(np, internal_np::growth_ratio), 1.2);
     Layer_inflation::check_layer_spec(spec, "");
+    const auto per_patch =
+      choose_parameter(get_parameter(np, internal_np::patch_layer_specs), std::map<std::string, Layer_spec>());
+    for(const auto& [name, patch_spec] : per_patch) {
+      if(std::find(result.viscous_patches.begin(), result.viscous_patches.end(), name) ==
+         result.viscous_patches.end())
+        throw Input_error("make_semistructured_mesh_3: patch_layer_specs names the patch '" + name +
+                          "', which is not viscous");
+      Layer_spec filled = patch_spec;
+      if(filled.first_layer_height == 0)
+        filled.first_layer_height = spec.first_layer_height;
+      if(filled.growth_ratio == 0)
+        filled.growth_ratio = spec.growth_ratio;
+      Layer_inflation::check_layer_spec(filled, " of patch '" + name + "'");
+    }
   }
   if(!with_layers)
     result.viscous_patches.clear();
