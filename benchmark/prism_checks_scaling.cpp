@@ -4,7 +4,9 @@
 // crossings against the wall and the accepted cells, in front order, from a
 // spatial index) are timed, and the time per prism printed. The layers are
 // valid, so one round of checks runs; its cost is what the index makes
-// O(n log n).
+// O(n log n). Both the wall-clock time of the checks and the processor time
+// of the whole call (all threads) are printed: on a loaded machine the
+// processor time of the one-thread run is the figure that compares sizes.
 //
 // usage: prism_checks_scaling [N ...]   (default 10000 100000 1000000)
 #include <CGAL/Semistructured_mesh_3/Brep.h>
@@ -13,7 +15,7 @@
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
 #include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
 
-#include <CGAL/Real_timer.h>
+#include <CGAL/Timer.h>
 
 #include <algorithm>
 #include <array>
@@ -83,9 +85,10 @@ int main(int argc, char** argv)
   if(sizes.empty())
     sizes = {10000, 100000, 1000000};
   namespace P = SSM::parameters;
-  std::cout << std::setw(10) << "triangles" << std::setw(11) << "prisms" << std::setw(8) << "threads"
-            << std::setw(12) << "checks s" << std::setw(16) << "us per prism" << std::setw(15) << "exact tests"
-            << std::setw(17) << "tests per prism" << std::setw(9) << "removed" << '\n';
+  std::cout << std::setw(10) << "triangles" << std::setw(11) << "prisms" << std::setw(8) << "threads" << std::setw(12)
+            << "checks s" << std::setw(16) << "us per prism" << std::setw(12) << "cpu s" << std::setw(18)
+            << "cpu us per prism" << std::setw(15) << "exact tests" << std::setw(17) << "tests per prism"
+            << std::setw(9) << "removed" << '\n';
   for(long target : sizes) {
     const int s = std::max(2, int(std::lround(std::sqrt(double(target) / 12))));
     const auto surface = cube_sphere(s);
@@ -102,18 +105,22 @@ int main(int argc, char** argv)
     }
     const std::vector<std::string> viscous{"wall"};
     const auto inflated = SSM::inflate_layers(
-      brep, wall, viscous,
-      P::automatic_thickness(false, P::number_of_layers(10, P::first_layer_height(1e-4, P::growth_ratio(1.2)))));
+        brep, wall, viscous,
+        P::automatic_thickness(false, P::number_of_layers(10, P::first_layer_height(1e-4, P::growth_ratio(1.2)))));
     for(bool parallel : {false, true}) {
       auto stack = inflated;
+      CGAL::Timer cpu; // processor time of this process, all threads
+      cpu.start();
       const auto report = SSM::remove_invalid_prisms(stack, brep, wall, P::parallel_prism_checks(parallel));
+      cpu.stop();
       const double prisms = double(inflated.mesh.prisms().size());
       std::cout << std::setw(10) << surface.number_of_faces() << std::setw(11) << inflated.mesh.prisms().size()
                 << std::setw(8) << (parallel ? "all" : "1") << std::setw(12) << std::setprecision(4)
                 << report.check_seconds << std::setw(16) << std::setprecision(4) << 1e6 * report.check_seconds / prisms
-                << std::setw(15) << report.number_of_exact_tests << std::setw(17) << std::setprecision(4)
-                << double(report.number_of_exact_tests) / prisms << std::setw(9) << report.total().total_removed()
-                << std::endl;
+                << std::setw(12) << std::setprecision(4) << cpu.time() << std::setw(18) << std::setprecision(4)
+                << 1e6 * cpu.time() / prisms << std::setw(15) << report.number_of_exact_tests << std::setw(17)
+                << std::setprecision(4) << double(report.number_of_exact_tests) / prisms << std::setw(9)
+                << report.total().total_removed() << std::endl;
     }
   }
   return 0;
