@@ -4,10 +4,12 @@
 // STL for gmsh's boundary-layer extrusion on the same surface.
 //
 // usage: layers_vs_gmsh N OUT.stl     prints one line "key=value ..."
+// (the times of the phases of the normals too, as normals_PHASE_s)
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_tagged_stl.h>
 #include <CGAL/Semistructured_mesh_3/compute_quasinormals.h>
+#include <CGAL/Semistructured_mesh_3/Layer_inflation_default_visitor.h>
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
 
 #include <CGAL/Real_timer.h>
@@ -18,7 +20,10 @@
 #include <cstdlib>
 #include <iostream>
 #include <map>
+#include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace SSM = CGAL::Semistructured_mesh_3;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -70,6 +75,18 @@ SSM::Tagged_surface_mesh<K> cube_sphere(int s)
   return surface;
 }
 
+/// Sums the time of each phase.
+struct Phase_times : SSM::Layer_inflation_default_visitor
+{
+  std::vector<std::pair<std::string, double>> seconds;
+  void on_phase_end(const char* phase, double s)
+  {
+    std::string key = phase;
+    std::replace(key.begin(), key.end(), ' ', '_');
+    seconds.emplace_back(key, s);
+  }
+};
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -102,8 +119,9 @@ int main(int argc, char** argv)
 
   namespace P = SSM::parameters;
   const std::vector<std::string> viscous{"wall"};
+  Phase_times phases;
   normals_timer.start();
-  const auto field = SSM::compute_quasinormals(brep, wall, viscous);
+  const auto field = SSM::compute_quasinormals(brep, wall, viscous, CGAL::parameters::visitor(std::ref(phases)));
   normals_timer.stop();
   const auto heights = P::number_of_layers(10, P::first_layer_height(1e-4, P::growth_ratio(1.2)));
   layers_timer.start();
@@ -115,7 +133,9 @@ int main(int argc, char** argv)
   std::cout << "triangles=" << surface.number_of_faces() << " brep_s=" << brep_timer.time()
             << " normals_s=" << normals_timer.time() << " layers_s=" << layers_timer.time()
             << " layers_unchecked_s=" << unchecked_timer.time() << " prisms=" << stack.mesh.prisms().size()
-            << " thinned=" << stack.number_of_thinned_nodes << " unchecked_prisms=" << unchecked.mesh.prisms().size()
-            << "\n";
+            << " thinned=" << stack.number_of_thinned_nodes << " unchecked_prisms=" << unchecked.mesh.prisms().size();
+  for(const auto& [phase, seconds] : phases.seconds)
+    std::cout << " normals_" << phase << "_s=" << seconds;
+  std::cout << "\n";
   return 0;
 }

@@ -63,6 +63,15 @@ def main():
         print("%10s %10s %9.3f %9.3f %11.3f %9.3f %10d %12.2f %12.2f" % (
             ours["triangles"], ours["prisms"], normals, layers, unchecked, gmsh_s, gmsh_prisms,
             (normals + layers) / gmsh_s, (normals + unchecked) / gmsh_s))
+    # where the normals' time goes, per phase of compute_quasinormals() (seconds, and per triangle)
+    phases = [k for k in rows[0][0] if k.startswith("normals_") and k != "normals_s"]
+    if phases:
+        print("\nnormals by phase (s; us per triangle in brackets)")
+        print("%10s " % "triangles" + " ".join("%22s" % p[len("normals_"):-2] for p in phases))
+        for ours, _, _ in rows:
+            n = int(ours["triangles"])
+            print("%10d " % n + " ".join("%12.3f [%7.3f]" % (float(ours[p]), 1e6 * float(ours[p]) / n)
+                                         for p in phases))
     return 0
 
 
