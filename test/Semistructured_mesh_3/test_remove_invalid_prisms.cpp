@@ -569,3 +569,74 @@ TEST(RemoveInvalidPrisms, TightConvexCornerAtTheApexOfAThinPyramid)
   EXPECT_GT(bounded.total().removed(SSM::Prism_removal_reason::quality), 0u);
   EXPECT_LT(bounded.total().prisms_kept, kept_at_thickest);
 }
+
+namespace {
+
+// The largest angle (degrees) between a column's wall face and its top, over
+// the columns whose nodes stand at different heights (the steps of the front),
+// measured as the removal measures it; and the number of such columns.
+std::pair<double, std::size_t> largest_step_tilt(const Result& r)
+{
+  namespace PC = SSM::internal::Prism_checks;
+  const auto& mesh = r.inflated.mesh;
+  const std::size_t n = r.inflated.number_of_nodes();
+  const std::size_t layers = std::size_t(r.inflated.number_of_layers);
+  double largest = 0;
+  std::size_t stepped = 0;
+  for(std::size_t col = 0; col < r.inflated.surface_face_of_column.size(); ++col) {
+    const auto& p = mesh.prisms()[col * layers].vertices;
+    std::array<SSM::internal::Vector_3d, 3> wall, top;
+    std::array<int, 3> height;
+    for(std::size_t i = 0; i < 3; ++i) {
+      const std::size_t node = std::size_t(p[i]) % n;
+      height[i] = r.report.node_height[node];
+      wall[i] = SSM::internal::Vector_3d::from_point(mesh.point(SSM::Vertex_index(node)));
+      top[i] = SSM::internal::Vector_3d::from_point(mesh.point(SSM::Vertex_index(std::size_t(height[i]) * n + node)));
+    }
+    if(height[0] == height[1] && height[1] == height[2])
+      continue;
+    ++stepped;
+    largest = (std::max)(largest, PC::angle_between((wall[1] - wall[0]).cross(wall[2] - wall[0]),
+                                                    (top[1] - top[0]).cross(top[2] - top[0])));
+  }
+  return {largest, stepped};
+}
+
+} // namespace
+
+TEST(RemoveInvalidPrisms, TheFrontStepsOnlyWhereItMust)
+{
+  // The turbine vane: a few cells fail at the trailing edge and the endwalls.
+  // Stepping the front everywhere (one layer per ring of nodes, as the paper)
+  // takes most of the layers around them; by default the front steps only
+  // where a column's top would turn by more than the twist bound.
+  const auto& c = layer_test::gallery_case("turbine_vane?resolution=24&upstream=0.2&downstream=0.3", 0.1);
+  const std::vector<std::string> viscous{"vane", "hub", "shroud"};
+  const Result everywhere = layers_and_removal(c, viscous, 5, 0.006, P::max_layer_step(1));
+  const Result by_default = layers_and_removal(c, viscous, 5, 0.006, CGAL::parameters::default_values());
+  print(by_default, "turbine vane, default steps");
+  expect_contract(by_default, c, "turbine vane, default steps");
+  expect_report_adds_up(by_default, "turbine vane, default steps");
+  const auto a = everywhere.report.total(), b = by_default.report.total();
+  EXPECT_GT(b.prisms_kept, a.prisms_kept);
+  EXPECT_GT(b.full_coverage(), a.full_coverage());
+  EXPECT_LT(b.removed(SSM::Prism_removal_reason::stepped_front), a.removed(SSM::Prism_removal_reason::stepped_front));
+  const auto [tilt, stepped] = largest_step_tilt(by_default);
+  std::cout << "steps everywhere: " << a.prisms_kept << " prisms kept, " << a.full_coverage()
+            << " % all layers; by default: " << b.prisms_kept << ", " << b.full_coverage() << " %; " << stepped
+            << " stepped columns, tops turned by " << tilt << " degrees at most\n";
+  EXPECT_GT(stepped, 0u);
+  EXPECT_LE(tilt, 60.0);
+
+  // A thick stack on the leaned cylinder with a tight twist bound: the tops of
+  // the stepped columns keep within it.
+  const auto& leaned = layer_test::gallery_case("leaned_cylinder?angle=20&resolution=32", 0.12);
+  const Result tight =
+      layers_and_removal(leaned, leaned.viscous, 4, 0.04 * leaned.cylinder_diameter, P::max_prism_twist_angle(8.0));
+  expect_contract(tight, leaned, "leaned 20, twist 8");
+  const auto [tight_tilt, tight_stepped] = largest_step_tilt(tight);
+  std::cout << "leaned 20, twist 8: " << tight_stepped << " stepped columns, tops turned by " << tight_tilt
+            << " degrees at most\n";
+  EXPECT_GT(tight_stepped, 0u);
+  EXPECT_LE(tight_tilt, 8.0);
+}

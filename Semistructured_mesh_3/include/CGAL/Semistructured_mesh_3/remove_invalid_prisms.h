@@ -19,7 +19,9 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace CGAL {
@@ -51,12 +53,16 @@ namespace Semistructured_mesh_3 {
 ///
 /// A failing cell goes with every cell above it in its column; the tags then
 /// grow by `neighbour_rings` rings of columns through their nodes; each node
-/// comes down to the lowest layer its columns keep, then no node stands more
-/// than `max_layer_step` layers above a neighbour (the stepped front of the
-/// paper's Fig. 6b); the vertical edges above a node's height collapse into
-/// its top vertex (Fig. 6c), so the cells of a column under a step become
-/// pyramids and tetrahedra. The cells are checked again and the rounds go on
-/// until all pass (heights only decrease).
+/// comes down to the lowest layer its columns keep; the vertical edges above
+/// a node's height collapse into its top vertex (Fig. 6c), so the cells of a
+/// column under a step become pyramids and tetrahedra, and the front is the
+/// tops of the columns (the triangles of their nodes at their heights), never
+/// an exposed quadrilateral. The front is stepped (Fig. 6b) only where it
+/// must be: where the top of a column would turn from its wall face by more
+/// than `max_prism_twist_angle`, its highest nodes come down a layer, and no
+/// node stands more than `max_layer_step` layers above a neighbour. The
+/// cells are checked again and the rounds go on until all pass (heights only
+/// decrease).
 ///
 /// After the call:
 /// - `stack.mesh` holds the valid layer cells (prisms, pyramids and
@@ -84,7 +90,8 @@ namespace Semistructured_mesh_3 {
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{max_prism_twist_angle}
-///     \cgalParamDescription{the largest angle, in degrees, between the normals of a prism's bottom and top}
+///     \cgalParamDescription{the largest angle, in degrees, between the normals of a prism's bottom and top;
+///                            also between a column's wall face and its top where the front steps}
 ///     \cgalParamType{`double`} \cgalParamDefault{60}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{max_prism_skew_angle}
@@ -104,8 +111,9 @@ namespace Semistructured_mesh_3 {
 ///     \cgalParamType{`int`} \cgalParamDefault{0}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{max_layer_step}
-///     \cgalParamDescription{the most layers a node may stand above a neighbour (>= 1)}
-///     \cgalParamType{`int`} \cgalParamDefault{1}
+///     \cgalParamDescription{the most layers a node may stand above a neighbour (>= 1; 1 steps the front
+///                            everywhere, as the paper does)}
+///     \cgalParamType{`int`} \cgalParamDefault{the number of layers (no limit but the tilt of the tops)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{parallel_prism_checks}
 ///     \cgalParamDescription{check the cells of a layer on all cores (with TBB; the result is the same)}
@@ -132,7 +140,8 @@ Prism_layer_report remove_invalid_prisms(Layer_stack<GT>& stack, const Brep<GT>&
   b.max_aspect_ratio = choose_parameter(get_parameter(np, internal_np::max_prism_aspect_ratio), 1e5);
   b.min_split_dihedral_angle = choose_parameter(get_parameter(np, internal_np::min_split_dihedral_angle), 0.0);
   settings.neighbour_rings = choose_parameter(get_parameter(np, internal_np::neighbour_rings), 0);
-  settings.max_layer_step = choose_parameter(get_parameter(np, internal_np::max_layer_step), 1);
+  settings.max_layer_step = choose_parameter(get_parameter(np, internal_np::max_layer_step),
+                                             (std::max)(1, (std::min)(stack.number_of_layers, 1000)));
   settings.parallel = choose_parameter(get_parameter(np, internal_np::parallel_prism_checks), true);
   const auto check_range = [](const char* name, double value, double low, double high) {
     if(!(value >= low && value <= high))

@@ -108,7 +108,8 @@ public:
         if(grown[c] < tag[c])
           history.ring_layer[c] = (std::min)(history.ring_layer[c], grown[c]);
       const std::vector<int> before = height_;
-      lower_node_heights(columns_, inner_edges_, grown, neighbors_, settings_.max_layer_step, top, height_);
+      lower_node_heights(columns_, inner_edges_, grown, neighbors_, settings_.max_layer_step, top,
+                         stack_.mesh.points(), settings_.bounds.max_twist_angle, height_);
       if(height_ == before)
         throw Meshing_error("remove_invalid_prisms: cells at the wall were rejected and could not be removed "
                             "(internal error)");

@@ -5,17 +5,25 @@
 // The node heights that make the stepped front of the paper's Fig. 6b. A
 // rejected cell at layer k of a column brings the nodes of that column down
 // to layer k - 1; then no node may stand more than `max_layer_step` layers
-// above a neighbour (the front falls in steps, so that after the collapse of
-// the exposed quadrilaterals (collapse_columns.h) no front triangle and no
-// cell spans more than a step of layers at one node). Last, a column with
-// two nodes on the wall would keep a cell that touches the wall along an
-// edge only if the column on the other side of that edge kept one too,
-// pinching the layer region there; their third nodes go down too.
+// above a neighbour. Last, a column with two nodes on the wall would keep a
+// cell that touches the wall along an edge only if the column on the other
+// side of that edge kept one too, pinching the layer region there; their
+// third nodes go down too.
+//
+// The paper steps the front because the quadrilaterals a removal exposes,
+// cut into triangles, are slivers. Here no quadrilateral is ever exposed:
+// the collapse (collapse_columns.h) makes the front the tops of the columns,
+// each the triangle of its nodes at their heights, a lifted copy of its wall
+// face. What a step can still spoil is the tilt of such a top, so the steps
+// are limited where a top turns from its wall face by more than the twist
+// bound of the prisms (measured in doubles, like the other quality bounds),
+// not by a count of layers everywhere; a count of layers remains an option.
 // Heights only ever decrease, so the rounds of check and removal end.
-
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_STEPPED_FRONT_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_STEPPED_FRONT_H
 
+#include <CGAL/Semistructured_mesh_3/internal/Finite_volume_geometry.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/cell_tests.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
 
 #include <algorithm>
@@ -92,20 +100,55 @@ inline bool remove_wall_pinches(const std::vector<Inner_edge>& edges, std::vecto
   return changed;
 }
 
+/// Where the top of a column (the triangle of its nodes at their heights, in
+/// `points`, numbered `layer * number_of_nodes + node`) is not level and turns
+/// by more than `max_tilt` degrees from the column's wall face, lowers its
+/// highest nodes by one layer. A level top is the top of an inflated layer,
+/// which the checks judge. Returns true if it changed a height.
+template <class Point>
+bool limit_top_tilt(const std::vector<Column>& columns, const std::vector<Point>& points, std::size_t number_of_nodes,
+                    double max_tilt, std::vector<int>& height)
+{
+  bool changed = false;
+  for(const Column& c : columns) {
+    const int highest = (std::max)({height[c.node[0]], height[c.node[1]], height[c.node[2]]});
+    if(highest == (std::min)({height[c.node[0]], height[c.node[1]], height[c.node[2]]}))
+      continue;
+    std::array<Vector_3d, 3> wall, top;
+    for(std::size_t i = 0; i < 3; ++i) {
+      wall[i] = Vector_3d::from_point(points[c.node[i]]);
+      top[i] = Vector_3d::from_point(points[std::size_t(height[c.node[i]]) * number_of_nodes + c.node[i]]);
+    }
+    if(angle_between((wall[1] - wall[0]).cross(wall[2] - wall[0]), (top[1] - top[0]).cross(top[2] - top[0])) <=
+       max_tilt)
+      continue;
+    for(std::size_t v : c.node)
+      if(height[v] == highest)
+        --height[v];
+    changed = true;
+  }
+  return changed;
+}
+
 /// Lowers the node heights for the column tags (`tag[c]`: the lowest layer
-/// to remove, above `top` for none), then makes the front stepped and free of
-/// wall pinches.
-inline void lower_node_heights(const std::vector<Column>& columns, const std::vector<Inner_edge>& edges,
-                               const std::vector<int>& tag, const std::vector<std::vector<std::size_t>>& neighbors,
-                               int step, int top, std::vector<int>& height)
+/// to remove, above `top` for none), then limits the steps to `step` layers
+/// and the tilt of the column tops to `max_tilt` degrees, and removes the
+/// wall pinches, until all three hold.
+template <class Point>
+void lower_node_heights(const std::vector<Column>& columns, const std::vector<Inner_edge>& edges,
+                        const std::vector<int>& tag, const std::vector<std::vector<std::size_t>>& neighbors, int step,
+                        int top, const std::vector<Point>& points, double max_tilt, std::vector<int>& height)
 {
   for(std::size_t c = 0; c < columns.size(); ++c)
     if(tag[c] <= top)
       for(std::size_t v : columns[c].node)
         height[v] = (std::min)(height[v], tag[c] - 1);
-  do
+  bool changed = true;
+  while(changed) {
     limit_steps(neighbors, step, top, height);
-  while(remove_wall_pinches(edges, height));
+    changed = limit_top_tilt(columns, points, neighbors.size(), max_tilt, height);
+    changed = remove_wall_pinches(edges, height) || changed;
+  }
 }
 
 } // namespace Prism_checks
