@@ -296,6 +296,7 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
       bool uniform = true;
       for(std::size_t i = 0; i < n; ++i)
         uniform = uniform && stack.node_layers[i] == top;
+      points.reserve(n * std::size_t(top + 1));
       if(!uniform)
         stack.vertex_of_node_layer.resize(n * std::size_t(top + 1));
       for(int k = 0; k <= top; ++k) {

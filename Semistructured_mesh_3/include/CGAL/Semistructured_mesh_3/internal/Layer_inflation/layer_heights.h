@@ -87,9 +87,11 @@ inline int patch_number_of_layers(const Layer_spec& spec, int global_count)
 /// The number of layers of each node: the largest of its patches'
 /// (`node_layers` on input), then raised so that no node stands more than
 /// one layer below a neighbour (`neighbors[i]`): a bucket sweep from the
-/// highest count, O(nodes + edges). The stepped front of the prism checks
-/// allows one layer between neighbours; a ramp that meets it leaves nothing
-/// for them to remove, and keeps every patch's own count.
+/// highest count, O(nodes + edges). Raising rather than lowering keeps every
+/// patch's own count; one layer per ring keeps each collapsed cell within
+/// one layer and each top face close to its wall face's direction (a jump
+/// of many layers between neighbours would tilt it, and the prism checks
+/// would take the layers down there), whatever `max_layer_step` allows.
 inline void ramp_node_layers(const std::vector<std::vector<std::size_t>>& neighbors, std::vector<int>& node_layers)
 {
   if(node_layers.empty())
