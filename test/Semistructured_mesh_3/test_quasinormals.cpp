@@ -212,3 +212,46 @@ TEST(Quasinormals, KnifeTrailingEdgeInsideOnePatchFollowsFigure7AtTheEndwall)
   EXPECT_GT(edge_nodes, 3u);
   EXPECT_EQ(corner_nodes, 1u);
 }
+
+// The flat plate's leading edge: the plate continues the symmetry plane ahead
+// of it flat, so the plate normal projected onto the symmetry plane is zero.
+// The leading-edge nodes slide upstream on the symmetry plane instead (and the
+// corners along the symmetry plane's edges, upstream too).
+TEST(Quasinormals, FlatJunctionSlidesUpstreamOnTheSymmetryPlane)
+{
+  const auto& c = layer_test::gallery_case("flat_plate", 0.05);
+  const auto field = SSM::compute_quasinormals(*c.brep, c.surface, std::vector<std::string>{"plate"});
+  const auto& mesh = c.surface.mesh();
+  std::size_t leading_edge_nodes = 0, leading_edge_corners = 0;
+  for(auto v : mesh.vertices()) {
+    if(!field.is_node[std::size_t(v)])
+      continue;
+    const Point& p = mesh.point(v);
+    const auto& j = field.constraints[std::size_t(v)];
+    const Vector& n = field.normals[std::size_t(v)];
+    EXPECT_NEAR(n.squared_length(), 1, 1e-12);
+    if(p.x() != 0) {
+      EXPECT_GT(p.x(), 0);
+      continue;
+    }
+    ASSERT_NE(j.kind, SSM::Junction_kind::none) << p;
+    // on the leading edge (x = 0, y = 0): straight upstream, in the symmetry plane
+    EXPECT_NEAR(n.x(), -1, 1e-9) << p;
+    const bool corner = j.kind == SSM::Junction_kind::edge;
+    leading_edge_corners += corner;
+    leading_edge_nodes += !corner;
+    if(!corner) {
+      EXPECT_EQ(c.brep->surface(std::size_t(j.entity)).name, "symmetry");
+      EXPECT_NE(j.slide_direction[0], 0);
+    }
+  }
+  EXPECT_GE(leading_edge_nodes, 1u);
+  EXPECT_EQ(leading_edge_corners, 2u); // on the front and back faces
+  // away from the leading edge the plate's junctions are concave: no slide direction
+  for(auto v : mesh.vertices())
+    if(field.is_node[std::size_t(v)] && mesh.point(v).x() > 0.2)
+      EXPECT_EQ(field.constraints[std::size_t(v)].slide_direction[0], 0);
+  // exactly the leading-edge nodes' normals lie in the plane of their faces
+  // (the first layer there is flat; the prism checks remove it): no other
+  EXPECT_EQ(field.number_of_invisible_normals, leading_edge_nodes + leading_edge_corners);
+}

@@ -12,6 +12,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <cstddef>
+#include <array>
 #include <vector>
 
 namespace CGAL {
@@ -32,6 +33,14 @@ struct Junction_constraint
 {
   Junction_kind kind = Junction_kind::none;
   int entity = -1;
+  /// Where the viscous faces and a fixed patch meet flat or convex (a flat
+  /// plate's leading edge on the symmetry plane ahead of it), projecting the
+  /// wall normal onto the patch leaves nothing: the node slides this way
+  /// instead (a `surface` junction: projected on the patch; an `edge`
+  /// junction: the way along the edge), away from the viscous faces (unit
+  /// vector). Zero where every junction is concave and the projected normal
+  /// climbs the patch.
+  std::array<double, 3> slide_direction{{0, 0, 0}};
 };
 
 /// \ingroup PkgSemistructuredMesh3Layers

@@ -356,6 +356,7 @@ private:
         throw Region_too_small();
       constraints.push_back(c);
     }
+    skip_vertices_covered_by_columns(p, region, column_ends, column_top, constraints);
     // the boundary is a set of closed loops
     std::map<Vertex_index, int> balance;
     for(const Edge_key& c : constraints) {
@@ -498,6 +499,68 @@ private:
       ++report.new_triangles;
     }
     return report;
+  }
+
+  // A column sliding along a B-rep edge passes the vertices of the patch's
+  // border on that edge when the stack is thicker than the spacing there
+  // (a flat plate's leading edge sliding upstream): such a vertex, between the
+  // column's foot and top (exact angle and distance comparisons), is dropped
+  // and the border runs from the column's top to the first vertex beyond. The
+  // patch across the edge slides the same column and drops it too.
+  void skip_vertices_covered_by_columns(Patch_id p, const std::vector<face_descriptor>& region,
+                                        const std::set<std::size_t>& column_ends,
+                                        const std::map<std::size_t, int>& column_top,
+                                        std::vector<Edge_key>& constraints)
+  {
+    const Mesh& mesh = surface_.mesh();
+    std::map<Vertex_index, vertex_descriptor> surface_vertex;
+    std::set<face_descriptor> in_region(region.begin(), region.end());
+    for(face_descriptor f : region)
+      for(vertex_descriptor v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        surface_vertex.emplace(provisional(v), v);
+    for(std::size_t c : column_ends) {
+      const auto top_layer = column_top.find(c);
+      if(top_layer == column_top.end() || top_layer->second == 0)
+        continue;
+      const Vertex_index foot = stack_vertex(c, 0), top = stack_vertex(c, top_layer->second);
+      const Point_3 &foot_point = position(foot), &top_point = position(top);
+      for(bool merged = true; merged;) {
+        merged = false;
+        for(std::size_t i = 0; i < constraints.size() && !merged; ++i) {
+          const bool outgoing = constraints[i].first == top;
+          const Vertex_index x = outgoing ? constraints[i].second : constraints[i].first;
+          if((!outgoing && constraints[i].second != top) || is_stack_vertex(x))
+            continue;
+          const Point_3& q = position(x);
+          if(CGAL::angle(q, foot_point, top_point) != CGAL::ACUTE ||
+             CGAL::compare_distance_to_point(foot_point, q, top_point) == CGAL::LARGER)
+            continue;
+          const auto v = surface_vertex.find(x);
+          if(v == surface_vertex.end())
+            throw Region_too_small();
+          if(surface_.dimension(v->second) == 0)
+            throw Meshing_error("re-triangulating patch " + surface_.patch_names()[std::size_t(p)] +
+                                ": the layers sliding from " + describe_point(foot_point) +
+                                " pass the B-rep corner at " + describe_point(q) +
+                                " (the stack is thicker than the edge is long there): use a thinner stack");
+          for(face_descriptor f : CGAL::faces_around_target(mesh.halfedge(v->second), mesh))
+            if(f != mesh.null_face() && surface_.patch(f) == p && !in_region.count(f))
+              throw Region_too_small();
+          for(std::size_t j = 0; j < constraints.size(); ++j)
+            if(j != i && (outgoing ? constraints[j].first == x : constraints[j].second == x)) {
+              if(outgoing)
+                constraints[i].second = constraints[j].second;
+              else
+                constraints[i].first = constraints[j].first;
+              constraints.erase(constraints.begin() + std::ptrdiff_t(j));
+              merged = true;
+              break;
+            }
+          if(!merged)
+            throw Region_too_small();
+        }
+      }
+    }
   }
 
   // The point of the reference surface of patch `p` on the line through `q`
