@@ -177,7 +177,7 @@ public:
     const double floor = s_.settings.quality_floor[std::size_t(attempt)];
     candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
                                     [floor](const Candidate& c) {
-                                      return !(c.quality > (c.closes_sharp_fold ? 0.0 : floor));
+                                      return !(c.quality > (c.closes_sharp_fold ? numerically_flat_quality : floor));
                                     }),
                      candidates.end());
     std::stable_sort(candidates.begin(), candidates.end(),
@@ -200,7 +200,7 @@ public:
       const std::size_t before = candidates.size();
       add_existing(u, pa, pb, pc, Vector3::of(s_.points[u]), candidates);
       if(candidates.size() > before &&
-         !(candidates.back().quality > (candidates.back().closes_sharp_fold ? 0.0 : floor)))
+         !(candidates.back().quality > (candidates.back().closes_sharp_fold ? numerically_flat_quality : floor)))
         candidates.pop_back();
     }
   }

@@ -32,6 +32,12 @@ namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 
+/// The mean ratio under which a tetrahedron is flat to the precision of its
+/// coordinates (height below about 1e-9 of its size): exactly positive maybe,
+/// but its face normals are rounding noise, and OpenFOAM's checkMesh finds such
+/// a cell open. No stage of the fill makes one, not even to close a fold.
+constexpr double numerically_flat_quality = 1e-6;
+
 /// Settings of the fill (from the named parameters, plus tuned constants).
 struct Fill_settings
 {
@@ -39,7 +45,7 @@ struct Fill_settings
   int max_retreat_rounds = 8;
   int optimization_passes = 3;
   // Minimum mean ratio accepted for a candidate, by number of previous failures of its face.
-  std::array<double, 4> quality_floor{{0.25, 0.12, 0.03, 0.0}};
+  std::array<double, 4> quality_floor{{0.25, 0.12, 0.03, numerically_flat_quality}};
   // Smallest dihedral angle (degrees) accepted, by number of failures: the mean ratio
   // alone lets some caps and needles through.
   std::array<double, 4> dihedral_floor{{12.0, 8.0, 3.0, 1.0}};

@@ -230,7 +230,7 @@ bool fill_pocket_exhaustively(Fill_state<GT>& s, const std::vector<Face_id>& poc
       for(Local_vertex u : vertices)
         if(u != v[0] && u != v[1] && u != v[2] && CGAL::orientation(pa, pb, pc, s.points[u]) == CGAL::NEGATIVE) {
           const double q = mean_ratio(a, c, b, Vector3::of(s.points[u]));
-          if(!(q > 0))
+          if(!(q > numerically_flat_quality))
             continue;
           const int closes = int(s.front.find_oriented(v[0], v[2], u) != no_face) +
                              int(s.front.find_oriented(v[2], v[1], u) != no_face) +
