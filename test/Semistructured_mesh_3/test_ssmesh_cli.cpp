@@ -144,6 +144,10 @@ TEST(SsmeshCli, MeshRunsTheWholePipelineOnAGalleryCase)
   EXPECT_TRUE(contains(mesh.output, "valid (exact)")) << mesh.output;
   // the cylinder's own number of layers, the largest, and the floor's in the summary and the layer table
   EXPECT_TRUE(contains(mesh.output, "5 on floor, cylinder (floor 3)")) << mesh.output;
+  // what the layers achieved, per patch: the removal by reason, with a row for each viscous patch
+  EXPECT_TRUE(contains(mesh.output, "Prisms removed, by reason")) << mesh.output;
+  EXPECT_TRUE(contains(mesh.output, "\n  cylinder ")) << mesh.output;
+  EXPECT_TRUE(contains(mesh.output, "\n  floor ")) << mesh.output;
   const CGAL::Hybrid_mesh_3<> read = SSM::IO::read_gmsh(file);
   EXPECT_GT(read.prisms().size(), 0u);
   EXPECT_GT(read.tetrahedra().size(), 0u);
@@ -153,6 +157,7 @@ TEST(SsmeshCli, MeshRunsTheWholePipelineOnAGalleryCase)
   const Cli_run tets = ssmesh("mesh gallery:box_cylinder --layers 0 --size 0.15 -o " + output_file("tets.msh"));
   ASSERT_EQ(tets.exit_code, 0) << tets.output;
   EXPECT_TRUE(SSM::IO::read_gmsh(output_file("tets.msh")).prisms().empty());
+  EXPECT_FALSE(contains(tets.output, "Prisms removed")) << "a mesh with no layers has no layer report";
 }
 
 TEST(SsmeshCli, MeshNamesBadOptionsWithExitCodeTwo)

@@ -428,6 +428,9 @@ int run_mesh(const Arguments& args)
                                                      P::target_edge_length(
                                                        settings.size, P::tetrahedra_only(settings.tets_only)))))))
             .visitor(std::ref(progress)));
+  // what the layers achieved, per patch: cells kept and removed by reason, coverage, thickness, worst quality
+  if(!result.viscous_patches.empty())
+    SSM::print_report(std::cout, result.layers);
   print_summary(result);
   SSM::IO::write_mesh(output, result.mesh);
   std::cout << "wrote " << output << "\n";
