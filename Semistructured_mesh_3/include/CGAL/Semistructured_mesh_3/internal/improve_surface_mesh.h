@@ -7,14 +7,9 @@
 // neighbours, then back onto the B-rep entity: surface vertices on their
 // surface, edge vertices along their edge), each one kept only if it raises
 // the smallest angle of the triangles it touches and turns none of them by
-// more than 45 degrees. Where a triangle keeps a small angle (next to a sharp
-// edge, where Mesh_3 leaves thin fans), its vertices are then moved by a
-// pattern search that maximises the smallest angle around each one: along
-// the edge for an edge vertex, in the tangent plane then back onto the
-// surface for a surface vertex, never onto the other side of a thin wall.
-// B-rep vertices and the chains of mesh edges on B-rep edges are never
-// changed, so the classification stays exact. Neither remeshing nor Mesh_3
-// control the angles next to feature edges; this pass does.
+// more than 45 degrees. B-rep vertices and the chains of mesh edges on B-rep
+// edges are never changed, so the classification stays exact. Neither
+// remeshing nor Mesh_3 control the angles next to feature edges; this pass does.
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_IMPROVE_SURFACE_MESH_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_IMPROVE_SURFACE_MESH_H
@@ -27,8 +22,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
-#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -116,12 +109,6 @@ public:
     for(unsigned int r = 0; r < rounds; ++r) {
       const std::size_t flips = flip_pass();
       const std::size_t moves = smooth_pass();
-      if(flips == 0 && moves == 0)
-        break;
-    }
-    for(unsigned int r = 0; r < rounds; ++r) {
-      const std::size_t moves = search_pass();
-      const std::size_t flips = flip_pass();
       if(flips == 0 && moves == 0)
         break;
     }
@@ -230,104 +217,6 @@ private:
         ++moves;
       else
         mesh_.point(v) = old;
-    }
-    return moves;
-  }
-
-  /// The smallest angle of the triangles around `v`, and whether none of them
-  /// turned by more than 45 degrees from `old_normals` (in the same order).
-  std::pair<double, bool> star_quality(vertex_descriptor v, const std::vector<Vector_3>& old_normals) const
-  {
-    double angle = 180;
-    bool valid = true;
-    std::size_t k = 0;
-    for(auto f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
-      const auto p = points(f);
-      angle = (std::min)(angle, min_angle(p[0], p[1], p[2]));
-      if(!old_normals.empty())
-        valid = valid && close_normals(unit_normal(p[0], p[1], p[2]), old_normals[k++]);
-    }
-    return {angle, valid};
-  }
-
-  /// Where `v` goes when moved by `step` in direction `k` of 8 (surface: in the
-  /// tangent plane, then onto its side of the surface) or 2 (edge: along it);
-  /// false where that leaves the vertex's side of the surface.
-  bool search_move(vertex_descriptor v, const Point_3& from, int k, double step, Point_3& to) const
-  {
-    const int entity = out_.entity(v);
-    if(out_.dimension(v) == 1) {
-      if(k >= 2)
-        return false;
-      const double s = brep_.arc_length_on_edge(std::size_t(entity), from) + (k == 0 ? step : -step);
-      to = brep_.point_on_edge(std::size_t(entity), s);
-      return to != from;
-    }
-    const Vector_3 n = brep_.normal(std::size_t(entity), from);
-    // any unit vector of the tangent plane, then its quarter turn
-    Vector_3 u = CGAL::cross_product(n, std::abs(CGAL::to_double(n.x())) < 0.6 ? Vector_3(1, 0, 0) : Vector_3(0, 1, 0));
-    u = u / std::sqrt(CGAL::to_double(u.squared_length()));
-    const Vector_3 w = CGAL::cross_product(n, u);
-    const double a = k * CGAL_PI / 4;
-    const Point_3 target = from + step * (std::cos(a) * u + std::sin(a) * w);
-    to = brep_.move_on_surface(std::size_t(entity), from, target);
-    // The closest point can lie across a wall thinner than the step (next to
-    // a sharp trailing edge): there the normal turns back.
-    return CGAL::to_double(brep_.normal(std::size_t(entity), to) * n) > 0.5 &&
-           CGAL::to_double(CGAL::squared_distance(to, target)) < step * step;
-  }
-
-  /// Pattern search on the vertices of the triangles with an angle below 30
-  /// degrees (away from B-rep vertices); each move raises the smallest angle
-  /// around the vertex and keeps the triangles' normals within 45 degrees.
-  std::size_t search_pass()
-  {
-    std::vector<vertex_descriptor> candidates;
-    for(auto f : mesh_.faces()) {
-      const auto p = points(f);
-      if(min_angle(p[0], p[1], p[2]) < 30)
-        for(auto v : CGAL::vertices_around_face(mesh_.halfedge(f), mesh_))
-          if(out_.dimension(v) != 0)
-            candidates.push_back(v);
-    }
-    std::sort(candidates.begin(), candidates.end());
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-    std::size_t moves = 0;
-    for(vertex_descriptor v : candidates) {
-      std::vector<Vector_3> old_normals;
-      double shortest = std::numeric_limits<double>::infinity();
-      for(auto f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
-        const auto p = points(f);
-        old_normals.push_back(unit_normal(p[0], p[1], p[2]));
-      }
-      for(auto h : CGAL::halfedges_around_target(mesh_.halfedge(v), mesh_))
-        shortest = (std::min)(shortest, std::sqrt(CGAL::to_double(
-                                          CGAL::squared_distance(mesh_.point(mesh_.source(h)), mesh_.point(v)))));
-      const Point_3 start = mesh_.point(v);
-      double best = star_quality(v, {}).first;
-      bool moved = false;
-      for(double step = 0.25 * shortest; step > 0.005 * shortest; step /= 2) {
-        bool improved = true;
-        while(improved) {
-          improved = false;
-          const Point_3 from = mesh_.point(v);
-          for(int k = 0; k < 8; ++k) {
-            Point_3 to;
-            if(!search_move(v, from, k, step, to))
-              continue;
-            mesh_.point(v) = to;
-            const auto [angle, valid] = star_quality(v, old_normals);
-            if(valid && angle > best + 1e-6) {
-              best = angle;
-              improved = moved = true;
-              break;
-            }
-            mesh_.point(v) = from;
-          }
-        }
-      }
-      if(moved && mesh_.point(v) != start)
-        ++moves;
     }
     return moves;
   }
