@@ -2,7 +2,7 @@
 // options, hybrid and --tets-only, written as an OpenFOAM case: ssmesh's own
 // exact check passes, and OpenFOAM's checkMesh, an independent judge, says
 // "Mesh OK." with the cell counts ssmesh reported. The cases too slow for the
-// suite are run by benchmark/gallery_end_to_end.py instead.
+// suite (wing_pylon_nacelle) are run by benchmark/gallery_end_to_end.py.
 #include "run_command.h"
 
 #include <gtest/gtest.h>
@@ -86,7 +86,8 @@ TEST_P(GalleryEndToEnd, ValidByOurCheckAndByCheckMesh)
 INSTANTIATE_TEST_SUITE_P(Gallery, GalleryEndToEnd, testing::ValuesIn([] {
                            std::vector<Gallery_run> runs;
                            for(const char* name : {"box_cylinder", "leaned_cylinder", "flat_plate", "cylinder_slab",
-                                                   "annular_cascade", "turbine_vane", "half_nacelle", "transition_duct"})
+                                                   "annular_cascade", "turbine_vane", "half_nacelle", "transition_duct",
+                                                   "lobed_mixer"})
                              for(bool tets_only : {false, true})
                                runs.push_back({name, tets_only});
                            return runs;
