@@ -14,6 +14,8 @@
 
 #include <CGAL/Real_timer.h>
 
+#include "cube_sphere.h"
+
 #include <cmath>
 #include <algorithm>
 #include <array>
@@ -31,49 +33,7 @@ using Point = K::Point_3;
 
 namespace {
 
-/// A cube of s x s squares per side (two triangles each), projected on the
-/// unit sphere; faces oriented toward the centre (out of the fluid outside).
-SSM::Tagged_surface_mesh<K> cube_sphere(int s)
-{
-  SSM::Tagged_surface_mesh<K> surface;
-  const auto patch = surface.add_patch("wall");
-  std::map<std::array<int, 3>, SSM::Tagged_surface_mesh<K>::vertex_descriptor> vertices;
-  const auto vertex = [&](std::array<int, 3> g) {
-    const auto found = vertices.find(g);
-    if(found != vertices.end())
-      return found->second;
-    // equal-angle grid on each side for more uniform triangles
-    double c[3];
-    for(int k = 0; k < 3; ++k)
-      c[k] = std::tan((2.0 * g[std::size_t(k)] / s - 1) * CGAL_PI / 4);
-    const double l = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
-    const auto v = surface.add_vertex(Point(c[0] / l, c[1] / l, c[2] / l));
-    vertices.emplace(g, v);
-    return v;
-  };
-  for(int axis = 0; axis < 3; ++axis)
-    for(int side = 0; side < 2; ++side)
-      for(int i = 0; i < s; ++i)
-        for(int j = 0; j < s; ++j) {
-          const auto at = [&](int a, int b) {
-            std::array<int, 3> g;
-            g[std::size_t(axis)] = side * s;
-            g[std::size_t((axis + 1) % 3)] = a;
-            g[std::size_t((axis + 2) % 3)] = b;
-            return vertex(g);
-          };
-          auto p00 = at(i, j), p10 = at(i + 1, j), p11 = at(i + 1, j + 1), p01 = at(i, j + 1);
-          // (u, v, axis) is right-handed: counterclockwise seen from outside on the + side; reversed here
-          if(side == 1) {
-            surface.add_face(p00, p11, p10, patch);
-            surface.add_face(p00, p01, p11, patch);
-          } else {
-            surface.add_face(p00, p10, p11, patch);
-            surface.add_face(p00, p11, p01, patch);
-          }
-        }
-  return surface;
-}
+using ssm3_benchmark::cube_sphere;
 
 /// Sums the time of each phase.
 struct Phase_times : SSM::Layer_inflation_default_visitor
