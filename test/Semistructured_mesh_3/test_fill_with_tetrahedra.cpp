@@ -350,6 +350,7 @@ TEST(FillWithTetrahedra, SizingFieldAndOptions)
   const Filled raw = fill(m, front, SSM::parameters::number_of_optimization_passes(0));
   expect_valid_fill(raw.before, raw.after, raw.front, raw.report);
   EXPECT_EQ(raw.report.number_of_flips_2_3 + raw.report.number_of_flips_3_2 + raw.report.number_of_flips_4_4 +
+              raw.report.number_of_edge_removals + raw.report.number_of_vertex_insertions +
               raw.report.number_of_smoothing_moves,
             0u);
   EXPECT_GT(graded.report.number_of_flips_2_3 + graded.report.number_of_flips_3_2 +

@@ -48,6 +48,8 @@ struct Fill_report
   std::size_t number_of_flips_2_3 = 0;
   std::size_t number_of_flips_3_2 = 0;
   std::size_t number_of_flips_4_4 = 0;
+  std::size_t number_of_edge_removals = 0;    ///< edges shared by 5 to 7 tetrahedra removed
+  std::size_t number_of_vertex_insertions = 0; ///< vertices added where a small dihedral angle stayed
   std::size_t number_of_smoothing_moves = 0;
   /// @}
 
@@ -84,7 +86,8 @@ inline void print_report(std::ostream& os, const Fill_report& r)
      << "closure: " << r.number_of_postponements << " postponements, " << r.number_of_retreats << " retreats ("
      << r.number_of_deleted_tetrahedra << " tetrahedra deleted), " << r.number_of_pocket_fills << " pocket fills\n"
      << "optimisation: " << r.number_of_flips_2_3 << " 2-3, " << r.number_of_flips_3_2 << " 3-2, "
-     << r.number_of_flips_4_4 << " 4-4 flips, " << r.number_of_smoothing_moves << " smoothing moves\n"
+     << r.number_of_flips_4_4 << " 4-4 flips, " << r.number_of_edge_removals << " edge removals, "
+     << r.number_of_vertex_insertions << " vertex insertions, " << r.number_of_smoothing_moves << " smoothing moves\n"
      << "dihedral angles: min " << r.minimum_dihedral_angle << ", mean " << r.mean_dihedral_angle << ", max "
      << r.maximum_dihedral_angle << "\n";
   std::size_t total = 0;

@@ -2,11 +2,13 @@
 // This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Topological flips that raise the worst mean ratio of the tetrahedra they
-// touch: 2-3 (a face shared by two tetrahedra becomes an edge shared by three),
-// 3-2 and 4-4 (an edge shared by three or four is removed). Only interior faces
-// and edges are flipped (a face with two tetrahedra, an edge with a closed ring
-// of them), so the boundary never changes.
+// Topological flips that raise the worst quality (mean ratio, or least
+// dihedral angle: see Shape_measure) of the tetrahedra they touch: 2-3 (a face
+// shared by two tetrahedra becomes an edge shared by three), 3-2, 4-4 and
+// general edge removal (an edge shared by three to seven tetrahedra is
+// removed). Only interior faces and edges are flipped (a face with two
+// tetrahedra, an edge with a closed ring of them), so the boundary never
+// changes.
 //
 // Why exact positivity is enough: the new tetrahedra have the same boundary
 // as the old ones; if they are all positive (exact orientation) they cover the
@@ -20,6 +22,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -34,10 +37,12 @@ public:
 
   explicit Flips(Fill_state<GT>& s) : s_(s) {}
 
+  void set_measure(Shape_measure m) { measure_ = m; }
+
   double quality(const Tet& t) const
   {
-    return mean_ratio(Vector3::of(s_.points[t[0]]), Vector3::of(s_.points[t[1]]), Vector3::of(s_.points[t[2]]),
-                      Vector3::of(s_.points[t[3]]));
+    return shape_quality(measure_, Vector3::of(s_.points[t[0]]), Vector3::of(s_.points[t[1]]),
+                         Vector3::of(s_.points[t[2]]), Vector3::of(s_.points[t[3]]));
   }
 
   /// 2-3 flip of local face `k` of tetrahedron `t`, if it raises the worst quality.
@@ -72,7 +77,14 @@ public:
     return true;
   }
 
-  /// Removes edge (a,b) by a 3-2 or 4-4 flip, if that raises the worst quality.
+  /// The largest ring of tetrahedra around an edge that edge removal handles.
+  static constexpr std::size_t max_ring = 7;
+
+  /// Removes edge (a,b) shared by 3 to `max_ring` tetrahedra (3-2, 4-4 and
+  /// general edge removal), if that raises the worst quality. The ring of
+  /// vertices around the edge is re-triangulated by the triangulation that
+  /// maximises its worst tetrahedron (dynamic programming over the ring's
+  /// polygon, O(n^3)); each triangle gives the tetrahedra on a and on b.
   bool try_edge_removal(Local_vertex a, Local_vertex b)
   {
     std::vector<Tetrahedron_id> ring_tets;
@@ -80,11 +92,11 @@ public:
       if(s_.tetrahedra.has_vertex(u, b))
         ring_tets.push_back(u);
     const std::size_t n = ring_tets.size();
-    if(n != 3 && n != 4)
+    if(n < 3 || n > max_ring)
       return false;
     // Each tetrahedron is (a, b, x, y) up to an even permutation: x -> y around the edge.
-    std::array<Local_vertex, 4> from{}, to{};
-    double before = 2;
+    std::array<Local_vertex, max_ring> from{}, to{};
+    double before = std::numeric_limits<double>::infinity();
     for(std::size_t i = 0; i < n; ++i) {
       const Tet& t = s_.tetrahedra[ring_tets[i]].v;
       before = (std::min)(before, quality(t));
@@ -99,7 +111,7 @@ public:
       to[i] = rest[1];
     }
     // The ring must close: the edge is interior.
-    std::array<Local_vertex, 4> ring{};
+    std::array<Local_vertex, max_ring> ring{};
     ring[0] = from[0];
     for(std::size_t i = 1; i <= n; ++i) {
       std::size_t j = 0;
@@ -113,31 +125,52 @@ public:
       } else
         ring[i] = to[j];
     }
-    std::vector<Tet> best;
-    double best_quality = before;
-    auto consider = [&](std::vector<Tet> created) {
-      if(improves(created.begin(), created.end(), best_quality)) {
-        best_quality = worst(created.begin(), created.end());
-        best = std::move(created);
+    // best[i][j]: the worst tetrahedron of the best triangulation of the sub-polygon ring[i..j].
+    const double none = std::numeric_limits<double>::infinity();
+    double best[max_ring][max_ring];
+    std::size_t apex[max_ring][max_ring] = {};
+    for(std::size_t i = 0; i + 1 < n; ++i)
+      best[i][i + 1] = none;
+    for(std::size_t length = 2; length < n; ++length)
+      for(std::size_t i = 0; i + length < n; ++i) {
+        const std::size_t j = i + length;
+        best[i][j] = -none;
+        for(std::size_t k = i + 1; k < j; ++k) {
+          const double q = (std::min)({best[i][k], best[k][j], quality({{ring[i], ring[k], ring[j], b}}),
+                                       quality({{ring[i], ring[j], ring[k], a}})});
+          if(q > best[i][j]) {
+            best[i][j] = q;
+            apex[i][j] = k;
+          }
+        }
       }
-    };
-    if(n == 3)
-      consider({{{ring[0], ring[1], ring[2], b}}, {{ring[0], ring[2], ring[1], a}}});
-    else
-      for(std::size_t o = 0; o < 2; ++o) {
-        const Local_vertex r0 = ring[o], r1 = ring[o + 1], r2 = ring[o + 2], r3 = ring[(o + 3) % 4];
-        consider({{{r0, r1, r2, b}}, {{r0, r2, r1, a}}, {{r0, r2, r3, b}}, {{r0, r3, r2, a}}});
-      }
-    if(best.empty())
+    if(!(best[0][n - 1] > before))
+      return false;
+    std::vector<Tet> created;
+    std::vector<std::array<std::size_t, 2>> pending{{{0, n - 1}}};
+    while(!pending.empty()) {
+      const std::size_t i = pending.back()[0], j = pending.back()[1];
+      pending.pop_back();
+      if(j < i + 2)
+        continue;
+      const std::size_t k = apex[i][j];
+      created.push_back({{ring[i], ring[k], ring[j], b}});
+      created.push_back({{ring[i], ring[j], ring[k], a}});
+      pending.push_back({{i, k}});
+      pending.push_back({{k, j}});
+    }
+    if(!improves(created.begin(), created.end(), before))
       return false;
     for(Tetrahedron_id u : ring_tets)
       s_.tetrahedra.remove(u);
-    for(const Tet& c : best)
+    for(const Tet& c : created)
       s_.tetrahedra.add(c);
     if(n == 3)
       ++s_.report.number_of_flips_3_2;
-    else
+    else if(n == 4)
       ++s_.report.number_of_flips_4_4;
+    else
+      ++s_.report.number_of_edge_removals;
     return true;
   }
 
@@ -159,13 +192,13 @@ private:
   template <class It>
   double worst(It begin, It end) const
   {
-    double q = 2;
+    double q = std::numeric_limits<double>::infinity();
     for(It it = begin; it != end; ++it)
       q = (std::min)(q, quality(*it));
     return q;
   }
 
-  // All positive (exact) and a worst quality above `before`.
+  // All positive (exact), none flat to the precision of its coordinates, and a worst quality above `before`.
   template <class It>
   bool improves(It begin, It end, double before) const
   {
@@ -173,6 +206,10 @@ private:
       return false;
     for(It it = begin; it != end; ++it) {
       const Tet& t = *it;
+      if(measure_ != Shape_measure::mean_ratio &&
+         !(mean_ratio(Vector3::of(s_.points[t[0]]), Vector3::of(s_.points[t[1]]), Vector3::of(s_.points[t[2]]),
+                      Vector3::of(s_.points[t[3]])) >= numerically_flat_quality))
+        return false;
       if(CGAL::orientation(s_.points[t[0]], s_.points[t[1]], s_.points[t[2]], s_.points[t[3]]) != CGAL::POSITIVE)
         return false;
     }
@@ -180,6 +217,7 @@ private:
   }
 
   Fill_state<GT>& s_;
+  Shape_measure measure_ = Shape_measure::mean_ratio;
 };
 
 } // namespace internal

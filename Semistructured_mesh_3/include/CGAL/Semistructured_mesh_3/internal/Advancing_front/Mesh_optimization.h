@@ -4,8 +4,12 @@
 //
 // Quality improvement after the fill: each pass flips around the poor
 // tetrahedra (slivers first: the mean ratio is near zero for them), then
-// smooths every interior vertex, then flips again. Front vertices and faces
-// never change.
+// smooths every interior vertex, then flips again. A last pass works on the
+// tetrahedra with a small dihedral angle, by that angle: the mean ratio ranks
+// some of them (wedges, caps next to a fixed front) fair, and its flips and
+// moves may leave them as they are; where neither flips nor moves help (four
+// vertices on the front), a new vertex replaces the tetrahedron and its
+// neighbours. Front vertices and faces never change.
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_MESH_OPTIMIZATION_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_MESH_OPTIMIZATION_H
@@ -13,6 +17,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Fill_state.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Flips.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Smoothing.h>
+#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Vertex_insertion.h>
 
 #include <algorithm>
 #include <utility>
@@ -30,8 +35,10 @@ public:
   static constexpr double poor_quality = 0.5;
   /// The interior vertices of tetrahedra with a mean ratio below this get smoothed.
   static constexpr double fair_quality = 0.7;
+  /// Tetrahedra with a dihedral angle below this (degrees) get the last pass.
+  static constexpr double small_dihedral_angle = 20.0;
 
-  explicit Mesh_optimization(Fill_state<GT>& s) : s_(s), flips_(s), smoothing_(s) {}
+  explicit Mesh_optimization(Fill_state<GT>& s) : s_(s), flips_(s), smoothing_(s), insertion_(s) {}
 
   void run(int passes)
   {
@@ -56,22 +63,60 @@ public:
       if(flipped + moved + flipped_again == 0)
         break;
     }
+    if(passes > 0)
+      raise_small_dihedral_angles(passes);
   }
 
 private:
-  std::size_t flip_poor_tetrahedra()
+  // Flips around each tetrahedron with a dihedral angle under `small_dihedral_angle`, worst
+  // first, then moves its interior vertices, then inserts a vertex where it is still small;
+  // every change raises the least dihedral angle of the tetrahedra it touches.
+  void raise_small_dihedral_angles(int passes)
   {
-    std::vector<std::pair<double, Tetrahedron_id>> poor;
+    flips_.set_measure(Shape_measure::min_dihedral_angle);
+    smoothing_.set_measure(Shape_measure::min_dihedral_angle);
+    for(int pass = 0; pass < passes; ++pass) {
+      std::size_t changes = flip_around(tetrahedra_below(small_dihedral_angle));
+      std::vector<Local_vertex> to_smooth;
+      for(const auto& entry : tetrahedra_below(small_dihedral_angle))
+        for(Local_vertex u : s_.tetrahedra[entry.second].v)
+          if(!s_.is_input_vertex(u))
+            to_smooth.push_back(u);
+      std::sort(to_smooth.begin(), to_smooth.end());
+      to_smooth.erase(std::unique(to_smooth.begin(), to_smooth.end()), to_smooth.end());
+      for(Local_vertex v : to_smooth)
+        changes += smoothing_.smooth_vertex(v);
+      for(const auto& entry : tetrahedra_below(small_dihedral_angle))
+        if(s_.tetrahedra[entry.second].alive)
+          changes += insertion_.try_insert(entry.second);
+      s_.tetrahedra.compact();
+      if(changes == 0)
+        break;
+    }
+    flips_.set_measure(Shape_measure::mean_ratio);
+    smoothing_.set_measure(Shape_measure::mean_ratio);
+  }
+
+  // The live tetrahedra whose quality, by the flips' measure, is below `bound`, worst first.
+  std::vector<std::pair<double, Tetrahedron_id>> tetrahedra_below(double bound) const
+  {
+    std::vector<std::pair<double, Tetrahedron_id>> found;
     for(Tetrahedron_id t = 0; t < s_.tetrahedra.number_of_slots(); ++t)
       if(s_.tetrahedra[t].alive) {
         const double q = flips_.quality(s_.tetrahedra[t].v);
-        if(q < poor_quality)
-          poor.push_back({q, t});
+        if(q < bound)
+          found.push_back({q, t});
       }
-    std::sort(poor.begin(), poor.end());
+    std::sort(found.begin(), found.end());
+    return found;
+  }
+
+  // Edge removals, then 2-3 flips, on each listed tetrahedron still alive; returns the number of flips.
+  std::size_t flip_around(const std::vector<std::pair<double, Tetrahedron_id>>& listed)
+  {
     std::size_t flips = 0;
     static const int edge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-    for(const auto& entry : poor) {
+    for(const auto& entry : listed) {
       const Tetrahedron_id t = entry.second;
       if(!s_.tetrahedra[t].alive)
         continue;
@@ -87,9 +132,12 @@ private:
     return flips;
   }
 
+  std::size_t flip_poor_tetrahedra() { return flip_around(tetrahedra_below(poor_quality)); }
+
   Fill_state<GT>& s_;
   Flips<GT> flips_;
   Smoothing<GT> smoothing_;
+  Vertex_insertion<GT> insertion_;
 };
 
 } // namespace internal

@@ -6,7 +6,8 @@
 // goes towards the mean of the ideal apexes of the faces of its star (each the
 // apex of the regular tetrahedron on that face), or failing that towards the
 // mean of its neighbours, and the move is kept only if every tetrahedron of its
-// star stays positive (exact orientation) and the worst of them improves.
+// star stays positive (exact orientation) and the worst of them improves (by
+// mean ratio or least dihedral angle: see Shape_measure).
 // Moving a vertex inside its fixed star keeps the mesh a valid complex.
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_SMOOTHING_H
@@ -17,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -30,6 +32,8 @@ public:
   using Point_3 = typename GT::Point_3;
 
   explicit Smoothing(Fill_state<GT>& s) : s_(s) {}
+
+  void set_measure(Shape_measure m) { measure_ = m; }
 
   /// Moves vertex `v` if that improves its star; returns whether it moved.
   bool smooth_vertex(Local_vertex v)
@@ -86,13 +90,13 @@ private:
 
   double worst_with(Local_vertex v, const Vector3& q) const
   {
-    double worst = 2;
+    double worst = std::numeric_limits<double>::infinity();
     for(Tetrahedron_id t : s_.tetrahedra.around(v)) {
       const auto& tv = s_.tetrahedra[t].v;
       Vector3 p[4];
       for(int i = 0; i < 4; ++i)
         p[i] = tv[std::size_t(i)] == v ? q : Vector3::of(s_.points[tv[std::size_t(i)]]);
-      worst = (std::min)(worst, mean_ratio(p[0], p[1], p[2], p[3]));
+      worst = (std::min)(worst, shape_quality(measure_, p[0], p[1], p[2], p[3]));
     }
     return worst;
   }
@@ -111,6 +115,7 @@ private:
   }
 
   Fill_state<GT>& s_;
+  Shape_measure measure_ = Shape_measure::mean_ratio;
 };
 
 } // namespace internal

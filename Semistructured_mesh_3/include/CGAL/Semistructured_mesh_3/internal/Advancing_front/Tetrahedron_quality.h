@@ -71,6 +71,27 @@ inline std::array<double, 6> dihedral_angles(const Vector3& p0, const Vector3& p
   return angles;
 }
 
+/// The smallest of the six dihedral angles, in degrees; negative for an
+/// inverted or flat tetrahedron, so that it ranks below every valid shape.
+inline double min_dihedral_angle(const Vector3& p0, const Vector3& p1, const Vector3& p2, const Vector3& p3)
+{
+  const double six_volume = (p1 - p0).dot((p2 - p0).cross(p3 - p0));
+  if(!(six_volume > 0))
+    return -1;
+  const auto angles = dihedral_angles(p0, p1, p2, p3);
+  return *std::min_element(angles.begin(), angles.end());
+}
+
+/// What the optimisation raises: the worst mean ratio (the shape as a whole),
+/// or the worst dihedral angle (slivers, caps and wedges that the mean ratio
+/// ranks fair enough).
+enum class Shape_measure { mean_ratio, min_dihedral_angle };
+
+inline double shape_quality(Shape_measure m, const Vector3& p0, const Vector3& p1, const Vector3& p2, const Vector3& p3)
+{
+  return m == Shape_measure::mean_ratio ? mean_ratio(p0, p1, p2, p3) : min_dihedral_angle(p0, p1, p2, p3);
+}
+
 } // namespace internal
 } // namespace Semistructured_mesh_3
 } // namespace CGAL
