@@ -1,8 +1,8 @@
 // Every gallery case meshed end to end by `ssmesh mesh` with its default
 // options, hybrid and --tets-only, written as an OpenFOAM case: ssmesh's own
 // exact check passes, and OpenFOAM's checkMesh, an independent judge, says
-// "Mesh OK." with the cell counts ssmesh reported. The cases too slow for the
-// suite (wing_pylon_nacelle) are run by benchmark/gallery_end_to_end.py.
+// "Mesh OK." with the cell counts ssmesh reported. benchmark/gallery_end_to_end.py
+// runs the same and tabulates the figures.
 #include "run_command.h"
 
 #include <gtest/gtest.h>
@@ -87,7 +87,7 @@ INSTANTIATE_TEST_SUITE_P(Gallery, GalleryEndToEnd, testing::ValuesIn([] {
                            std::vector<Gallery_run> runs;
                            for(const char* name : {"box_cylinder", "leaned_cylinder", "flat_plate", "cylinder_slab",
                                                    "annular_cascade", "turbine_vane", "half_nacelle", "transition_duct",
-                                                   "lobed_mixer"})
+                                                   "lobed_mixer", "wing_pylon_nacelle"})
                              for(bool tets_only : {false, true})
                                runs.push_back({name, tets_only});
                            return runs;

@@ -181,4 +181,67 @@ TEST(SsmeshCli, MeshNamesBadOptionsWithExitCodeTwo)
   const Cli_run growth = ssmesh("mesh gallery:box_cylinder --growth 7 -o " + output_file("never.msh"));
   EXPECT_EQ(growth.exit_code, 2);
   EXPECT_TRUE(contains(growth.output, "--growth")) << growth.output;
+  const Cli_run no_size = ssmesh("mesh gallery:box_cylinder --patch-size floor -o " + output_file("never.msh"));
+  EXPECT_EQ(no_size.exit_code, 2);
+  EXPECT_TRUE(contains(no_size.output, "NAME=SIZE")) << no_size.output;
+  const Cli_run unknown = ssmesh("mesh gallery:box_cylinder --patch-size wing=0.1 -o " + output_file("never.msh"));
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_TRUE(contains(unknown.output, "wing")) << unknown.output;
+  std::ofstream(config) << "{\"patch_sizes\": {\"floor\": -1}}\n";
+  const Cli_run negative = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + output_file("never.msh"));
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_TRUE(contains(negative.output, "patch_sizes.floor")) << negative.output;
+  EXPECT_FALSE(std::ifstream(output_file("never.msh")).good());
+}
+
+// A patch size from the command line or the config changes that patch only.
+TEST(SsmeshCli, MeshTakesPatchSizes)
+{
+  auto triangles = [](const std::string& text) {
+    const std::size_t at = text.find(" surface triangles");
+    const std::size_t start = text.rfind(' ', at - 1);
+    return at == std::string::npos ? -1L : std::stol(text.substr(start + 1, at - start - 1));
+  };
+  const std::string out = output_file("patch_size_surface.vtp");
+  const Cli_run plain = ssmesh("mesh gallery:box_cylinder --stop-after surface -o " + out);
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const Cli_run finer = ssmesh("mesh gallery:box_cylinder --stop-after surface --patch-size cylinder=0.05 -o " + out);
+  ASSERT_EQ(finer.exit_code, 0) << finer.output;
+  EXPECT_GT(triangles(finer.output), triangles(plain.output)) << plain.output << finer.output;
+  const std::string config = output_file("patch_sizes.json");
+  std::ofstream(config) << "{\"patch_sizes\": {\"cylinder\": 0.05}}\n";
+  const Cli_run configured = ssmesh("mesh gallery:box_cylinder --stop-after surface --config " + config + " -o " + out);
+  ASSERT_EQ(configured.exit_code, 0) << configured.output;
+  EXPECT_EQ(triangles(configured.output), triangles(finer.output)) << configured.output;
+}
+
+// wing_pylon_nacelle's bodies are a tenth of its farfield box: with the
+// bounding-box size the surface cannot be meshed; the case carries its own
+// sizing, which `ssmesh surface` takes when none is given.
+TEST(SsmeshCli, SurfaceUsesTheGalleryCaseSizing)
+{
+  const std::string out = output_file("wing_pylon_nacelle.vtp");
+  std::remove(out.c_str());
+  const Cli_run run = ssmesh("surface gallery:wing_pylon_nacelle -o " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_TRUE(contains(run.output, "closed / manifold               yes / yes")) << run.output;
+  EXPECT_TRUE(contains(run.output, "self-intersections              none")) << run.output;
+  EXPECT_TRUE(contains(run.output, "B-rep edges kept as chains      19 of 19")) << run.output;
+  EXPECT_TRUE(std::ifstream(out).good());
+}
+
+// An invalid surface mesh is reported, never written.
+TEST(SsmeshCli, SurfaceDoesNotWriteAnInvalidMesh)
+{
+  const std::string out = output_file("invalid_surface.vtp");
+  std::remove(out.c_str());
+  // the bounding-box size everywhere: remeshing folds the wing (chord 1) at edges of 0.65
+  std::string sizes;
+  for(const char* patch : {"wing", "pylon", "nacelle", "centerbody", "symmetry"})
+    sizes += std::string(" --patch-size ") + patch + "=0.65";
+  const Cli_run run = ssmesh("surface gallery:wing_pylon_nacelle --mesher remesh --size 0.65" + sizes + " -o " + out);
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_TRUE(contains(run.output, "not valid")) << run.output;
+  EXPECT_TRUE(contains(run.output, "not written")) << run.output;
+  EXPECT_FALSE(std::ifstream(out).good());
 }

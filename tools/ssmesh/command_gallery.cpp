@@ -36,6 +36,17 @@ void print_case(const SSM::Gallery_case& c, std::ostream& out)
   out << c.name << "\n    " << c.description << "\n";
   out << "    patches: " << joined(c.patch_names) << "\n";
   out << "    viscous: " << joined(c.viscous_patches) << "\n";
+  if(c.edge_length > 0 || !c.patch_edge_lengths.empty() || c.first_layer_height > 0) {
+    // the case's own sizing, which `ssmesh surface` and `ssmesh mesh` take unless given others
+    out << "    sizing:";
+    if(c.edge_length > 0)
+      out << " size " << number(c.edge_length);
+    for(const auto& [patch, length] : c.patch_edge_lengths)
+      out << ", " << patch << " " << number(length);
+    if(c.first_layer_height > 0)
+      out << "; first layer height " << number(c.first_layer_height);
+    out << "\n";
+  }
   out << "    parameters:\n";
   for(const SSM::Gallery_parameter& p : c.parameters)
     out << "      " << p.name << " = " << number(p.default_value) << "  [" << number(p.min_value) << ", "

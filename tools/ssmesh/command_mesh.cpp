@@ -5,6 +5,7 @@
 // thickness as point data. Options come from the command line and from a JSON
 // config (global and per-patch layer settings); the command line wins.
 #include "commands.h"
+#include "options.h"
 
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
@@ -40,15 +41,6 @@ namespace {
 
 namespace SSM = CGAL::Semistructured_mesh_3;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-double number(const std::string& option, const std::string& text)
-{
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if(text.empty() || *end != '\0' || !std::isfinite(value))
-    throw SSM::Input_error("option " + option + " needs a number, not '" + text + "'");
-  return value;
-}
 
 std::vector<std::string> split_names(const std::string& list)
 {
@@ -96,6 +88,7 @@ struct Settings
   double first_height = 0; // 0: 1e-3 of the bounding box diagonal
   double growth = 1.2;
   double size = 0; // 0: the surface mesher's default
+  std::map<std::string, double> patch_sizes; // surface edge lengths by patch name
   bool tets_only = false;
   std::map<std::string, SSM::Layer_spec> patch_specs; // a field left at 0: the global value
 };
@@ -123,7 +116,7 @@ double ratio(const std::string& where, double value)
 
 /// Reads a JSON config:
 /// { "viscous": ["floor", "cylinder"] (or "floor,cylinder"), "layers": 10, "first_height": 1e-3,
-///   "growth": 1.2, "size": 0.05, "tets_only": false,
+///   "growth": 1.2, "size": 0.05, "patch_sizes": { "cylinder": 0.02 }, "tets_only": false,
 ///   "patches": { "cylinder": { "first_height": 5e-4, "growth": 1.15, "layers": 12 },
 ///                "floor": { "thickness": 0.02 } } }
 /// (per patch: "layers" or "thickness", the total height the number of layers is chosen for)
@@ -165,6 +158,14 @@ void read_config(const std::string& file, Settings& settings)
       settings.growth = ratio(where, number(node, key));
     else if(key == "size")
       settings.size = positive(where, number(node, key));
+    else if(key == "patch_sizes") {
+      for(const auto& [patch, value] : node) {
+        if(patch.empty())
+          throw SSM::Input_error(where + " needs an object of patch names and sizes");
+        const std::string name = "patch_sizes." + patch;
+        settings.patch_sizes[patch] = positive("config " + file + ": key '" + name + "'", number(value, name));
+      }
+    }
     else if(key == "tets_only") {
       const std::string text = node.get_value<std::string>();
       if(text != "true" && text != "false")
@@ -197,7 +198,7 @@ void read_config(const std::string& file, Settings& settings)
       }
     } else
       throw SSM::Input_error("config " + file + ": unknown key '" + key +
-                             "' (known: viscous, layers, first_height, growth, size, tets_only, patches)");
+                             "' (known: viscous, layers, first_height, growth, size, patch_sizes, tets_only, patches)");
   }
 }
 
@@ -349,6 +350,11 @@ int run_mesh(const Arguments& args)
     } else if(a == "--size") {
       const double h = positive("option --size", number(a, value_of(i)));
       overrides.push_back([h](Settings& s) { s.size = h; });
+    } else if(a == "--patch-size") {
+      const std::string spec = value_of(i);
+      std::map<std::string, double> sizes;
+      add_patch_size(spec, sizes);
+      overrides.push_back([sizes](Settings& s) { s.patch_sizes[sizes.begin()->first] = sizes.begin()->second; });
     } else if(a == "--tets-only")
       overrides.push_back([](Settings& s) { s.tets_only = true; });
     else if(a == "--config")
@@ -384,13 +390,13 @@ int run_mesh(const Arguments& args)
   const bool from_gallery = input.rfind("gallery:", 0) == 0;
   const SSM::Tagged_surface_mesh<K> surface =
     from_gallery ? SSM::make_gallery_surface<K>(input) : SSM::IO::read_tagged_surface<K>(input);
-  if(!viscous_given && from_gallery) {
-    const std::string name = input.substr(8, input.find('?') == std::string::npos ? std::string::npos
-                                                                                   : input.find('?') - 8);
-    for(const SSM::Gallery_case& c : SSM::gallery_cases())
-      if(c.name == name)
-        settings.viscous = c.viscous_patches;
-  }
+  // a gallery case's own viscous patches and sizing, where the user gave none
+  const SSM::Gallery_case* gallery = gallery_case_of(input);
+  if(!viscous_given && gallery != nullptr)
+    settings.viscous = gallery->viscous_patches;
+  apply_gallery_sizing(gallery, settings.size, settings.patch_sizes);
+  if(settings.first_height == 0 && gallery != nullptr)
+    settings.first_height = gallery->first_layer_height;
   const SSM::Brep<K> brep(surface);
   if(settings.first_height == 0)
     settings.first_height = 1e-3 * brep.bbox_diagonal();
@@ -400,7 +406,7 @@ int run_mesh(const Arguments& args)
 
   if(stop_after == "surface" || stop_after == "layers") {
     const SSM::Classified_surface_mesh<K> surface_mesh =
-      SSM::mesh_surface(brep, P::target_edge_length(settings.size));
+      SSM::mesh_surface(brep, P::target_edge_length(settings.size, P::patch_edge_lengths(settings.patch_sizes)));
     std::cout << input << ": " << surface_mesh.number_of_faces() << " surface triangles\n";
     if(stop_after == "layers") {
       if(settings.viscous.empty())
@@ -426,7 +432,10 @@ int run_mesh(const Arguments& args)
                 P::growth_ratio(settings.growth,
                                 P::patch_layer_specs(settings.patch_specs,
                                                      P::target_edge_length(
-                                                       settings.size, P::tetrahedra_only(settings.tets_only)))))))
+                                                       settings.size,
+                                                       P::patch_edge_lengths(
+                                                         settings.patch_sizes,
+                                                         P::tetrahedra_only(settings.tets_only))))))))
             .visitor(std::ref(progress)));
   // what the layers achieved, per patch: cells kept and removed by reason, coverage, thickness, worst quality
   if(!result.viscous_patches.empty())
@@ -439,12 +448,12 @@ int run_mesh(const Arguments& args)
 
 const Registration registration(
   "mesh", {"mesh INPUT -o OUT [--viscous P1,P2] [--layers N] [--first-height H] [--growth R] [--size S]\n"
-           "          [--tets-only] [--config FILE.json] [--stop-after surface|layers]",
+           "          [--patch-size NAME=S ...] [--tets-only] [--config FILE.json] [--stop-after surface|layers]",
            "mesh a tagged surface file or gallery:NAME end to end: prism layers on the viscous patches (a gallery "
-           "case's by default), tetrahedra elsewhere, checked exactly before it is written (.vtu .msh .su2 .mesh); "
+           "case's by default, with its sizing if it has one), tetrahedra elsewhere, checked exactly before it is written (.vtu .msh .su2 .mesh); "
            "no viscous patch or --layers 0: tetrahedra alone; --tets-only splits the prisms; the JSON config gives "
-           "viscous, layers, first_height, growth, size, tets_only and per-patch {first_height, growth, layers or "
-           "thickness}; "
+           "viscous, layers, first_height, growth, size, patch_sizes {NAME: S}, tets_only and per-patch "
+           "{first_height, growth, layers or thickness}; "
            "exit 1 if no valid mesh could be made",
            &run_mesh});
 

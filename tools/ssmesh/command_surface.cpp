@@ -3,6 +3,7 @@
 // and a summary table (patches, edges, corners, triangles, angles, distance
 // to the reference).
 #include "commands.h"
+#include "options.h"
 
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
@@ -26,15 +27,6 @@ namespace {
 namespace SSM = CGAL::Semistructured_mesh_3;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-double positive_number(const std::string& option, const std::string& text)
-{
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if(text.empty() || *end != '\0' || !std::isfinite(value) || value <= 0)
-    throw SSM::Input_error("option " + option + " needs a positive number, not '" + text + "'");
-  return value;
-}
-
 int run_surface(const Arguments& args)
 {
   std::string input, output, mesher = "mesh3";
@@ -54,11 +46,7 @@ int run_surface(const Arguments& args)
     else if(a == "--size")
       size = positive_number(a, value_of(i));
     else if(a == "--patch-size") {
-      const std::string& spec = value_of(i);
-      const std::size_t eq = spec.find('=');
-      if(eq == std::string::npos || eq == 0)
-        throw SSM::Input_error("option --patch-size needs NAME=SIZE, not '" + spec + "'");
-      patch_sizes[spec.substr(0, eq)] = positive_number("--patch-size " + spec.substr(0, eq), spec.substr(eq + 1));
+      add_patch_size(value_of(i), patch_sizes);
     } else if(a == "--curvature-tolerance")
       curvature_tolerance = positive_number(a, value_of(i));
     else if(a == "--sharp-angle")
@@ -89,6 +77,7 @@ int run_surface(const Arguments& args)
   const SSM::Tagged_surface_mesh<K> surface =
     from_gallery ? SSM::make_gallery_surface<K>(input) : SSM::IO::read_tagged_surface<K>(input, requirements);
   const SSM::Brep<K> brep(surface, brep_options);
+  apply_gallery_sizing(gallery_case_of(input), size, patch_sizes);
   const auto np = SSM::parameters::target_edge_length(
     size, SSM::parameters::patch_edge_lengths(patch_sizes, SSM::parameters::curvature_tolerance(curvature_tolerance)));
   const SSM::Classified_surface_mesh<K> mesh =
@@ -96,17 +85,20 @@ int run_surface(const Arguments& args)
       ? SSM::mesh_surface(brep, SSM::parameters::surface_mesher(SSM::Isotropic_remeshing_tag(), np))
       : SSM::mesh_surface(brep, SSM::parameters::surface_mesher(SSM::Mesh_3_tag(), np));
   timer.stop();
-  SSM::IO::write_surface_mesh(output, mesh);
 
   const SSM::Surface_mesh_quality quality = SSM::measure_surface_mesh_quality(mesh, brep);
-  std::cout << "surface mesh of " << input << " -> " << output << " (" << (mesher == "remesh" ? "PMP remeshing" : "Mesh_3")
-            << ", " << timer.time() << " s)\n";
+  std::cout << "surface mesh of " << input << " (" << (mesher == "remesh" ? "PMP remeshing" : "Mesh_3") << ", "
+            << timer.time() << " s)\n";
   SSM::print_surface_mesh_quality(std::cout, quality);
   const bool valid = quality.closed && quality.manifold && !quality.self_intersecting &&
                      quality.preserved_edges == quality.edges && quality.misclassified_vertices == 0;
-  if(!valid)
-    std::cerr << "ssmesh surface: the surface mesh is not valid (see the table)\n";
-  return valid ? 0 : 1;
+  if(!valid) {
+    std::cerr << "ssmesh surface: the surface mesh is not valid (see the table); " << output << " not written\n";
+    return 1;
+  }
+  SSM::IO::write_surface_mesh(output, mesh);
+  std::cout << "wrote " << output << "\n";
+  return 0;
 }
 
 const Registration registration("surface",

@@ -10,6 +10,7 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_GALLERY_CASE_H
 #define CGAL_SEMISTRUCTURED_MESH_3_GALLERY_CASE_H
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,13 @@ struct Gallery_case
   /// order. A parameter may change them (documented with the parameter, e.g.
   /// `half=1` turns a side into `symmetry`).
   std::vector<std::string> patch_names;
+  /// Sizing fit for the default parameters, where the size and first layer
+  /// height derived from the bounding box do not fit (a model whose parts are
+  /// much smaller than the box around them). `ssmesh` uses it unless told
+  /// otherwise; 0 or empty: the derived default.
+  double edge_length = 0;
+  std::map<std::string, double> patch_edge_lengths; ///< by patch name
+  double first_layer_height = 0;
 };
 
 } // namespace Semistructured_mesh_3

@@ -12,6 +12,7 @@
 
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/internal/describe_point.h>
 
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -24,6 +25,7 @@
 #include <map>
 #include <ostream>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -50,6 +52,8 @@ struct Surface_mesh_quality
   /// B-rep edges found as one chain of mesh edges from their start to their
   /// end vertex (or one loop), between the right surfaces.
   std::size_t preserved_edges = 0;
+  /// The others, each named by its two surfaces and its end points.
+  std::vector<std::string> broken_edges;
   /// Vertices whose classification does not match the faces around them.
   std::size_t misclassified_vertices = 0;
   std::size_t triangles_per_patch_min = 0;
@@ -72,58 +76,54 @@ std::size_t number_of_non_manifold_vertices(const Mesh& mesh)
   return count;
 }
 
-/// Checks that the mesh edges classified on B-rep edge `e` form one chain
-/// from its start to its end vertex (or one loop) between its two surfaces.
+/// Checks that the mesh vertices on B-rep edge `e`, in the order of their
+/// arc length along it, are joined one to the next (and the first and last to
+/// its end vertices, or to each other around a loop) by mesh edges with the
+/// edge's two surfaces on their sides. Other mesh edges between vertices of
+/// the edge are chords across a face (across a thin wedge, say) and do not
+/// count for or against it.
 template <class K>
 bool edge_is_one_chain(const Brep<K>& brep, const Classified_surface_mesh<K>& out, std::size_t e)
 {
+  using vertex_descriptor = typename Classified_surface_mesh<K>::vertex_descriptor;
   const auto& mesh = out.mesh();
   const auto& edge = brep.edge(e);
-  auto on_edge = [&](typename Classified_surface_mesh<K>::vertex_descriptor v) {
+  const double length = edge.length;
+  std::vector<std::pair<double, vertex_descriptor>> chain;
+  vertex_descriptor start = mesh.null_vertex(), end = mesh.null_vertex();
+  for(auto v : mesh.vertices()) {
     const int d = out.dimension(v), i = out.entity(v);
-    return (d == 1 && i == int(e)) || (d == 0 && (i == edge.start_vertex || i == edge.end_vertex));
-  };
+    if(d == 1 && i == int(e))
+      chain.emplace_back(brep.arc_length_on_edge(e, mesh.point(v)), v);
+    else if(d == 0 && i == edge.start_vertex)
+      start = v;
+    if(d == 0 && i == edge.end_vertex)
+      end = v;
+  }
+  std::sort(chain.begin(), chain.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  if(edge.start_vertex >= 0) {
+    if(start == mesh.null_vertex() || end == mesh.null_vertex())
+      return false;
+    chain.insert(chain.begin(), {0., start});
+    chain.emplace_back(length, end);
+  } else if(chain.size() < 3)
+    return false; // a loop of fewer than three mesh edges
+  else
+    chain.push_back(chain.front()); // around the loop
+  if(chain.size() < 2 || (chain.size() == 2 && start == end))
+    return false;
   const std::multiset<Patch_id> wanted{edge.surfaces[0], edge.surfaces[1]};
-  std::map<std::size_t, int> degree;
-  std::size_t count = 0;
-  for(auto me : mesh.edges()) {
-    const auto h = mesh.halfedge(me);
-    const auto a = mesh.source(h), b = mesh.target(h);
-    if(!on_edge(a) || !on_edge(b) || (out.dimension(a) == 0 && out.dimension(b) == 0 && edge.points.size() > 2 &&
-                                      out.entity(a) == out.entity(b)))
-      continue;
-    const auto o = mesh.opposite(h);
+  for(std::size_t k = 0; k + 1 < chain.size(); ++k) {
+    const auto found = CGAL::halfedge(chain[k].second, chain[k + 1].second, mesh);
+    if(!found.second)
+      return false;
+    const auto h = found.first, o = mesh.opposite(h);
     const std::multiset<Patch_id> sides{mesh.is_border(h) ? -1 : out.patch(mesh.face(h)),
                                         mesh.is_border(o) ? -1 : out.patch(mesh.face(o))};
     if(sides != wanted)
-      continue;
-    // a chord between two points of the edge across one surface has that surface on both sides
-    if(edge.surfaces[0] == edge.surfaces[1]) {
-      const auto m = CGAL::midpoint(mesh.point(a), mesh.point(b));
-      const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(brep.closest_point_on_edge(e, m), m)));
-      const double l = std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(a), mesh.point(b))));
-      if(d > 0.25 * l)
-        continue;
-    }
-    ++degree[std::size_t(a)];
-    ++degree[std::size_t(b)];
-    ++count;
-  }
-  if(count == 0)
-    return false;
-  std::size_t ends = 0;
-  for(const auto& [v, d] : degree) {
-    const bool is_end = out.dimension(typename Classified_surface_mesh<K>::vertex_descriptor(v)) == 0;
-    if(d == 1 && is_end)
-      ++ends;
-    else if(d != 2)
       return false;
   }
-  if(edge.start_vertex < 0)
-    return ends == 0 && degree.size() == count; // a single loop: as many vertices as edges
-  if(edge.start_vertex == edge.end_vertex)
-    return ends == 0 && degree.size() == count;
-  return ends == 2 && degree.size() == count + 1; // a path
+  return true;
 }
 
 } // namespace internal
@@ -202,8 +202,17 @@ Surface_mesh_quality measure_surface_mesh_quality(const Classified_surface_mesh<
   q.closed = CGAL::is_closed(mesh);
   q.manifold = internal::number_of_non_manifold_vertices(mesh) == 0;
   q.self_intersecting = PMP::does_self_intersect(mesh);
-  for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
-    q.preserved_edges += internal::edge_is_one_chain(brep, out, e) ? 1 : 0;
+  for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
+    if(internal::edge_is_one_chain(brep, out, e)) {
+      ++q.preserved_edges;
+      continue;
+    }
+    const auto& edge = brep.edge(e);
+    auto name = [&](Patch_id s) { return s >= 0 ? brep.surface(std::size_t(s)).name : std::string("(open)"); };
+    q.broken_edges.push_back("edge " + std::to_string(e) + " between " + name(edge.surfaces[0]) + " and " +
+                             name(edge.surfaces[1]) + " from " + internal::describe_point(edge.points.front()) +
+                             " to " + internal::describe_point(edge.points.back()));
+  }
   return q;
 }
 
@@ -228,6 +237,8 @@ inline void print_surface_mesh_quality(std::ostream& os, const Surface_mesh_qual
   row("closed / manifold", std::string(q.closed ? "yes" : "NO") + " / " + (q.manifold ? "yes" : "NO"));
   row("self-intersections", q.self_intersecting ? "YES" : "none");
   row("B-rep edges kept as chains", std::to_string(q.preserved_edges) + " of " + std::to_string(q.edges));
+  for(const std::string& e : q.broken_edges)
+    os << "    not a chain: " << e << "\n";
   os.flags(flags);
 }
 

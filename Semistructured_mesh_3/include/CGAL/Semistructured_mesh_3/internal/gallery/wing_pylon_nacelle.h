@@ -61,6 +61,13 @@ inline Gallery_case wing_pylon_nacelle_case()
                   {"resolution", 48, 12, 1000, "segments on each side of the wing section"}};
   c.viscous_patches = {"wing", "pylon", "nacelle", "centerbody"};
   c.patch_names = {"wing", "pylon", "nacelle", "centerbody", "inlet", "outlet", "symmetry", "farfield"};
+  // The bodies are a tenth of the farfield box or less (the bounding box
+  // default would put three edges around the wing section and layers
+  // thicker than the wing): sizes for the bodies, the box coarse.
+  c.edge_length = 0.5;
+  c.patch_edge_lengths = {{"wing", 0.05}, {"pylon", 0.03}, {"nacelle", 0.04}, {"centerbody", 0.04},
+                          {"symmetry", 0.2}};
+  c.first_layer_height = 5e-4;
   return c;
 }
 

@@ -1,0 +1,75 @@
+// Option parsing shared by the ssmesh commands: numbers, per-patch sizes, and
+// the built-in sizing of a gallery case.
+#ifndef SSMESH_OPTIONS_H
+#define SSMESH_OPTIONS_H
+
+#include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/Gallery_case.h>
+#include <CGAL/Semistructured_mesh_3/gallery.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <string>
+
+namespace ssmesh {
+
+/// The finite number `text` is, for `option` (named in the error otherwise).
+inline double number(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if(text.empty() || *end != '\0' || !std::isfinite(value))
+    throw CGAL::Semistructured_mesh_3::Input_error("option " + option + " needs a number, not '" + text + "'");
+  return value;
+}
+
+/// The positive finite number `text` is, for `option`.
+inline double positive_number(const std::string& option, const std::string& text)
+{
+  const double value = number(option, text);
+  if(!(value > 0))
+    throw CGAL::Semistructured_mesh_3::Input_error("option " + option + " needs a positive number, not '" + text +
+                                                   "'");
+  return value;
+}
+
+/// Adds `NAME=SIZE` (the value of `--patch-size`) to `sizes`.
+inline void add_patch_size(const std::string& spec, std::map<std::string, double>& sizes)
+{
+  const std::size_t eq = spec.find('=');
+  if(eq == std::string::npos || eq == 0)
+    throw CGAL::Semistructured_mesh_3::Input_error("option --patch-size needs NAME=SIZE, not '" + spec + "'");
+  sizes[spec.substr(0, eq)] = positive_number("--patch-size " + spec.substr(0, eq), spec.substr(eq + 1));
+}
+
+/// The gallery case an input names (`gallery:NAME` or `gallery:NAME?p=v...`),
+/// or null for a file.
+inline const CGAL::Semistructured_mesh_3::Gallery_case* gallery_case_of(const std::string& input)
+{
+  if(input.rfind("gallery:", 0) != 0)
+    return nullptr;
+  const std::string name = input.substr(8, input.find('?') == std::string::npos ? std::string::npos
+                                                                                : input.find('?') - 8);
+  for(const auto& c : CGAL::Semistructured_mesh_3::gallery_cases())
+    if(c.name == name)
+      return &c;
+  return nullptr;
+}
+
+/// The sizes to mesh with: the user's, else the gallery case's own (a patch
+/// size of the user's replaces the case's for that patch only).
+inline void apply_gallery_sizing(const CGAL::Semistructured_mesh_3::Gallery_case* gallery, double& size,
+                                 std::map<std::string, double>& patch_sizes)
+{
+  if(gallery == nullptr)
+    return;
+  if(size == 0)
+    size = gallery->edge_length;
+  for(const auto& [name, length] : gallery->patch_edge_lengths)
+    patch_sizes.emplace(name, length); // keeps the user's
+}
+
+} // namespace ssmesh
+
+#endif
