@@ -3,8 +3,8 @@
 # --tets-only), written as an OpenFOAM case and judged by OpenFOAM's
 # checkMesh; prints one table row per run (surface triangles, cells by type,
 # coverage, least dihedral angle, our exact check, checkMesh's verdict, time
-# per stage). Too slow for the test suite (the lobed mixer alone takes
-# minutes), so it lives here.
+# per stage). test_gallery_end_to_end asserts the same verdicts; this script
+# gathers the figures.
 #
 # Usage: gallery_end_to_end.py SSMESH WORK_DIR [CASE ...] [-- SSMESH_OPTIONS ...]
 # checkMesh must be on PATH (Debian's openfoam package; WM_PROJECT_DIR is set
