@@ -92,6 +92,6 @@ TEST_P(FillQuality, LeastDihedralAngleOfTheFillRisesAndTheMeshStaysValid)
 
 INSTANTIATE_TEST_SUITE_P(Gallery, FillQuality,
                          // without the last pass: 5.1, 8.9 and 5.6 degrees
-                         ::testing::Values(Case{"leaned_cylinder", 6.5}, Case{"annular_cascade", 12.0},
+                         ::testing::Values(Case{"leaned_cylinder", 9.0}, Case{"annular_cascade", 12.0},
                                            Case{"half_nacelle", 8.0}),
                          [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });

@@ -85,7 +85,8 @@ private:
       std::sort(to_smooth.begin(), to_smooth.end());
       to_smooth.erase(std::unique(to_smooth.begin(), to_smooth.end()), to_smooth.end());
       for(Local_vertex v : to_smooth)
-        changes += smoothing_.smooth_vertex(v);
+        for(int move = 0; move < 4 && smoothing_.smooth_vertex(v); ++move)
+          ++changes;
       for(const auto& entry : tetrahedra_below(small_dihedral_angle))
         if(s_.tetrahedra[entry.second].alive)
           changes += insertion_.try_insert(entry.second);

@@ -65,6 +65,8 @@ public:
       neighbours += 3;
     }
     const Vector3 targets[2] = {ideal_sum * (1.0 / double(star.size())), neighbour_sum * (1.0 / double(neighbours))};
+    if(measure_ == Shape_measure::min_dihedral_angle)
+      return move_to_best(v, p, before, targets[0], targets[1]);
     for(const Vector3& target : targets)
       for(double step : {1.0, 0.5, 0.25}) {
         const Vector3 q = p + (target - p) * step;
@@ -81,6 +83,54 @@ public:
   }
 
 private:
+  // By the least dihedral angle, the best of several moves: towards the two targets and
+  // towards the ideal apex over the face opposite `v` in the worst tetrahedron of its star
+  // (the one that decides), at four step lengths.
+  bool move_to_best(Local_vertex v, const Vector3& p, double before, const Vector3& ideal, const Vector3& mean)
+  {
+    Vector3 worst_apex = ideal;
+    double worst = std::numeric_limits<double>::infinity();
+    for(Tetrahedron_id t : s_.tetrahedra.around(v)) {
+      const auto& tv = s_.tetrahedra[t].v;
+      const double q = min_dihedral_angle(Vector3::of(s_.points[tv[0]]), Vector3::of(s_.points[tv[1]]),
+                                          Vector3::of(s_.points[tv[2]]), Vector3::of(s_.points[tv[3]]));
+      if(q < worst) {
+        worst = q;
+        int k = 0;
+        while(tv[std::size_t(k)] != v)
+          ++k;
+        const auto& f = Tetrahedron_store::face[opposite_face(k)];
+        const Vector3 a = Vector3::of(s_.points[tv[std::size_t(f[0])]]),
+                      b = Vector3::of(s_.points[tv[std::size_t(f[2])]]),
+                      c = Vector3::of(s_.points[tv[std::size_t(f[1])]]);
+        const Vector3 n = (b - a).cross(c - a);
+        const double length = n.length();
+        const double edge = ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0;
+        if(length > 0)
+          worst_apex = (a + b + c) * (1.0 / 3.0) + n * (std::sqrt(2.0 / 3.0) * edge / length);
+      }
+    }
+    const Vector3 targets[3] = {worst_apex, ideal, mean};
+    double best = before * 1.0001 + 1e-12;
+    Vector3 chosen;
+    bool found = false;
+    for(const Vector3& target : targets)
+      for(double step : {1.0, 0.5, 0.25, 0.125}) {
+        const Vector3 q = p + (target - p) * step;
+        const double quality = worst_with(v, q);
+        if(!(quality > best) || !all_positive_with(v, Point_3(q.x, q.y, q.z)))
+          continue;
+        best = quality;
+        chosen = q;
+        found = true;
+      }
+    if(!found)
+      return false;
+    s_.points[v] = Point_3(chosen.x, chosen.y, chosen.z);
+    ++s_.report.number_of_smoothing_moves;
+    return true;
+  }
+
   // Local face of a tetrahedron that does not contain local vertex k.
   static int opposite_face(int k)
   {

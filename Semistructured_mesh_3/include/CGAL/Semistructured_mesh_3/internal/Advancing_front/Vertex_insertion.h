@@ -5,10 +5,11 @@
 // Vertex insertion for the tetrahedra that flips and smoothing leave with a
 // small dihedral angle, typically one with its four vertices on the front (no
 // vertex to move, every flip worse): the tetrahedron and its neighbours across
-// its faces form a cavity, and a new vertex joined to every boundary face of
-// the cavity replaces them, if every new tetrahedron is positive (exact
-// orientation) and the worst dihedral angle of the cavity rises. The cavity's
-// boundary faces stay, so the front never changes.
+// its faces (one ring, or two) form a cavity, and a new vertex joined to every
+// boundary face of the cavity replaces them, if every new tetrahedron is
+// positive (exact orientation) and the worst dihedral angle of the cavity
+// rises. The cavity's boundary faces stay, so the front never changes (an
+// interior vertex the cavity encloses goes).
 //
 // Why exact positivity is enough: the new tetrahedra have the cavity's
 // boundary; if they are all positive they cover the cavity exactly once (the
@@ -44,20 +45,35 @@ public:
     smoothing_.set_measure(Shape_measure::min_dihedral_angle);
   }
 
-  /// Replaces tetrahedron `t` and its neighbours by the star of a new vertex,
-  /// if that raises their least dihedral angle; returns whether it did.
+  /// Replaces tetrahedron `t` and its neighbours (one ring across faces, else
+  /// two) by the star of a new vertex, if that raises their least dihedral
+  /// angle; returns whether it did.
   bool try_insert(Tetrahedron_id t)
   {
+    return try_insert(t, 1) || try_insert(t, 2);
+  }
+
+private:
+  bool try_insert(Tetrahedron_id t, int rings)
+  {
     std::vector<Tetrahedron_id> cavity{t};
-    const Tet v = s_.tetrahedra[t].v;
-    for(const auto& f : Tetrahedron_store::face) {
-      const Local_vertex a = v[std::size_t(f[0])], b = v[std::size_t(f[1])], c = v[std::size_t(f[2])];
-      for(Tetrahedron_id u : s_.tetrahedra.around(a))
-        if(u != t && s_.tetrahedra.has_vertex(u, b) && s_.tetrahedra.has_vertex(u, c)) {
-          cavity.push_back(u);
-          break;
+    std::size_t grown = 0;
+    for(int ring = 0; ring < rings; ++ring) {
+      const std::size_t end = cavity.size();
+      for(; grown < end; ++grown) {
+        const Tet w = s_.tetrahedra[cavity[grown]].v;
+        for(const auto& f : Tetrahedron_store::face) {
+          const Local_vertex a = w[std::size_t(f[0])], b = w[std::size_t(f[1])], c = w[std::size_t(f[2])];
+          for(Tetrahedron_id u : s_.tetrahedra.around(a))
+            if(u != cavity[grown] && s_.tetrahedra.has_vertex(u, b) && s_.tetrahedra.has_vertex(u, c)) {
+              if(std::find(cavity.begin(), cavity.end(), u) == cavity.end())
+                cavity.push_back(u);
+              break;
+            }
         }
+      }
     }
+    const Tet v = s_.tetrahedra[t].v;
     double before = std::numeric_limits<double>::infinity();
     for(Tetrahedron_id u : cavity)
       before = (std::min)(before, quality(s_.tetrahedra[u].v));
@@ -124,12 +140,11 @@ public:
       s_.tetrahedra.add({{base[0], base[1], base[2], apex}});
     ++s_.report.number_of_vertex_insertions;
     // The new vertex is free: move it to where its star is best.
-    for(int i = 0; i < 3 && smoothing_.smooth_vertex(apex); ++i) {
+    for(int move = 0; move < 8 && smoothing_.smooth_vertex(apex); ++move) {
     }
     return true;
   }
 
-private:
   double quality(const Tet& t) const
   {
     return min_dihedral_angle(Vector3::of(s_.points[t[0]]), Vector3::of(s_.points[t[1]]), Vector3::of(s_.points[t[2]]),
