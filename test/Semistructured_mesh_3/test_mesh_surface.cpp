@@ -13,6 +13,8 @@
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
 #include <CGAL/Semistructured_mesh_3/surface_mesh_quality.h>
 
+#include <CGAL/boost/graph/Euler_operations.h>
+
 #include "brep_test_shapes.h"
 
 #include <gtest/gtest.h>
@@ -65,8 +67,10 @@ void expect_valid_surface_mesh(const Classified& out, const Brep& brep, const st
   for(const auto& [vertex, count] : copies)
     EXPECT_EQ(count, 1) << what << ": B-rep vertex " << vertex;
   // Faces point out of the domain, like the reference: along the smooth normal
-  // of their surface, taken on the side of the wall (the sheet) their
-  // vertices lie on, not on the nearer side of a wall thinner than the face.
+  // of their surface at each of their vertices inside the surface (which lie
+  // on the reference, on their own side of a wall however thin: the centroid
+  // of a face next to a sharp trailing edge can be nearer the other side).
+  // A face with no such vertex is compared at its centroid.
   std::size_t against = 0;
   for(auto f : mesh.faces()) {
     const auto h = mesh.halfedge(f);
@@ -74,13 +78,15 @@ void expect_valid_surface_mesh(const Classified& out, const Brep& brep, const st
                 &c = mesh.point(mesh.target(mesh.next(h)));
     const K::Vector_3 n = CGAL::cross_product(b - a, c - a);
     const std::size_t surface = std::size_t(out.patch(f));
-    Point where = CGAL::centroid(a, b, c);
+    bool inner_vertex = false, agrees = true;
     for(auto v : CGAL::vertices_around_face(h, mesh))
       if(out.brep_dimension(v) == SSM::Brep_dimension::surface) {
-        where = brep.closest_point_on_sheet(brep.sheet_at(surface, mesh.point(v)), where);
-        break;
+        inner_vertex = true;
+        agrees = agrees && n * brep.normal(surface, mesh.point(v)) > 0;
       }
-    if(n * brep.normal(surface, where) <= 0)
+    if(!inner_vertex)
+      agrees = n * brep.normal(surface, CGAL::centroid(a, b, c)) > 0;
+    if(!agrees)
       ++against;
   }
   EXPECT_EQ(against, 0u) << what << ": faces against the reference orientation";
@@ -118,18 +124,23 @@ TEST_P(GalleryCase, MeshesConformingly)
   const Classified out = SSM::mesh_surface(
     brep, SSM::parameters::target_edge_length(size, SSM::parameters::curvature_tolerance(1e-3 * brep.bbox_diagonal())));
   expect_valid_surface_mesh(out, brep, GetParam());
+  // for the doc's figures (--gtest_output=xml)
+  const SSM::Surface_mesh_quality q = SSM::measure_surface_mesh_quality(out, brep);
+  RecordProperty("triangles", int(q.triangles));
+  RecordProperty("min_angle", std::to_string(q.min_angle));
+  RecordProperty("min_angle_off_corners", std::to_string(q.min_angle_away_from_corners));
 }
 
-// Known open work, left out until fixed: on wing_pylon_nacelle Mesh_3's
-// manifold refinement runs for minutes (below its vertex budget), and the
-// remeshing it would fall back to folds the nacelle wall; at these sizes
-// lobed_mixer's smallest angle off corners is 19.6 degrees (valid otherwise)
-// and half_nacelle's 17.2, with two faces against the reference orientation.
+// Known open work, left out until fixed: on wing_pylon_nacelle Mesh_3 leaves
+// non-manifold facets where sharp trailing edges meet a corner (the wing tip,
+// the pylon's foot on the nacelle), its manifold refinement does not resolve
+// them within its budget, and the remeshing it then falls back to collapses
+// the wing's root section: mesh_surface() refuses the result.
 std::vector<std::string> gallery_case_names()
 {
   std::vector<std::string> names;
   for(const SSM::Gallery_case& c : SSM::gallery_cases())
-    if(c.name != "lobed_mixer" && c.name != "wing_pylon_nacelle" && c.name != "half_nacelle")
+    if(c.name != "wing_pylon_nacelle")
       names.push_back(c.name);
   return names;
 }
@@ -256,6 +267,38 @@ TEST(MeshSurface, BadOptionsAreInputErrors)
   }
   const std::map<std::string, double> zero{{"floor", 0.0}};
   EXPECT_THROW(SSM::mesh_surface(brep, SSM::parameters::patch_edge_lengths(zero)), SSM::Input_error);
+}
+
+// The last check of mesh_surface() names what is wrong with a surface mesh
+// instead of returning it.
+TEST(MeshSurface, DefectsOfTheResultAreMeshingErrors)
+{
+  const Brep brep(brep_test::box(2));
+  const Classified good = SSM::mesh_surface(brep, SSM::parameters::target_edge_length(0.4));
+  EXPECT_NO_THROW(SSM::internal::check_surface_mesh(brep, good));
+
+  Classified open = good;
+  CGAL::Euler::remove_face(open.mesh().halfedge(*open.mesh().faces().begin()), open.mesh());
+  try {
+    SSM::internal::check_surface_mesh(brep, open);
+    ADD_FAILURE() << "a mesh with a hole was accepted";
+  } catch(const SSM::Meshing_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not closed"), std::string::npos) << e.what();
+  }
+
+  // A vertex of a B-rep edge taken for a surface vertex breaks the edge's chain.
+  Classified broken = good;
+  for(auto v : broken.mesh().vertices())
+    if(broken.dimension(v) == 1) {
+      broken.classify(v, SSM::Brep_dimension::surface, brep.edge(std::size_t(broken.entity(v))).surfaces[0]);
+      break;
+    }
+  try {
+    SSM::internal::check_surface_mesh(brep, broken);
+    ADD_FAILURE() << "a broken edge chain was accepted";
+  } catch(const SSM::Meshing_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not one chain"), std::string::npos) << e.what();
+  }
 }
 
 TEST(MeshSurface, WrittenFilesReadBack)

@@ -17,6 +17,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
 #include <CGAL/Semistructured_mesh_3/internal/remesh_brep_surfaces.h>
 #include <CGAL/Semistructured_mesh_3/internal/surface_sizing.h>
+#include <CGAL/Semistructured_mesh_3/surface_mesh_quality.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -69,6 +70,33 @@ struct Surface_mesher_engine<Mesh_3_tag, K>
   }
 };
 
+/// Throws `Meshing_error` naming the first defect of `out`: a border, a
+/// non-manifold vertex, crossing faces (exact PMP test), or a B-rep edge that
+/// is not one chain of mesh edges. Nothing invalid leaves `mesh_surface()`.
+template <class K>
+void check_surface_mesh(const Brep<K>& brep, const Classified_surface_mesh<K>& out)
+{
+  const auto& mesh = out.mesh();
+  for(auto h : mesh.halfedges())
+    if(mesh.is_border(h))
+      throw Meshing_error("surface meshing: the mesh is not closed (a border edge at (" +
+                          std::to_string(CGAL::to_double(mesh.point(mesh.target(h)).x())) + ", " +
+                          std::to_string(CGAL::to_double(mesh.point(mesh.target(h)).y())) + ", " +
+                          std::to_string(CGAL::to_double(mesh.point(mesh.target(h)).z())) + "))");
+  if(const std::size_t n = number_of_non_manifold_vertices(mesh))
+    throw Meshing_error("surface meshing: " + std::to_string(n) + " non-manifold vertices");
+  if(CGAL::Polygon_mesh_processing::does_self_intersect(mesh))
+    throw Meshing_error("surface meshing: faces cross each other (parts of the model thinner than the sizes?)");
+  for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
+    if(!edge_is_one_chain(brep, out, e)) {
+      const auto& edge = brep.edge(e);
+      auto name = [&](Patch_id s) { return s >= 0 ? brep.surface(std::size_t(s)).name : std::string("(border)"); };
+      throw Meshing_error("surface meshing: B-rep edge " + std::to_string(e) + " (between surfaces '" +
+                          name(edge.surfaces[0]) + "' and '" + name(edge.surfaces[1]) +
+                          "') is not one chain of mesh edges");
+    }
+}
+
 } // namespace internal
 
 /// \ingroup PkgSemistructuredMesh3Brep
@@ -118,7 +146,8 @@ struct Surface_mesher_engine<Mesh_3_tag, K>
 ///
 /// \throws Input_error for a length or tolerance that is not positive and
 ///         finite, or a patch name that does not exist.
-/// \throws Meshing_error if a B-rep edge did not come out as one chain of
+/// \throws Meshing_error if the result is not closed and manifold, has
+///         crossing faces, or a B-rep edge did not come out as one chain of
 ///         mesh edges. When Mesh_3's facets do not form a closed manifold
 ///         surface, or cross each other (parts of the model thinner than the
 ///         sizes), or its refinement needs far more vertices than the sizes
@@ -145,6 +174,7 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
                                                         Mesh_3_tag()))>;
   const std::vector<double> surface_lengths = internal::surface_edge_lengths(brep, sizing);
   Classified_surface_mesh<K> out;
+  std::string mesh_3_failure; // why Mesh_3's mesh was not taken, if it was not
   if constexpr(std::is_same_v<Mesher, Mesh_3_tag>) {
     // Mesh_3 can make non-manifold or crossing facets where the model is thinner
     // than the sizes; remeshing the reference keeps its topology, so it takes over.
@@ -154,19 +184,26 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
       // resolve; remeshing moves each vertex on its own side.
       if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
         throw Meshing_error("surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
-    } catch(const Meshing_error& mesh_3_failure) {
+    } catch(const Meshing_error& e) {
+      mesh_3_failure = e.what();
       try {
         out = internal::Surface_mesher_engine<Isotropic_remeshing_tag, K>::run(brep, surface_lengths, sizing,
                                                                                iterations);
       } catch(const Meshing_error& remeshing_failure) {
-        throw Meshing_error(std::string(mesh_3_failure.what()) + "; isotropic remeshing failed too: " +
-                            remeshing_failure.what());
+        throw Meshing_error(mesh_3_failure + "; isotropic remeshing failed too: " + remeshing_failure.what());
       }
     }
   } else {
     out = internal::Surface_mesher_engine<Mesher, K>::run(brep, surface_lengths, sizing, iterations);
   }
   internal::improve_surface_mesh(brep, out, 10);
+  try {
+    internal::check_surface_mesh(brep, out);
+  } catch(const Meshing_error& e) {
+    if(mesh_3_failure.empty())
+      throw;
+    throw Meshing_error(mesh_3_failure + "; isotropic remeshing failed too: " + e.what());
+  }
   return out;
 }
 

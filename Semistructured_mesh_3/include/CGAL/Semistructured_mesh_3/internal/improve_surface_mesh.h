@@ -7,9 +7,16 @@
 // neighbours, then back onto the B-rep entity: surface vertices on their
 // surface, edge vertices along their edge), each one kept only if it raises
 // the smallest angle of the triangles it touches and turns none of them by
-// more than 45 degrees. B-rep vertices and the chains of mesh edges on B-rep
-// edges are never changed, so the classification stays exact. Neither
-// remeshing nor Mesh_3 control the angles next to feature edges; this pass does.
+// more than 45 degrees. Where a triangle keeps an angle below 20 degrees off
+// B-rep vertices (next to a sharp edge, where Mesh_3 leaves thin fans), its
+// vertices and their neighbours are then moved by a pattern search that
+// maximises the smallest angle off B-rep vertices around each one: along the
+// edge for an edge vertex, in the tangent plane then back onto the surface
+// for a surface vertex, never onto the other side of a thin wall. Vertices of
+// good triangles are left alone (see search_pass()). B-rep vertices and the
+// chains of mesh edges on B-rep edges are never changed, so the
+// classification stays exact. Neither remeshing nor Mesh_3 control the
+// angles next to feature edges; this pass does.
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_IMPROVE_SURFACE_MESH_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_IMPROVE_SURFACE_MESH_H
@@ -22,6 +29,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -109,6 +118,12 @@ public:
     for(unsigned int r = 0; r < rounds; ++r) {
       const std::size_t flips = flip_pass();
       const std::size_t moves = smooth_pass();
+      if(flips == 0 && moves == 0)
+        break;
+    }
+    for(unsigned int r = 0; r < rounds; ++r) {
+      const std::size_t moves = search_pass();
+      const std::size_t flips = flip_pass();
       if(flips == 0 && moves == 0)
         break;
     }
@@ -217,6 +232,142 @@ private:
         ++moves;
       else
         mesh_.point(v) = old;
+    }
+    return moves;
+  }
+
+  struct Star_quality
+  {
+    double off_corners = 180; // smallest angle not at a B-rep vertex
+    double at_corners = 180;  // smallest angle at a B-rep vertex
+    bool valid = true;        // no triangle turned by more than 45 degrees
+  };
+
+  /// The angles of the triangles around `v`, and whether none of them turned
+  /// by more than 45 degrees from `old_normals` (in the same order).
+  Star_quality star_quality(vertex_descriptor v, const std::vector<Vector_3>& old_normals) const
+  {
+    Star_quality q;
+    std::size_t i = 0;
+    for(auto f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
+      const auto h = mesh_.halfedge(f);
+      const std::array<vertex_descriptor, 3> w{{mesh_.source(h), mesh_.target(h), mesh_.target(mesh_.next(h))}};
+      const auto p = points(f);
+      for(int k = 0; k < 3; ++k) {
+        double& smallest = out_.dimension(w[k]) == 0 ? q.at_corners : q.off_corners;
+        smallest = (std::min)(smallest, angle_at(p[k], p[(k + 1) % 3], p[(k + 2) % 3]));
+      }
+      if(!old_normals.empty())
+        q.valid = q.valid && close_normals(unit_normal(p[0], p[1], p[2]), old_normals[i++]);
+    }
+    return q;
+  }
+
+  /// Where `v` goes when moved by `step` in direction `k` of 8 (surface: in the
+  /// tangent plane, then onto its side of the surface) or 2 (edge: along it);
+  /// false where that leaves the vertex's side of the surface.
+  bool search_move(vertex_descriptor v, const Point_3& from, int k, double step, Point_3& to) const
+  {
+    const int entity = out_.entity(v);
+    if(out_.dimension(v) == 1) {
+      if(k >= 2)
+        return false;
+      const double s = brep_.arc_length_on_edge(std::size_t(entity), from) + (k == 0 ? step : -step);
+      to = brep_.point_on_edge(std::size_t(entity), s);
+      return to != from;
+    }
+    const Vector_3 n = brep_.normal(std::size_t(entity), from);
+    // any unit vector of the tangent plane, then its quarter turn
+    Vector_3 u = CGAL::cross_product(n, std::abs(CGAL::to_double(n.x())) < 0.6 ? Vector_3(1, 0, 0) : Vector_3(0, 1, 0));
+    u = u / std::sqrt(CGAL::to_double(u.squared_length()));
+    const Vector_3 w = CGAL::cross_product(n, u);
+    const double a = k * CGAL_PI / 4;
+    const Point_3 target = from + step * (std::cos(a) * u + std::sin(a) * w);
+    to = brep_.move_on_surface(std::size_t(entity), from, target);
+    // The closest point can lie across a wall thinner than the step (next to
+    // a sharp trailing edge): there the normal turns back.
+    return CGAL::to_double(brep_.normal(std::size_t(entity), to) * n) > 0.5 &&
+           CGAL::to_double(CGAL::squared_distance(to, target)) < step * step;
+  }
+
+  /// Pattern search on the vertices of the triangles with an angle below 20
+  /// degrees away from B-rep vertices, and on their neighbours that have an
+  /// angle below 25 degrees (Mesh_3's bound) around them: a fan's vertex
+  /// alone stops at the angles of the triangles next to it. Each move raises
+  /// the smallest angle around the vertex away from B-rep vertices, lowers
+  /// none at a B-rep vertex and keeps the triangles' normals within 45
+  /// degrees.
+  /// Only there: moving the vertices of triangles that are already good
+  /// trades little angle for long slides along B-rep edges, after which the
+  /// triangles on the two sides of an edge no longer face each other and the
+  /// prisms of the two walls' stacks meet skewed (the leaned cylinder's foot:
+  /// OpenFOAM skewness 5.7). An angle at a B-rep vertex is the input's, not
+  /// the mesh's, and starts no search.
+  std::size_t search_pass()
+  {
+    // the smallest angle off B-rep vertices of the triangles around each vertex
+    std::vector<double> smallest(mesh_.number_of_vertices() + mesh_.number_of_removed_vertices(), 180);
+    for(auto f : mesh_.faces()) {
+      const auto h = mesh_.halfedge(f);
+      const std::array<vertex_descriptor, 3> v{{mesh_.source(h), mesh_.target(h), mesh_.target(mesh_.next(h))}};
+      const auto p = points(f); // in the same order
+      double angle = 180;
+      for(int k = 0; k < 3; ++k)
+        if(out_.dimension(v[k]) != 0)
+          angle = (std::min)(angle, angle_at(p[k], p[(k + 1) % 3], p[(k + 2) % 3]));
+      for(int k = 0; k < 3; ++k)
+        smallest[std::size_t(v[k])] = (std::min)(smallest[std::size_t(v[k])], angle);
+    }
+    std::vector<vertex_descriptor> candidates;
+    for(auto v : mesh_.vertices())
+      if(out_.dimension(v) != 0 && smallest[std::size_t(v)] < 20) {
+        candidates.push_back(v);
+        for(auto w : CGAL::vertices_around_target(mesh_.halfedge(v), mesh_))
+          if(out_.dimension(w) != 0 && smallest[std::size_t(w)] < 25)
+            candidates.push_back(w);
+      }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    std::size_t moves = 0;
+    for(vertex_descriptor v : candidates) {
+      std::vector<Vector_3> old_normals;
+      double shortest = std::numeric_limits<double>::infinity();
+      for(auto f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
+        const auto p = points(f);
+        old_normals.push_back(unit_normal(p[0], p[1], p[2]));
+      }
+      for(auto h : CGAL::halfedges_around_target(mesh_.halfedge(v), mesh_))
+        shortest = (std::min)(shortest, std::sqrt(CGAL::to_double(
+                                          CGAL::squared_distance(mesh_.point(mesh_.source(h)), mesh_.point(v)))));
+      const Point_3 start = mesh_.point(v);
+      // The angles off B-rep vertices are raised; those at B-rep vertices are
+      // the input's and must only not get smaller (trading the mesh's angles
+      // for a corner's made the half nacelle's worse).
+      const Star_quality initial = star_quality(v, {});
+      double best = initial.off_corners;
+      bool moved = false;
+      for(double step = 0.25 * shortest; step > 0.005 * shortest; step /= 2) {
+        bool improved = true;
+        while(improved) {
+          improved = false;
+          const Point_3 from = mesh_.point(v);
+          for(int k = 0; k < 8; ++k) {
+            Point_3 to;
+            if(!search_move(v, from, k, step, to))
+              continue;
+            mesh_.point(v) = to;
+            const Star_quality q = star_quality(v, old_normals);
+            if(q.valid && q.off_corners > best + 1e-6 && q.at_corners >= initial.at_corners) {
+              best = q.off_corners;
+              improved = moved = true;
+              break;
+            }
+            mesh_.point(v) = from;
+          }
+        }
+      }
+      if(moved && mesh_.point(v) != start)
+        ++moves;
     }
     return moves;
   }

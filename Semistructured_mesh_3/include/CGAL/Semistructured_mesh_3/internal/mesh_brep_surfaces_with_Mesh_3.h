@@ -5,7 +5,8 @@
 // Surface meshing with Mesh_3: a polyhedral domain with features on the
 // reference mesh, surface facets only, the B-rep edges given as the feature
 // polylines with their two incident patches, size fields per patch and per
-// edge, manifold output. The restricted Delaunay facets are then gathered
+// edge, manifold output (without Mesh_3's manifold refinement when the facets
+// are manifold anyway: see below). The restricted Delaunay facets are then gathered
 // into a surface mesh, oriented and checked like an input surface
 // (consistent orientation, then orient_to_bound_a_volume: exact predicates)
 // and classified from Mesh_3's vertex dimension and index.
@@ -24,6 +25,7 @@
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/make_mesh_3.h>
 
 #include <functional>
@@ -134,8 +136,7 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
   // Where the model is thinner than the sizes, Mesh_3's manifold refinement
   // can insert points without end. Its vertex budget, a generous multiple of
   // what the sizes ask for, stops it then (deterministically: no clock), and
-  // the caller remeshes instead. (It bounds the points, not the time: see the
-  // surface meshing doc page on wing_pylon_nacelle.)
+  // the caller remeshes instead.
   double expected_vertices = 0;
   for(std::size_t s = 0; s < brep.number_of_surfaces(); ++s) {
     const double l = (std::min)(facet_lengths[s], surface_lengths[s]);
@@ -144,123 +145,149 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
   for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
     expected_vertices += brep.edge(e).length / edge_lengths[e];
   const std::size_t vertex_budget = std::size_t(20 * expected_vertices) + 10000;
-  CGAL::Mesh_error_code error_code = CGAL::CGAL_MESH_3_NO_ERROR;
-  const auto options = CGAL::parameters::mesh_3_options(CGAL::parameters::maximal_number_of_vertices = vertex_budget,
-                                                        CGAL::parameters::pointer_to_error_code = &error_code);
-  C3t3 c3t3;
-  if(sizing.curvature_tolerance > 0) {
-    Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
-                      CGAL::parameters::facet_size = facet_field,
-                      CGAL::parameters::facet_distance = sizing.curvature_tolerance,
-                      CGAL::parameters::facet_topology = topology);
-    c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
-                                   CGAL::parameters::manifold(), options);
-  } else {
-    Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
-                      CGAL::parameters::facet_size = facet_field, CGAL::parameters::facet_topology = topology);
-    c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
-                                   CGAL::parameters::manifold(), options);
-  }
-  if(error_code != CGAL::CGAL_MESH_3_NO_ERROR)
-    throw Meshing_error("surface meshing with Mesh_3: refinement stopped at " + std::to_string(vertex_budget) +
-                        " vertices (20 times what the sizes ask for: parts of the model thinner than the sizes?)");
-
-  // Corners of Mesh_3 -> B-rep vertices (the same points: the polyline ends).
-  std::vector<std::pair<typename Domain::Corner_index, Point_3>> corners;
-  domain.get_corners(std::back_inserter(corners));
-  std::map<typename Domain::Corner_index, int> vertex_of_corner;
-  for(const auto& [index, point] : corners)
-    for(std::size_t i = 0; i < brep.number_of_vertices(); ++i)
-      if(brep.vertex(i).point == point)
-        vertex_of_corner[index] = int(i);
-
-  // Gather the surface facets into a soup, with their patch and vertex classification.
-  std::map<typename Tr::Vertex_handle, std::size_t> point_of;
-  std::vector<Point_3> points;
-  std::vector<std::pair<int, int>> classification;
-  std::vector<std::vector<std::size_t>> triangles;
-  std::vector<Patch_id> triangle_patches;
-  for(auto it = c3t3.facets_in_complex_begin(); it != c3t3.facets_in_complex_end(); ++it) {
-    std::vector<std::size_t> triangle;
-    for(int k = 1; k < 4; ++k) {
-      const auto vh = it->first->vertex((it->second + k) & 3);
-      auto found = point_of.find(vh);
-      if(found == point_of.end()) {
-        found = point_of.emplace(vh, points.size()).first;
-        points.push_back(vh->point().point());
-        const int dimension = c3t3.in_dimension(vh);
-        const Index index = c3t3.index(vh);
-        std::pair<int, int> c{2, -1};
-        if(dimension == 0) {
-          const auto v = vertex_of_corner.find(domain.corner_index(index));
-          c = v != vertex_of_corner.end() ? std::make_pair(0, v->second) : std::make_pair(1, -1);
-        } else if(dimension == 1) {
-          const auto e = edge_of_curve.find(domain.curve_index(index));
-          c = {1, e != edge_of_curve.end() ? e->second : -1};
-        } else if(dimension == 2)
-          c = {2, domain.surface_patch_index(index) - 1};
-        classification.push_back(c);
-      }
-      triangle.push_back(found->second);
+  // Mesh_3's manifold refinement updates, at every insertion, the status of
+  // the facets around the vertices involved (about half of the time on the
+  // gallery cases), and where sharp wedges meet at a corner (a trailing edge
+  // at a wing tip or at a pylon's foot) it does not converge: it inserts
+  // points until the budget. A run without it comes first; its facets are
+  // taken if they form a closed manifold surface without crossings. Else the
+  // manifold run follows, whose budget is then twice the vertices of the
+  // first run: resolving a few non-manifold edges takes far fewer points.
+  std::size_t budget = vertex_budget;
+  std::size_t first_run_vertices = 0;
+  bool out_of_budget = false;
+  auto run = [&](const bool manifold) {
+    CGAL::Mesh_error_code error_code = CGAL::CGAL_MESH_3_NO_ERROR;
+    const auto options = CGAL::parameters::mesh_3_options(CGAL::parameters::maximal_number_of_vertices = budget,
+                                                          CGAL::parameters::pointer_to_error_code = &error_code);
+    C3t3 c3t3;
+    const auto manifold_option = manifold ? CGAL::parameters::manifold() : CGAL::parameters::non_manifold();
+    if(sizing.curvature_tolerance > 0) {
+      Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
+                        CGAL::parameters::facet_size = facet_field,
+                        CGAL::parameters::facet_distance = sizing.curvature_tolerance,
+                        CGAL::parameters::facet_topology = topology);
+      c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
+                                     manifold_option, options);
+    } else {
+      Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
+                        CGAL::parameters::facet_size = facet_field, CGAL::parameters::facet_topology = topology);
+      c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
+                                     manifold_option, options);
     }
-    triangles.push_back(triangle);
-    triangle_patches.push_back(Patch_id(c3t3.surface_patch_index(*it) - 1));
-  }
-  if(triangles.empty())
-    throw Meshing_error("surface meshing with Mesh_3: no surface facet was made (sizes too coarse for the model?)");
-  // Orient and check the facets with the readers' validation (consistent
-  // orientation, then bounding a volume; non-manifold output is refused),
-  // which also keeps the order of points and triangles.
-  Tagged_triangle_soup<Point_3> soup;
-  soup.source = "the Mesh_3 surface";
-  soup.points = points;
-  soup.patch_names.clear();
-  for(const auto& s : brep.surfaces())
-    soup.patch_names.push_back(s.name);
-  for(std::size_t t = 0; t < triangles.size(); ++t)
-    soup.add_polygon(triangles[t], triangle_patches[t], t, "facet " + std::to_string(t));
-  Tagged_surface_requirements requirements;
-  requirements.refuse_self_intersections = false; // measured by the caller
-  Tagged_surface_mesh<K> oriented;
-  try {
-    oriented = make_validated_tagged_surface<K>(soup, requirements);
-  } catch(const Input_error& e) {
-    throw Meshing_error(std::string("surface meshing with Mesh_3: ") + e.what());
-  }
-  if(oriented.mesh().number_of_vertices() != points.size())
-    throw Meshing_error("surface meshing with Mesh_3: the facets left isolated points");
-  Classified_surface_mesh<K> out;
-  out.patch_names() = soup.patch_names;
-  auto& mesh = out.mesh();
-  for(auto v : oriented.mesh().vertices())
-    mesh.add_vertex(oriented.mesh().point(v));
-  for(auto f : oriented.mesh().faces()) {
-    std::vector<typename Classified_surface_mesh<K>::vertex_descriptor> vs;
-    for(auto v : CGAL::vertices_around_face(oriented.mesh().halfedge(f), oriented.mesh()))
-      vs.push_back(typename Classified_surface_mesh<K>::vertex_descriptor(std::size_t(v)));
-    put(out.patch_map(), mesh.add_face(vs), oriented.patch(f));
-  }
-  for(auto v : mesh.vertices()) { // vertices are created in point order
-    auto [dimension, entity] = classification[std::size_t(v)];
-    const auto& p = mesh.point(v);
-    if(dimension == 1 && entity < 0) { // a Mesh_3 corner on a loop: the nearest loop edge
-      double best = std::numeric_limits<double>::infinity();
-      for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
-        const double d = CGAL::to_double(CGAL::squared_distance(brep.closest_point_on_edge(e, p), p));
-        if(d < best) {
-          best = d;
-          entity = int(e);
+    first_run_vertices = c3t3.triangulation().number_of_vertices();
+    out_of_budget = error_code != CGAL::CGAL_MESH_3_NO_ERROR;
+    if(out_of_budget)
+      throw Meshing_error("surface meshing with Mesh_3: refinement stopped at its budget of " + std::to_string(budget) +
+                          " vertices (parts of the model thinner than the sizes, or sharp wedges meeting at a corner?)");
+
+    // Corners of Mesh_3 -> B-rep vertices (the same points: the polyline ends).
+    std::vector<std::pair<typename Domain::Corner_index, Point_3>> corners;
+    domain.get_corners(std::back_inserter(corners));
+    std::map<typename Domain::Corner_index, int> vertex_of_corner;
+    for(const auto& [index, point] : corners)
+      for(std::size_t i = 0; i < brep.number_of_vertices(); ++i)
+        if(brep.vertex(i).point == point)
+          vertex_of_corner[index] = int(i);
+
+    // Gather the surface facets into a soup, with their patch and vertex classification.
+    std::map<typename Tr::Vertex_handle, std::size_t> point_of;
+    std::vector<Point_3> points;
+    std::vector<std::pair<int, int>> classification;
+    std::vector<std::vector<std::size_t>> triangles;
+    std::vector<Patch_id> triangle_patches;
+    for(auto it = c3t3.facets_in_complex_begin(); it != c3t3.facets_in_complex_end(); ++it) {
+      std::vector<std::size_t> triangle;
+      for(int k = 1; k < 4; ++k) {
+        const auto vh = it->first->vertex((it->second + k) & 3);
+        auto found = point_of.find(vh);
+        if(found == point_of.end()) {
+          found = point_of.emplace(vh, points.size()).first;
+          points.push_back(vh->point().point());
+          const int dimension = c3t3.in_dimension(vh);
+          const Index index = c3t3.index(vh);
+          std::pair<int, int> c{2, -1};
+          if(dimension == 0) {
+            const auto v = vertex_of_corner.find(domain.corner_index(index));
+            c = v != vertex_of_corner.end() ? std::make_pair(0, v->second) : std::make_pair(1, -1);
+          } else if(dimension == 1) {
+            const auto e = edge_of_curve.find(domain.curve_index(index));
+            c = {1, e != edge_of_curve.end() ? e->second : -1};
+          } else if(dimension == 2)
+            c = {2, domain.surface_patch_index(index) - 1};
+          classification.push_back(c);
+        }
+        triangle.push_back(found->second);
+      }
+      triangles.push_back(triangle);
+      triangle_patches.push_back(Patch_id(c3t3.surface_patch_index(*it) - 1));
+    }
+    if(triangles.empty())
+      throw Meshing_error("surface meshing with Mesh_3: no surface facet was made (sizes too coarse for the model?)");
+    // Orient and check the facets with the readers' validation (consistent
+    // orientation, then bounding a volume; non-manifold output is refused),
+    // which also keeps the order of points and triangles.
+    Tagged_triangle_soup<Point_3> soup;
+    soup.source = "the Mesh_3 surface";
+    soup.points = points;
+    soup.patch_names.clear();
+    for(const auto& s : brep.surfaces())
+      soup.patch_names.push_back(s.name);
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+      soup.add_polygon(triangles[t], triangle_patches[t], t, "facet " + std::to_string(t));
+    Tagged_surface_requirements requirements;
+    requirements.refuse_self_intersections = false; // measured by the caller
+    Tagged_surface_mesh<K> oriented;
+    try {
+      oriented = make_validated_tagged_surface<K>(soup, requirements);
+    } catch(const Input_error& e) {
+      throw Meshing_error(std::string("surface meshing with Mesh_3: ") + e.what());
+    }
+    if(oriented.mesh().number_of_vertices() != points.size())
+      throw Meshing_error("surface meshing with Mesh_3: the facets left isolated points");
+    Classified_surface_mesh<K> out;
+    out.patch_names() = soup.patch_names;
+    auto& mesh = out.mesh();
+    for(auto v : oriented.mesh().vertices())
+      mesh.add_vertex(oriented.mesh().point(v));
+    for(auto f : oriented.mesh().faces()) {
+      std::vector<typename Classified_surface_mesh<K>::vertex_descriptor> vs;
+      for(auto v : CGAL::vertices_around_face(oriented.mesh().halfedge(f), oriented.mesh()))
+        vs.push_back(typename Classified_surface_mesh<K>::vertex_descriptor(std::size_t(v)));
+      put(out.patch_map(), mesh.add_face(vs), oriented.patch(f));
+    }
+    for(auto v : mesh.vertices()) { // vertices are created in point order
+      auto [dimension, entity] = classification[std::size_t(v)];
+      const auto& p = mesh.point(v);
+      if(dimension == 1 && entity < 0) { // a Mesh_3 corner on a loop: the nearest loop edge
+        double best = std::numeric_limits<double>::infinity();
+        for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
+          const double d = CGAL::to_double(CGAL::squared_distance(brep.closest_point_on_edge(e, p), p));
+          if(d < best) {
+            best = d;
+            entity = int(e);
+          }
         }
       }
+      if(dimension > 2 || entity < 0) {
+        dimension = 2;
+        entity = int(brep.closest_point_on_any_surface(p).first);
+      }
+      out.classify(v, Brep_dimension(dimension), entity);
     }
-    if(dimension > 2 || entity < 0) {
-      dimension = 2;
-      entity = int(brep.closest_point_on_any_surface(p).first);
-    }
-    out.classify(v, Brep_dimension(dimension), entity);
+    project_on_brep(brep, out);
+    return out;
+  };
+  try {
+    Classified_surface_mesh<K> out = run(false);
+    if(!CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
+      return out;
+  } catch(const Meshing_error&) {
+    if(out_of_budget)
+      throw; // out of budget without the manifold refinement: with it too
   }
-  project_on_brep(brep, out);
-  return out;
+  budget = (std::min)(vertex_budget, 2 * first_run_vertices + 1000);
+  return run(true);
 }
 
 } // namespace internal
