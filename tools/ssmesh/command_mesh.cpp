@@ -246,7 +246,9 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
                           std::to_string(result.layers.number_of_rounds) + " rounds)");
     std::string patches;
     for(const auto& r : result.retriangulated_patches)
-      patches += (patches.empty() ? "" : ", ") + r.patch + " (" + std::to_string(r.new_triangles) + ")";
+      patches += (patches.empty() ? "" : ", ") + r.patch + " (" + std::to_string(r.new_triangles) +
+                 " triangles, min angle " + fixed(r.min_angle_before, 1) + " -> " + fixed(r.min_angle_after, 1) +
+                 " deg)";
     row("re-triangulated", patches.empty() ? std::string("none") : patches);
   }
   row("cells", std::to_string(mesh.prisms().size()) + " prisms, " + std::to_string(mesh.pyramids().size()) +
