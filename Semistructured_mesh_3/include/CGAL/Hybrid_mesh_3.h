@@ -26,6 +26,29 @@ using Vertex_index = std::uint32_t;
 /// Index of a boundary patch in a `Hybrid_mesh_3` (position in `patch_names()`).
 using Patch_id = std::int32_t;
 
+namespace internal {
+
+/// The position of `name` in `names`, or -1.
+inline Patch_id find_patch_name(const std::vector<std::string>& names, const std::string& name)
+{
+  for(std::size_t i = 0; i < names.size(); ++i)
+    if(names[i] == name)
+      return Patch_id(i);
+  return -1;
+}
+
+/// The position of `name` in `names`, appended if it is not there.
+inline Patch_id add_patch_name(std::vector<std::string>& names, const std::string& name)
+{
+  const Patch_id found = find_patch_name(names, name);
+  if(found >= 0)
+    return found;
+  names.push_back(name);
+  return Patch_id(names.size() - 1);
+}
+
+} // namespace internal
+
 /// The three kinds of volume cells.
 enum class Cell_type : std::uint8_t { tetrahedron, pyramid, prism };
 
@@ -179,20 +202,13 @@ public:
   /// Adds a patch named `name` and returns its id; an existing name returns the existing id.
   Patch_id add_patch(const std::string& name)
   {
-    const Patch_id found = find_patch(name);
-    if(found >= 0)
-      return found;
-    patch_names_.push_back(name);
-    return Patch_id(patch_names_.size() - 1);
+    return Semistructured_mesh_3::internal::add_patch_name(patch_names_, name);
   }
 
   /// The id of the patch named `name`, or -1.
   Patch_id find_patch(const std::string& name) const
   {
-    for(std::size_t i = 0; i < patch_names_.size(); ++i)
-      if(patch_names_[i] == name)
-        return Patch_id(i);
-    return -1;
+    return Semistructured_mesh_3::internal::find_patch_name(patch_names_, name);
   }
 
   const std::string& patch_name(Patch_id id) const

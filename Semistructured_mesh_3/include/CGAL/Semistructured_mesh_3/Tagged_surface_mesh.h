@@ -55,20 +55,13 @@ public:
   /// Adds a patch named `name` and returns its id; an existing name returns the existing id.
   Patch_id add_patch(const std::string& name)
   {
-    const Patch_id found = find_patch(name);
-    if(found >= 0)
-      return found;
-    patch_names_.push_back(name);
-    return Patch_id(patch_names_.size() - 1);
+    return Semistructured_mesh_3::internal::add_patch_name(patch_names_, name);
   }
 
   /// The id of the patch named `name`, or -1.
   Patch_id find_patch(const std::string& name) const
   {
-    for(std::size_t i = 0; i < patch_names_.size(); ++i)
-      if(patch_names_[i] == name)
-        return Patch_id(i);
-    return -1;
+    return Semistructured_mesh_3::internal::find_patch_name(patch_names_, name);
   }
 
   const std::vector<std::string>& patch_names() const { return patch_names_; }
