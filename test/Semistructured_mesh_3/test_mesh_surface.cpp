@@ -131,11 +131,9 @@ TEST_P(GalleryCase, MeshesConformingly)
   RecordProperty("min_angle_off_corners", std::to_string(q.min_angle_away_from_corners));
 }
 
-// Known open work, left out until fixed: on wing_pylon_nacelle Mesh_3 leaves
-// non-manifold facets where sharp trailing edges meet a corner (the wing tip,
-// the pylon's foot on the nacelle), its manifold refinement does not resolve
-// them within its budget, and the remeshing it then falls back to collapses
-// the wing's root section: mesh_surface() refuses the result.
+// Left out: at this test's uniform size wing_pylon_nacelle's surface stage
+// runs for more than ten minutes. It meshes with the sizing its gallery case
+// carries, which test_gallery_end_to_end uses.
 std::vector<std::string> gallery_case_names()
 {
   std::vector<std::string> names;
