@@ -163,35 +163,27 @@ TEST(SsmeshCli, MeshRunsTheWholePipelineOnAGalleryCase)
 TEST(SsmeshCli, MeshNamesBadOptionsWithExitCodeTwo)
 {
   const std::string config = output_file("bad_config.json");
-  std::ofstream(config) << "{\"layers\": 3, \"patches\": {\"cylinder\": {\"height\": 0.1}}}\n";
-  const Cli_run key = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + output_file("never.msh"));
-  EXPECT_EQ(key.exit_code, 2);
-  EXPECT_TRUE(contains(key.output, "patches.cylinder.height")) << key.output;
-  std::ofstream(config) << "{\"patches\": {\"cylinder\": {\"layers\": 4, \"thickness\": 0.1}}}\n";
-  const Cli_run both = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + output_file("never.msh"));
-  EXPECT_EQ(both.exit_code, 2);
-  EXPECT_TRUE(contains(both.output, "both layers and thickness")) << both.output;
-  std::ofstream(config) << "{\"patches\": {\"floor\": {\"layers\": 2.5}}}\n";
-  const Cli_run fraction = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + output_file("never.msh"));
-  EXPECT_EQ(fraction.exit_code, 2);
-  EXPECT_TRUE(contains(fraction.output, "patches.floor.layers")) << fraction.output;
-  const Cli_run patch = ssmesh("mesh gallery:box_cylinder --viscous floor,wing -o " + output_file("never.msh"));
-  EXPECT_EQ(patch.exit_code, 2);
-  EXPECT_TRUE(contains(patch.output, "wing")) << patch.output;
-  const Cli_run growth = ssmesh("mesh gallery:box_cylinder --growth 7 -o " + output_file("never.msh"));
-  EXPECT_EQ(growth.exit_code, 2);
-  EXPECT_TRUE(contains(growth.output, "--growth")) << growth.output;
-  const Cli_run no_size = ssmesh("mesh gallery:box_cylinder --patch-size floor -o " + output_file("never.msh"));
-  EXPECT_EQ(no_size.exit_code, 2);
-  EXPECT_TRUE(contains(no_size.output, "NAME=SIZE")) << no_size.output;
-  const Cli_run unknown = ssmesh("mesh gallery:box_cylinder --patch-size wing=0.1 -o " + output_file("never.msh"));
-  EXPECT_EQ(unknown.exit_code, 2);
-  EXPECT_TRUE(contains(unknown.output, "wing")) << unknown.output;
-  std::ofstream(config) << "{\"patch_sizes\": {\"floor\": -1}}\n";
-  const Cli_run negative = ssmesh("mesh gallery:box_cylinder --config " + config + " -o " + output_file("never.msh"));
-  EXPECT_EQ(negative.exit_code, 2);
-  EXPECT_TRUE(contains(negative.output, "patch_sizes.floor")) << negative.output;
-  EXPECT_FALSE(std::ifstream(output_file("never.msh")).good());
+  const std::string never = output_file("never.msh");
+  // `ssmesh mesh gallery:box_cylinder ARGUMENTS` exits 2 naming `named`, with `config_text` in the config
+  auto expect_refused = [&](const std::string& config_text, const std::string& arguments, const std::string& named) {
+    if(!config_text.empty())
+      std::ofstream(config) << config_text << "\n";
+    const Cli_run run = ssmesh("mesh gallery:box_cylinder " + arguments + " -o " + never);
+    EXPECT_EQ(run.exit_code, 2) << arguments << ": " << run.output;
+    EXPECT_TRUE(contains(run.output, named)) << arguments << ": " << run.output;
+  };
+  const std::string with_config = "--config " + config;
+  expect_refused("{\"layers\": 3, \"patches\": {\"cylinder\": {\"height\": 0.1}}}", with_config,
+                 "patches.cylinder.height");
+  expect_refused("{\"patches\": {\"cylinder\": {\"layers\": 4, \"thickness\": 0.1}}}", with_config,
+                 "both layers and thickness");
+  expect_refused("{\"patches\": {\"floor\": {\"layers\": 2.5}}}", with_config, "patches.floor.layers");
+  expect_refused("{\"patch_sizes\": {\"floor\": -1}}", with_config, "patch_sizes.floor");
+  expect_refused("", "--viscous floor,wing", "wing");
+  expect_refused("", "--growth 7", "--growth");
+  expect_refused("", "--patch-size floor", "NAME=SIZE");
+  expect_refused("", "--patch-size wing=0.1", "wing");
+  EXPECT_FALSE(std::ifstream(never).good());
 }
 
 // A patch size from the command line or the config changes that patch only.
@@ -227,10 +219,15 @@ TEST(SsmeshCli, SurfaceUsesTheGalleryCaseSizing)
   EXPECT_TRUE(contains(run.output, "closed / manifold               yes / yes")) << run.output;
   EXPECT_TRUE(contains(run.output, "self-intersections              none")) << run.output;
   EXPECT_TRUE(contains(run.output, "B-rep edges kept as chains      19 of 19")) << run.output;
+  // issue's bound: 20 degrees except at input corners sharper than that
+  const std::string row = "min angle off corners (deg)     ";
+  const std::size_t at = run.output.find(row);
+  ASSERT_NE(at, std::string::npos) << run.output;
+  EXPECT_GE(std::stod(run.output.substr(at + row.size())), 20.0) << run.output;
   EXPECT_TRUE(std::ifstream(out).good());
 }
 
-// An invalid surface mesh is reported, never written.
+// A surface mesh that cannot be made valid is an error naming the defect, never a file.
 TEST(SsmeshCli, SurfaceDoesNotWriteAnInvalidMesh)
 {
   const std::string out = output_file("invalid_surface.vtp");
@@ -240,8 +237,8 @@ TEST(SsmeshCli, SurfaceDoesNotWriteAnInvalidMesh)
   for(const char* patch : {"wing", "pylon", "nacelle", "centerbody", "symmetry"})
     sizes += std::string(" --patch-size ") + patch + "=0.65";
   const Cli_run run = ssmesh("surface gallery:wing_pylon_nacelle --mesher remesh --size 0.65" + sizes + " -o " + out);
+  // mesh_surface() refuses it naming the defect (ssmesh surface would also refuse to write one it returned)
   EXPECT_EQ(run.exit_code, 1) << run.output;
-  EXPECT_TRUE(contains(run.output, "not valid")) << run.output;
-  EXPECT_TRUE(contains(run.output, "not written")) << run.output;
+  EXPECT_TRUE(contains(run.output, "faces cross each other")) << run.output;
   EXPECT_FALSE(std::ifstream(out).good());
 }
