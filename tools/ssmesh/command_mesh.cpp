@@ -353,10 +353,8 @@ int run_mesh(const Arguments& args)
       const double h = positive("option --size", number(a, value_of(i)));
       overrides.push_back([h](Settings& s) { s.size = h; });
     } else if(a == "--patch-size") {
-      const std::string spec = value_of(i);
-      std::map<std::string, double> sizes;
-      add_patch_size(spec, sizes);
-      overrides.push_back([sizes](Settings& s) { s.patch_sizes[sizes.begin()->first] = sizes.begin()->second; });
+      const auto size = parse_patch_size(value_of(i));
+      overrides.push_back([size](Settings& s) { s.patch_sizes[size.first] = size.second; });
     } else if(a == "--tets-only")
       overrides.push_back([](Settings& s) { s.tets_only = true; });
     else if(a == "--config")

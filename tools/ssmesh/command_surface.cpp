@@ -46,7 +46,8 @@ int run_surface(const Arguments& args)
     else if(a == "--size")
       size = positive_number(a, value_of(i));
     else if(a == "--patch-size") {
-      add_patch_size(value_of(i), patch_sizes);
+      const auto [patch, length] = parse_patch_size(value_of(i));
+      patch_sizes[patch] = length;
     } else if(a == "--curvature-tolerance")
       curvature_tolerance = positive_number(a, value_of(i));
     else if(a == "--sharp-angle")

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <map>
 #include <string>
+#include <utility>
 
 namespace ssmesh {
 
@@ -34,13 +35,13 @@ inline double positive_number(const std::string& option, const std::string& text
   return value;
 }
 
-/// Adds `NAME=SIZE` (the value of `--patch-size`) to `sizes`.
-inline void add_patch_size(const std::string& spec, std::map<std::string, double>& sizes)
+/// The patch name and size of `NAME=SIZE`, the value of `--patch-size`.
+inline std::pair<std::string, double> parse_patch_size(const std::string& spec)
 {
   const std::size_t eq = spec.find('=');
   if(eq == std::string::npos || eq == 0)
     throw CGAL::Semistructured_mesh_3::Input_error("option --patch-size needs NAME=SIZE, not '" + spec + "'");
-  sizes[spec.substr(0, eq)] = positive_number("--patch-size " + spec.substr(0, eq), spec.substr(eq + 1));
+  return {spec.substr(0, eq), positive_number("--patch-size " + spec.substr(0, eq), spec.substr(eq + 1))};
 }
 
 /// The gallery case an input names (`gallery:NAME` or `gallery:NAME?p=v...`),

@@ -88,13 +88,8 @@ void check_surface_mesh(const Brep<K>& brep, const Classified_surface_mesh<K>& o
   if(CGAL::Polygon_mesh_processing::does_self_intersect(mesh))
     throw Meshing_error("surface meshing: faces cross each other (parts of the model thinner than the sizes?)");
   for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
-    if(!edge_is_one_chain(brep, out, e)) {
-      const auto& edge = brep.edge(e);
-      auto name = [&](Patch_id s) { return s >= 0 ? brep.surface(std::size_t(s)).name : std::string("(border)"); };
-      throw Meshing_error("surface meshing: B-rep edge " + std::to_string(e) + " (between surfaces '" +
-                          name(edge.surfaces[0]) + "' and '" + name(edge.surfaces[1]) +
-                          "') is not one chain of mesh edges");
-    }
+    if(!edge_is_one_chain(brep, out, e))
+      throw Meshing_error("surface meshing: " + describe_brep_edge(brep, e) + " is not one chain of mesh edges");
 }
 
 } // namespace internal

@@ -76,6 +76,18 @@ std::size_t number_of_non_manifold_vertices(const Mesh& mesh)
   return count;
 }
 
+/// B-rep edge `e` for messages: its number, its two surfaces and its ends.
+template <class K>
+std::string describe_brep_edge(const Brep<K>& brep, std::size_t e)
+{
+  const auto& edge = brep.edge(e);
+  auto name = [&](Patch_id s) {
+    return s >= 0 ? "'" + brep.surface(std::size_t(s)).name + "'" : std::string("(border)");
+  };
+  return "B-rep edge " + std::to_string(e) + " between " + name(edge.surfaces[0]) + " and " + name(edge.surfaces[1]) +
+         " from " + describe_point(edge.points.front()) + " to " + describe_point(edge.points.back());
+}
+
 /// Checks that the mesh vertices on B-rep edge `e`, in the order of their
 /// arc length along it, are joined one to the next (and the first and last to
 /// its end vertices, or to each other around a loop) by mesh edges with the
@@ -207,11 +219,7 @@ Surface_mesh_quality measure_surface_mesh_quality(const Classified_surface_mesh<
       ++q.preserved_edges;
       continue;
     }
-    const auto& edge = brep.edge(e);
-    auto name = [&](Patch_id s) { return s >= 0 ? brep.surface(std::size_t(s)).name : std::string("(open)"); };
-    q.broken_edges.push_back("edge " + std::to_string(e) + " between " + name(edge.surfaces[0]) + " and " +
-                             name(edge.surfaces[1]) + " from " + internal::describe_point(edge.points.front()) +
-                             " to " + internal::describe_point(edge.points.back()));
+    q.broken_edges.push_back(internal::describe_brep_edge(brep, e));
   }
   return q;
 }
