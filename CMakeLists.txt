@@ -24,7 +24,8 @@ find_package(CGAL 5.5 REQUIRED)
 if(CGAL_VERSION VERSION_LESS 5.5)
   message(FATAL_ERROR "Semistructured_mesh_3 needs CGAL 5.5 or newer (found ${CGAL_VERSION})")
 endif()
-find_package(Eigen3 3.1.0 QUIET)
+# Eigen: CGAL's sparse solvers (the conformal charts of curved patches, Surface_mesh_parameterization)
+find_package(Eigen3 3.1.0 REQUIRED)
 include(CGAL_Eigen3_support)
 find_package(TBB QUIET)
 include(CGAL_TBB_support)
@@ -35,7 +36,7 @@ add_library(CGAL::Semistructured_mesh_3 ALIAS Semistructured_mesh_3)
 target_include_directories(Semistructured_mesh_3 INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Semistructured_mesh_3/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(Semistructured_mesh_3 INTERFACE CGAL::CGAL)
+target_link_libraries(Semistructured_mesh_3 INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 target_compile_features(Semistructured_mesh_3 INTERFACE cxx_std_17)
 
 install(DIRECTORY Semistructured_mesh_3/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

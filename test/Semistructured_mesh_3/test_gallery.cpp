@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -894,6 +895,97 @@ TEST(Gallery, WingPylonNacelle)
   const std::string spec = "wing_pylon_nacelle?span=1.5&wing_thickness=0.24&nacelle_y=0.6&nacelle_drop=0.5&"
                            "nacelle_radius=0.2&pylon_chord=0.55&farfield=1&resolution=12";
   check_surface(spec, wing_pylon_nacelle_expected(w, SSM::make_gallery_surface(spec)));
+}
+
+// pipe_bend: a circular pipe (radius r) along x, an arc of radius R about
+// (0, R, 0) turning by theta, then straight again. The polygonal sections
+// sweep the volume pi r^2 (L_in + R theta + L_out) (Pappus for the bend,
+// whose sections' centroid is on the centre line) up to the tessellation
+// error, bounded with the wall's largest normal curvature, max(1/r, 1/(R - r)).
+Expected pipe_bend_expected(double r, double R, double angle_degrees, double inlet_length, double outlet_length)
+{
+  Expected e;
+  e.patch_names = {"inlet", "outlet", "wall_inner", "wall_outer"};
+  const double theta = angle_degrees * pi / 180;
+  e.volume = pi * r * r * (inlet_length + R * theta + outlet_length);
+  for(const char* end : {"inlet", "outlet"})
+    for(const char* wall : {"wall_inner", "wall_outer"})
+      e.sharp_between.emplace_back(end, wall);
+  const Point arc_end(R * std::sin(theta), R * (1 - std::cos(theta)), 0);
+  const K::Vector_3 end_tangent(std::cos(theta), std::sin(theta), 0);
+  const Point outlet_centre = arc_end + end_tangent * outlet_length;
+  const auto to_centre_line = [=](const Point& p) {
+    const auto to_segment = [&](const Point& a, const K::Vector_3& t, double length) {
+      const double s = std::max(0., std::min(length, CGAL::to_double((p - a) * t)));
+      return std::sqrt(CGAL::squared_distance(p, a + t * s));
+    };
+    double d = std::min(to_segment(Point(-inlet_length, 0, 0), K::Vector_3(1, 0, 0), inlet_length),
+                        to_segment(arc_end, end_tangent, outlet_length));
+    const double t = std::atan2(p.x(), R - p.y()); // the arc's angle of p's direction from (0, R)
+    if(t >= 0 && t <= theta)
+      d = std::min(d, std::sqrt(CGAL::squared_distance(p, Point(R * std::sin(t), R * (1 - std::cos(t)), 0))));
+    return d;
+  };
+  for(const char* wall : {"wall_inner", "wall_outer"})
+    e.on_surface[wall] = [=](const Point& p) { return to_centre_line(p) - r; };
+  e.on_surface["inlet"] = [=](const Point& p) { return p.x() + inlet_length; };
+  e.on_surface["outlet"] = [=](const Point& p) { return CGAL::to_double((p - outlet_centre) * end_tangent); };
+  return e;
+}
+
+TEST(Gallery, PipeBend)
+{
+  const auto check = [](const std::string& spec, double r, double R, double angle, double in, double out) {
+    Expected e = pipe_bend_expected(r, R, angle, in, out);
+    const double kappa = std::max(1 / r, 1 / (R - r));
+    e.volume_tolerance =
+      tessellation_bound(SSM::make_gallery_surface(spec), {{"wall_inner", kappa}, {"wall_outer", kappa}}) +
+      1e-10 * e.volume;
+    e.on_surface_tolerance = 1e-12 * (in + R + out);
+    check_surface(spec, e);
+  };
+  check("pipe_bend", 0.5, 1.5, 90, 1, 1);
+  check("pipe_bend?roll=90&angle=180&bend_radius=0.7&resolution=16", 0.5, 0.7, 180, 1, 1);
+  // the seams: on the bend plane's normal side with roll=0, in the bend plane with roll=90
+  for(const double roll : {0., 90.}) {
+    const Surface s = SSM::make_gallery_surface("pipe_bend?roll=" + std::to_string(int(roll)));
+    const int inner = s.find_patch("wall_inner"), outer = s.find_patch("wall_outer");
+    double largest_z = 0;
+    for(auto h : halfedges(s.mesh()))
+      if(s.patch(face(h, s.mesh())) == inner && !is_border(opposite(h, s.mesh()), s.mesh()) &&
+         s.patch(face(opposite(h, s.mesh()), s.mesh())) == outer)
+        largest_z = std::max(largest_z, std::abs(s.mesh().point(target(h, s.mesh())).z()));
+    EXPECT_NEAR(largest_z, roll == 0 ? 0.5 : 0, 1e-12) << "roll " << roll;
+  }
+  EXPECT_THROW(SSM::make_gallery_surface("pipe_bend?bend_radius=0.55"), SSM::Input_error);
+}
+
+// `merged=1`: the same surface with the patches of a kind under one name; the
+// viscous patches keep theirs.
+TEST(Gallery, MergedByKind)
+{
+  for(const auto& c : SSM::gallery_cases()) {
+    SCOPED_TRACE(c.name);
+    const Surface plain = SSM::make_gallery_surface(c.name), merged = SSM::make_gallery_surface(c.name + "?merged=1");
+    const SSM::Gallery_case merged_case = SSM::gallery_case_of_spec(c.name + "?merged=1");
+    EXPECT_EQ(merged.patch_names(), merged_case.patch_names);
+    EXPECT_LT(merged.number_of_patches(), plain.number_of_patches());
+    EXPECT_EQ(merged_case.viscous_patches, c.viscous_patches);
+    ASSERT_EQ(merged.mesh().number_of_faces(), plain.mesh().number_of_faces());
+    ASSERT_EQ(merged.mesh().number_of_vertices(), plain.mesh().number_of_vertices());
+    for(auto f : faces(plain.mesh())) {
+      const std::string& before = plain.patch_names()[std::size_t(plain.patch(f))];
+      const auto kind = c.merged_by_kind.find(before);
+      ASSERT_EQ(merged.patch_names()[std::size_t(merged.patch(f))], kind == c.merged_by_kind.end() ? before : kind->second);
+    }
+    for(auto v : vertices(plain.mesh()))
+      ASSERT_EQ(merged.mesh().point(v), plain.mesh().point(v));
+  }
+  // sizes given by patch name follow the merge (the finer of the merged patches)
+  const SSM::Gallery_case wing = SSM::gallery_case_of_spec("wing_pylon_nacelle?merged=1");
+  EXPECT_EQ(wing.patch_edge_lengths.count("symmetry"), 1u);
+  EXPECT_EQ(std::count(wing.patch_names.begin(), wing.patch_names.end(), "farfield"), 1);
+  EXPECT_EQ(std::count(wing.patch_names.begin(), wing.patch_names.end(), "inlet"), 0);
 }
 
 TEST(Gallery, BadSpecificationsNameTheFault)

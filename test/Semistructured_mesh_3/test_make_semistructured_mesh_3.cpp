@@ -223,11 +223,16 @@ TEST(MakeSemistructuredMesh3, NoViscousPatchGivesTetrahedraAlone)
   EXPECT_TRUE(zero.check.valid());
 }
 
-// The patches touching the layers: new triangles + the strip's faces cover
-// exactly the original patch area, and the new triangulation closes the front.
-TEST(MakeSemistructuredMesh3, RetriangulatedPatchesCoverTheirAreaAndConform)
+namespace {
+
+// The patches re-triangulated along the layers of `spec` (floor and cylinder
+// viscous): the new triangles and the strips' faces cover exactly each
+// patch's area, and the new triangulation closes the front; returns the
+// reports.
+std::vector<SSM::Patch_retriangulation_report> expect_retriangulated_patches_conform(const std::string& spec)
 {
-  const auto& brep = brep_of("box_cylinder");
+  SCOPED_TRACE(spec);
+  const auto& brep = brep_of(spec);
   const auto surface = SSM::mesh_surface(brep, P::target_edge_length(edge_length));
   auto stack = SSM::inflate_layers(brep, surface, {"floor", "cylinder"},
                                    P::number_of_layers(3, P::first_layer_height(0.004, P::growth_ratio(1.3))));
@@ -235,7 +240,7 @@ TEST(MakeSemistructuredMesh3, RetriangulatedPatchesCoverTheirAreaAndConform)
   for(std::size_t p = 0; p < viscous.size(); ++p)
     viscous[p] = surface.patch_names()[p] == "floor" || surface.patch_names()[p] == "cylinder";
   const auto plain = SSM::internal::Patch_retriangulation::retriangulate_patches_along_layers(brep, surface, viscous, stack);
-  ASSERT_FALSE(plain.reports.empty());
+  EXPECT_FALSE(plain.reports.empty());
   std::map<SSM::Patch_id, double> original, remade, strip;
   for(auto f : surface.mesh().faces()) {
     std::vector<Point> p;
@@ -258,8 +263,11 @@ TEST(MakeSemistructuredMesh3, RetriangulatedPatchesCoverTheirAreaAndConform)
     // quality: no worse than half the smallest angle of the triangles replaced
     EXPECT_GE(r.min_angle_after, 0.5 * r.min_angle_before) << r.patch;
   }
-  for(const std::string name : {"ceiling", "inlet", "outlet", "side_left", "side_right"})
-    EXPECT_TRUE(touched.count(name)) << name;
+  for(const std::string& name : SSM::gallery_case_of_spec(spec).patch_names) {
+    if(name != "floor" && name != "cylinder") {
+      EXPECT_TRUE(touched.count(name)) << name;
+    }
+  }
   for(const auto& entry : original) {
     const SSM::Patch_id p = entry.first;
     if(viscous[std::size_t(p)])
@@ -280,6 +288,29 @@ TEST(MakeSemistructuredMesh3, RetriangulatedPatchesCoverTheirAreaAndConform)
   } catch(const SSM::Meshing_error& e) {
     EXPECT_NE(std::string(e.what()).find("edge"), std::string::npos);
   }
+  return plain.reports;
+}
+
+} // namespace
+
+TEST(MakeSemistructuredMesh3, RetriangulatedPatchesCoverTheirAreaAndConform)
+{
+  for(const auto& r : expect_retriangulated_patches_conform("box_cylinder"))
+    EXPECT_EQ(r.pieces, 1u) << r.patch;
+}
+
+// A patch of several faces (the two side walls and the ceiling as one patch
+// `side`, as a CFD user names them): each piece, on its own sheet, is
+// re-triangulated on its own, and the mesh ends valid.
+TEST(MakeSemistructuredMesh3, PatchInSeveralPiecesIsRetriangulatedPieceByPiece)
+{
+  const auto reports = expect_retriangulated_patches_conform("box_cylinder?merged=1");
+  const auto side = std::find_if(reports.begin(), reports.end(), [](const auto& r) { return r.patch == "side"; });
+  ASSERT_NE(side, reports.end());
+  EXPECT_EQ(side->pieces, 3u); // the floor's strips on both side walls, the cylinder's on the ceiling
+  const auto result = mesh_with_layers("box_cylinder?merged=1");
+  EXPECT_TRUE(result.check.valid());
+  expect_faces_on_their_patches(brep_of("box_cylinder?merged=1"), result.mesh);
 }
 
 TEST(MakeSemistructuredMesh3, BadOptionsAreRefusedByName)

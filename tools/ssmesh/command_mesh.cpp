@@ -246,9 +246,11 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
                           std::to_string(result.layers.number_of_rounds) + " rounds)");
     std::string patches;
     for(const auto& r : result.retriangulated_patches)
-      patches += (patches.empty() ? "" : ", ") + r.patch + " (" + std::to_string(r.new_triangles) +
-                 " triangles, min angle " + fixed(r.min_angle_before, 1) + " -> " + fixed(r.min_angle_after, 1) +
-                 " deg)";
+      patches += (patches.empty() ? "" : ", ") + r.patch + " (" +
+                 (r.pieces > 1 ? std::to_string(r.pieces) + " pieces, " : std::string()) +
+                 (r.parameterised_pieces > 0 ? std::to_string(r.parameterised_pieces) + " curved, " : std::string()) +
+                 std::to_string(r.new_triangles) + " triangles, min angle " + fixed(r.min_angle_before, 1) + " -> " +
+                 fixed(r.min_angle_after, 1) + " deg)";
     row("re-triangulated", patches.empty() ? std::string("none") : patches);
   }
   row("cells", std::to_string(mesh.prisms().size()) + " prisms, " + std::to_string(mesh.pyramids().size()) +
@@ -391,11 +393,11 @@ int run_mesh(const Arguments& args)
   const SSM::Tagged_surface_mesh<K> surface =
     from_gallery ? SSM::make_gallery_surface<K>(input) : SSM::IO::read_tagged_surface<K>(input);
   // a gallery case's own viscous patches and sizing, where the user gave none
-  const SSM::Gallery_case* gallery = gallery_case_of(input);
-  if(!viscous_given && gallery != nullptr)
+  const std::optional<SSM::Gallery_case> gallery = gallery_case_of(input);
+  if(!viscous_given && gallery)
     settings.viscous = gallery->viscous_patches;
   apply_gallery_sizing(gallery, settings.size, settings.patch_sizes);
-  if(settings.first_height == 0 && gallery != nullptr)
+  if(settings.first_height == 0 && gallery)
     settings.first_height = gallery->first_layer_height;
   const SSM::Brep<K> brep(surface);
   if(settings.first_height == 0)

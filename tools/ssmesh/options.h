@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -45,25 +46,21 @@ inline std::pair<std::string, double> parse_patch_size(const std::string& spec)
 }
 
 /// The gallery case an input names (`gallery:NAME` or `gallery:NAME?p=v...`),
-/// or null for a file.
-inline const CGAL::Semistructured_mesh_3::Gallery_case* gallery_case_of(const std::string& input)
+/// with the patch names of that specification (merged by kind with
+/// `merged=1`), or none for a file.
+inline std::optional<CGAL::Semistructured_mesh_3::Gallery_case> gallery_case_of(const std::string& input)
 {
   if(input.rfind("gallery:", 0) != 0)
-    return nullptr;
-  const std::string name = input.substr(8, input.find('?') == std::string::npos ? std::string::npos
-                                                                                : input.find('?') - 8);
-  for(const auto& c : CGAL::Semistructured_mesh_3::gallery_cases())
-    if(c.name == name)
-      return &c;
-  return nullptr;
+    return std::nullopt;
+  return CGAL::Semistructured_mesh_3::gallery_case_of_spec(input);
 }
 
 /// The sizes to mesh with: the user's, else the gallery case's own (a patch
 /// size of the user's replaces the case's for that patch only).
-inline void apply_gallery_sizing(const CGAL::Semistructured_mesh_3::Gallery_case* gallery, double& size,
-                                 std::map<std::string, double>& patch_sizes)
+inline void apply_gallery_sizing(const std::optional<CGAL::Semistructured_mesh_3::Gallery_case>& gallery,
+                                 double& size, std::map<std::string, double>& patch_sizes)
 {
-  if(gallery == nullptr)
+  if(!gallery)
     return;
   if(size == 0)
     size = gallery->edge_length;

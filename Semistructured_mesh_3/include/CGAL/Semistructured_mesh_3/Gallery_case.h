@@ -51,6 +51,11 @@ struct Gallery_case
   double edge_length = 0;
   std::map<std::string, double> patch_edge_lengths; ///< by patch name
   double first_layer_height = 0;
+  /// What the parameter `merged=1` does: patches of one kind (the side or
+  /// symmetry faces, the far field, the inflow faces) become one patch, as a
+  /// CFD user names boundary conditions. Patch name -> merged patch name; the
+  /// patches not listed keep their name. The viscous patches are not merged.
+  std::map<std::string, std::string> merged_by_kind;
 };
 
 } // namespace Semistructured_mesh_3

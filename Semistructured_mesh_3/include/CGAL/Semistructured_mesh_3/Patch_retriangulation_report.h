@@ -17,11 +17,14 @@ namespace Semistructured_mesh_3 {
 /// \ingroup PkgSemistructuredMesh3Ref
 /// One patch that is not inflated but carries prism side faces: its
 /// triangles near the layers were replaced by a constrained Delaunay
-/// triangulation that conforms to those faces.
+/// triangulation that conforms to those faces, piece by piece (a connected
+/// part of one sheet of the patch around the layer strips on it).
 struct Patch_retriangulation_report
 {
   std::string patch;
-  std::size_t rings = 0;              ///< rings of triangles around the layers that were replaced
+  std::size_t pieces = 0;               ///< pieces re-triangulated, each on its own
+  std::size_t parameterised_pieces = 0; ///< of those, the curved ones triangulated in a conformal chart
+  std::size_t rings = 0;              ///< most rings of triangles around the layers that were replaced in a piece
   std::size_t replaced_triangles = 0; ///< original triangles removed
   std::size_t new_triangles = 0;      ///< triangles made in their place
   std::size_t strip_faces = 0;        ///< faces of the layer region lying on the patch

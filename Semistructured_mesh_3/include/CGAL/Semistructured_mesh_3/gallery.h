@@ -20,10 +20,13 @@
 #include <CGAL/Semistructured_mesh_3/internal/gallery/half_nacelle.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/lobed_mixer.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/parse_gallery_spec.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/pipe_bend.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/transition_duct.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/turbine_vane.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/wing_pylon_nacelle.h>
 
+#include <algorithm>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,19 +38,99 @@ namespace Semistructured_mesh_3 {
 /// patches and the patches that are viscous by default.
 inline const std::vector<Gallery_case>& gallery_cases()
 {
+  // every case takes `merged`: its patches merged by kind
+  const auto merged = [](Gallery_case c, std::map<std::string, std::string> kinds) {
+    std::string what;
+    std::map<std::string, std::vector<std::string>> parts;
+    for(const auto& [patch, kind] : kinds)
+      parts[kind].push_back(patch);
+    for(const auto& [kind, patches] : parts) {
+      what += std::string(what.empty() ? "" : "; ") + kind + " = ";
+      for(std::size_t i = 0; i < patches.size(); ++i)
+        what += (i == 0 ? "" : " + ") + patches[i];
+    }
+    c.parameters.push_back({"merged", 0, 0, 1, "1: patches merged by kind, as a CFD user names them (" + what + ")"});
+    c.merged_by_kind = std::move(kinds);
+    return c;
+  };
   static const std::vector<Gallery_case> cases = {
-    internal::gallery::box_cylinder_case("box_cylinder", 90, 0),
-    internal::gallery::box_cylinder_case("leaned_cylinder", 45, 1),
-    internal::gallery::flat_plate_case(),
-    internal::gallery::cylinder_slab_case(),
-    internal::gallery::annular_cascade_case(),
-    internal::gallery::turbine_vane_case(),
-    internal::gallery::half_nacelle_case(),
-    internal::gallery::transition_duct_case(),
-    internal::gallery::lobed_mixer_case(),
-    internal::gallery::wing_pylon_nacelle_case(),
+    merged(internal::gallery::box_cylinder_case("box_cylinder", 90, 0),
+           {{"side_left", "side"}, {"side_right", "side"}, {"ceiling", "side"}}),
+    merged(internal::gallery::box_cylinder_case("leaned_cylinder", 45, 1),
+           {{"symmetry", "side"}, {"side_right", "side"}, {"ceiling", "side"}}),
+    merged(internal::gallery::flat_plate_case(), {{"back", "sides"}, {"front", "sides"}}),
+    merged(internal::gallery::cylinder_slab_case(), {{"back", "sides"}, {"front", "sides"}}),
+    merged(internal::gallery::annular_cascade_case(), {{"periodic_lower", "periodic"}, {"periodic_upper", "periodic"}}),
+    merged(internal::gallery::turbine_vane_case(), {{"periodic_lower", "periodic"}, {"periodic_upper", "periodic"}}),
+    merged(internal::gallery::half_nacelle_case(),
+           {{"inlet", "farfield"}, {"outlet", "farfield"}, {"farfield", "farfield"}}),
+    merged(internal::gallery::transition_duct_case(), {{"inlet", "ends"}, {"outlet", "ends"}}),
+    merged(internal::gallery::lobed_mixer_case(), {{"inlet_core", "inlet"}, {"inlet_bypass", "inlet"}}),
+    merged(internal::gallery::wing_pylon_nacelle_case(),
+           {{"inlet", "farfield"}, {"outlet", "farfield"}, {"farfield", "farfield"}}),
+    merged(internal::gallery::pipe_bend_case(), {{"inlet", "ends"}, {"outlet", "ends"}}),
   };
   return cases;
+}
+
+namespace internal {
+namespace gallery {
+
+/// The patches of `surface` renamed by `names` (old name -> new name; the
+/// others keep theirs): patches given the same name become one.
+template <class GeomTraits>
+void merge_patches(Tagged_surface_mesh<GeomTraits>& surface, const std::map<std::string, std::string>& names)
+{
+  std::vector<std::string> merged;
+  std::vector<Patch_id> new_id;
+  for(const std::string& name : surface.patch_names()) {
+    const auto renamed = names.find(name);
+    new_id.push_back(add_patch_name(merged, renamed == names.end() ? name : renamed->second));
+  }
+  auto patches = surface.patch_map();
+  for(auto f : surface.mesh().faces())
+    put(patches, f, new_id[std::size_t(get(patches, f))]);
+  surface.patch_names() = merged;
+}
+
+/// `name` as the specification's surface names it.
+inline std::string patch_name_in(const Parameter_values& values, const std::string& name)
+{
+  if(values.integer("merged") != 1)
+    return name;
+  const auto& kinds = values.gallery_case().merged_by_kind;
+  const auto found = kinds.find(name);
+  return found == kinds.end() ? name : found->second;
+}
+
+} // namespace gallery
+} // namespace internal
+
+/// \ingroup PkgSemistructuredMesh3Gallery
+/// The gallery case `spec` names (see `make_gallery_surface()`), with its
+/// patch names, viscous patches and patch sizes as the surface of that
+/// specification names them (merged by kind with `merged=1`).
+inline Gallery_case gallery_case_of_spec(const std::string& spec)
+{
+  namespace G = internal::gallery;
+  const G::Parameter_values values = G::parse_gallery_spec(spec, gallery_cases());
+  Gallery_case c = values.gallery_case();
+  std::vector<std::string> names;
+  for(const std::string& name : c.patch_names)
+    internal::add_patch_name(names, G::patch_name_in(values, name));
+  c.patch_names = names;
+  std::vector<std::string> viscous;
+  for(const std::string& name : c.viscous_patches)
+    internal::add_patch_name(viscous, G::patch_name_in(values, name));
+  c.viscous_patches = viscous;
+  std::map<std::string, double> sizes;
+  for(const auto& [name, length] : c.patch_edge_lengths) {
+    auto [entry, added] = sizes.emplace(G::patch_name_in(values, name), length);
+    if(!added)
+      entry->second = (std::min)(entry->second, length);
+  }
+  c.patch_edge_lengths = sizes;
+  return c;
 }
 
 /// \ingroup PkgSemistructuredMesh3Gallery
@@ -74,25 +157,32 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
   namespace G = internal::gallery;
   const G::Parameter_values values = G::parse_gallery_spec(spec, gallery_cases());
   const std::string& name = values.gallery_case().name;
+  Tagged_surface_mesh<GeomTraits> surface;
   if(name == "box_cylinder" || name == "leaned_cylinder")
-    return G::make_box_cylinder<GeomTraits>(values);
-  if(name == "flat_plate")
-    return G::make_flat_plate<GeomTraits>(values);
-  if(name == "cylinder_slab")
-    return G::make_cylinder_slab<GeomTraits>(values);
-  if(name == "annular_cascade")
-    return G::make_annular_cascade<GeomTraits>(values);
-  if(name == "turbine_vane")
-    return G::make_turbine_vane<GeomTraits>(values);
-  if(name == "half_nacelle")
-    return G::make_half_nacelle<GeomTraits>(values);
-  if(name == "transition_duct")
-    return G::make_transition_duct<GeomTraits>(values);
-  if(name == "lobed_mixer")
-    return G::make_lobed_mixer<GeomTraits>(values);
-  if(name == "wing_pylon_nacelle")
-    return G::make_wing_pylon_nacelle<GeomTraits>(values);
-  throw Error("gallery case " + name + " has no builder (internal error)");
+    surface = G::make_box_cylinder<GeomTraits>(values);
+  else if(name == "flat_plate")
+    surface = G::make_flat_plate<GeomTraits>(values);
+  else if(name == "cylinder_slab")
+    surface = G::make_cylinder_slab<GeomTraits>(values);
+  else if(name == "annular_cascade")
+    surface = G::make_annular_cascade<GeomTraits>(values);
+  else if(name == "turbine_vane")
+    surface = G::make_turbine_vane<GeomTraits>(values);
+  else if(name == "half_nacelle")
+    surface = G::make_half_nacelle<GeomTraits>(values);
+  else if(name == "transition_duct")
+    surface = G::make_transition_duct<GeomTraits>(values);
+  else if(name == "lobed_mixer")
+    surface = G::make_lobed_mixer<GeomTraits>(values);
+  else if(name == "wing_pylon_nacelle")
+    surface = G::make_wing_pylon_nacelle<GeomTraits>(values);
+  else if(name == "pipe_bend")
+    surface = G::make_pipe_bend<GeomTraits>(values);
+  else
+    throw Error("gallery case " + name + " has no builder (internal error)");
+  if(values.integer("merged") == 1)
+    G::merge_patches(surface, values.gallery_case().merged_by_kind);
+  return surface;
 }
 
 } // namespace Semistructured_mesh_3

@@ -3,11 +3,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Re-triangulation of the patches that are not inflated but touch the layers
-// (pipeline stage 5 of DESIGN.md): the layer region's faces on such a patch
-// cover a strip along the wall; the patch's triangles near the strip are
-// replaced by a constrained Delaunay triangulation of (region minus strip)
-// whose boundary is the strip's outer chain, so the patch conforms to the
-// prism side faces lying on it. The rest of the patch keeps its triangles.
+// (user manual, "Re-triangulating the patches next to the layers"): the layer
+// region's faces on such a patch cover strips along the walls; the patch's
+// triangles near a strip are replaced by a constrained Delaunay triangulation
+// of (region minus strip) whose boundary is the strip's outer chain, so the
+// patch conforms to the prism side faces lying on it. The rest of the patch
+// keeps its triangles. A patch is the user's boundary condition, not a face:
+// it is re-triangulated piece by piece (a connected part of one sheet around
+// the strips that touch it), each piece in its own chart (Region_chart.h).
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PATCH_RETRIANGULATION_RETRIANGULATE_PATCHES_ALONG_LAYERS_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PATCH_RETRIANGULATION_RETRIANGULATE_PATCHES_ALONG_LAYERS_H
@@ -17,6 +20,7 @@
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
 #include <CGAL/Semistructured_mesh_3/Patch_retriangulation_report.h>
+#include <CGAL/Semistructured_mesh_3/internal/Patch_retriangulation/Region_chart.h>
 #include <CGAL/Semistructured_mesh_3/internal/describe_point.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -25,6 +29,7 @@
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
 #include <array>
@@ -35,6 +40,8 @@
 #include <list>
 #include <map>
 #include <memory>
+#include <numeric>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -80,7 +87,9 @@ double smallest_angle_degrees(const typename K::Point_3& a, const typename K::Po
 // Thrown inside one attempt when the region is too small for the strip (the
 // strip's chain leaves it, or crosses its boundary): the caller grows it.
 struct Region_too_small
-{};
+{
+  const char* reason = "the strip's outer chain crosses the region's boundary";
+};
 
 template <class K>
 class Patch_retriangulator
@@ -113,7 +122,8 @@ public:
   Patch_retriangulator(const Brep<K>& brep, const Surface& surface, const std::vector<bool>& viscous,
                        Layer_stack<K>& stack, const std::vector<std::int64_t>& new_vertex_index)
     : brep_(brep), surface_(surface), viscous_(viscous), stack_(stack),
-      hybrid_of_surface_vertex_(surface.mesh().num_vertices(), free_vertex)
+      hybrid_of_surface_vertex_(surface.mesh().num_vertices(), free_vertex),
+      sheet_of_face_(surface.mesh().num_faces(), -1)
   {
     const std::size_t n = stack.number_of_nodes(), count = n * std::size_t(stack.number_of_layers + 1);
     for(std::size_t old = 0; old < count; ++old)
@@ -228,68 +238,237 @@ private:
   std::size_t node_of(Vertex_index v) const { return std::size_t(node_layer_[v].first); }
   int layer_of(Vertex_index v) const { return node_layer_[v].second; }
 
+  // What the triangulation of a piece makes, before anything is added to the
+  // stack's mesh (a piece may still be merged with another one and redone).
+  struct Piece_triangulation
+  {
+    // corners: a vertex of the stack's mesh or a provisional one (>= 0), or new point -1 - k
+    std::vector<std::array<std::int64_t, 3>> triangles;
+    std::vector<Point_3> new_points;
+    Chart_kind chart = Chart_kind::plane;
+    double min_angle_before = 180, min_angle_after = 180;
+  };
+
+  // A piece of a patch: connected faces of one sheet around the strip faces on them.
+  struct Piece
+  {
+    std::size_t sheet = 0;
+    std::vector<face_descriptor> faces; // the region: the faces with a node, then the rings grown around them
+    std::vector<std::size_t> strip;     // indices into the patch's strip faces
+    std::size_t rings = 0;
+    bool alive = true;
+    std::optional<Piece_triangulation> result;
+  };
+
+  template <class Range>
+  Point_3 centroid_of(const Range& points) const
+  {
+    double x = 0, y = 0, z = 0, count = 0;
+    for(const Point_3& q : points) {
+      x += CGAL::to_double(q.x());
+      y += CGAL::to_double(q.y());
+      z += CGAL::to_double(q.z());
+      ++count;
+    }
+    return Point_3(x / count, y / count, z / count);
+  }
+
+  // The pieces of patch `p`: its faces with a node vertex and its strip faces,
+  // joined where they share an edge and lie on the same sheet; a group with no
+  // strip face is no piece (its faces keep their triangles).
+  std::vector<Piece> find_pieces(Patch_id p, const std::vector<face_descriptor>& faces,
+                                 const std::vector<std::vector<Vertex_index>>& strip)
+  {
+    const Mesh& mesh = surface_.mesh();
+    for(face_descriptor f : faces) {
+      std::vector<Point_3> corners;
+      for(vertex_descriptor v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        corners.push_back(mesh.point(v));
+      sheet_of_face_[std::size_t(f)] = long(brep_.sheet_at(std::size_t(p), centroid_of(corners)));
+    }
+    std::vector<face_descriptor> seeds;
+    for(face_descriptor f : faces)
+      for(vertex_descriptor v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        if(stack_.node_of_surface_vertex[std::size_t(v)] >= 0) {
+          seeds.push_back(f);
+          break;
+        }
+    // items: the seed faces, then the strip faces
+    const std::size_t n = seeds.size() + strip.size();
+    std::vector<std::size_t> sheet(n), parent(n);
+    std::iota(parent.begin(), parent.end(), std::size_t(0));
+    const auto find = [&](std::size_t i) {
+      while(parent[i] != i)
+        i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    std::map<Edge_key, std::vector<std::size_t>> items_of_edge;
+    const auto add_edges = [&](std::size_t item, const std::vector<Vertex_index>& corners) {
+      for(std::size_t k = 0; k < corners.size(); ++k) {
+        const Vertex_index a = corners[k], b = corners[(k + 1) % corners.size()];
+        items_of_edge[{(std::min)(a, b), (std::max)(a, b)}].push_back(item);
+      }
+    };
+    for(std::size_t i = 0; i < seeds.size(); ++i) {
+      sheet[i] = std::size_t(sheet_of_face_[std::size_t(seeds[i])]);
+      std::vector<Vertex_index> corners;
+      for(vertex_descriptor v : CGAL::vertices_around_face(mesh.halfedge(seeds[i]), mesh))
+        corners.push_back(provisional(v));
+      add_edges(i, corners);
+    }
+    for(std::size_t k = 0; k < strip.size(); ++k) {
+      std::vector<Point_3> corners;
+      for(Vertex_index v : strip[k])
+        corners.push_back(position(v));
+      sheet[seeds.size() + k] = brep_.sheet_at(std::size_t(p), centroid_of(corners));
+      add_edges(seeds.size() + k, strip[k]);
+    }
+    for(const auto& entry : items_of_edge)
+      for(std::size_t i = 0; i < entry.second.size(); ++i)
+        for(std::size_t j = i + 1; j < entry.second.size(); ++j)
+          if(sheet[entry.second[i]] == sheet[entry.second[j]])
+            parent[find(entry.second[i])] = find(entry.second[j]);
+    std::map<std::size_t, std::size_t> piece_of_root; // in the order of the first seed face: deterministic
+    std::vector<Piece> pieces;
+    for(std::size_t i = 0; i < seeds.size(); ++i) {
+      auto found = piece_of_root.emplace(find(i), pieces.size());
+      if(found.second) {
+        pieces.emplace_back();
+        pieces.back().sheet = sheet[i];
+      }
+      pieces[found.first->second].faces.push_back(seeds[i]);
+    }
+    for(std::size_t k = 0; k < strip.size(); ++k) {
+      const auto found = piece_of_root.find(find(seeds.size() + k));
+      if(found == piece_of_root.end())
+        throw Meshing_error("re-triangulating patch " + surface_.patch_names()[std::size_t(p)] +
+                            ": a layer side face at " + describe_point(position(strip[k][0])) +
+                            " does not stand on a wall edge of the patch (internal error)");
+      pieces[found->second].strip.push_back(k);
+    }
+    pieces.erase(std::remove_if(pieces.begin(), pieces.end(), [](const Piece& piece) { return piece.strip.empty(); }),
+                 pieces.end());
+    return pieces;
+  }
+
+  // Grows piece `i` by one ring: the faces of its patch and sheet that share a
+  // vertex with it. A piece met on the way is merged into it. Returns the
+  // number of faces added.
+  std::size_t grow(Patch_id p, std::vector<Piece>& pieces, std::size_t i, std::vector<long>& owner)
+  {
+    const Mesh& mesh = surface_.mesh();
+    std::set<vertex_descriptor> touched;
+    for(face_descriptor f : pieces[i].faces)
+      for(vertex_descriptor v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        touched.insert(v);
+    std::vector<face_descriptor> ring;
+    for(vertex_descriptor v : touched)
+      for(face_descriptor f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+        if(f != Mesh::null_face() && surface_.patch(f) == p &&
+           sheet_of_face_[std::size_t(f)] == long(pieces[i].sheet) && owner[std::size_t(f)] != long(i))
+          ring.push_back(f);
+    std::size_t added = 0;
+    for(face_descriptor f : ring) {
+      const long other = owner[std::size_t(f)];
+      if(other == long(i))
+        continue;
+      if(other >= 0) { // another piece: the two become one
+        Piece& merged = pieces[std::size_t(other)];
+        for(face_descriptor g : merged.faces)
+          owner[std::size_t(g)] = long(i);
+        pieces[i].faces.insert(pieces[i].faces.end(), merged.faces.begin(), merged.faces.end());
+        pieces[i].strip.insert(pieces[i].strip.end(), merged.strip.begin(), merged.strip.end());
+        added += merged.faces.size();
+        merged = Piece();
+        merged.alive = false;
+        continue;
+      }
+      owner[std::size_t(f)] = long(i);
+      pieces[i].faces.push_back(f);
+      ++added;
+    }
+    return added;
+  }
+
   void retriangulate(Patch_id p, const std::vector<face_descriptor>& faces,
                      const std::vector<std::vector<Vertex_index>>& strip, std::vector<bool>& replaced,
                      Non_viscous_triangles& out)
   {
-    const Mesh& mesh = surface_.mesh();
     const std::string& name = surface_.patch_names()[std::size_t(p)];
-    // seed: the faces of the patch with a node vertex; then grow ring by ring
-    std::vector<bool> in_region(mesh.num_faces(), false);
-    for(face_descriptor f : faces)
-      for(vertex_descriptor v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-        if(stack_.node_of_surface_vertex[std::size_t(v)] >= 0)
-          in_region[std::size_t(f)] = true;
+    std::vector<Piece> pieces = find_pieces(p, faces, strip);
+    std::vector<long> owner(surface_.mesh().num_faces(), -1);
+    for(std::size_t i = 0; i < pieces.size(); ++i)
+      for(face_descriptor f : pieces[i].faces)
+        owner[std::size_t(f)] = long(i);
     const std::size_t max_rings = 8;
-    for(std::size_t rings = 1; rings <= max_rings; ++rings) {
-      // grow one ring: faces of the patch sharing a vertex with the region
-      std::vector<bool> touched(mesh.num_vertices(), false);
-      for(face_descriptor f : faces)
-        if(in_region[std::size_t(f)])
-          for(vertex_descriptor v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-            touched[std::size_t(v)] = true;
-      std::size_t region_size = 0;
-      for(face_descriptor f : faces) {
-        for(vertex_descriptor v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-          if(touched[std::size_t(v)])
-            in_region[std::size_t(f)] = true;
-        region_size += in_region[std::size_t(f)];
-      }
-      std::vector<face_descriptor> region;
-      for(face_descriptor f : faces)
-        if(in_region[std::size_t(f)])
-          region.push_back(f);
-      try {
-        Patch_retriangulation_report report = triangulate_region(p, region, strip, out);
-        report.rings = rings;
-        for(face_descriptor f : region)
-          replaced[std::size_t(f)] = true;
-        out.reports.push_back(report);
-        return;
-      } catch(const Region_too_small&) {
-        if(region_size == faces.size())
+    for(std::size_t i = 0; i < pieces.size(); ++i) {
+      if(!pieces[i].alive)
+        continue;
+      const std::size_t count = pieces.size();
+      for(std::size_t rings = 1;; ++rings) {
+        const std::size_t added = grow(p, pieces, i, owner);
+        std::vector<std::vector<Vertex_index>> piece_strip;
+        for(std::size_t k : pieces[i].strip)
+          piece_strip.push_back(strip[k]);
+        try {
+          pieces[i].result = triangulate_region(p, pieces[i].sheet, pieces[i].faces, piece_strip);
+          pieces[i].rings = rings;
           break;
+        } catch(const Region_too_small& failure) {
+          if(added == 0 || rings == max_rings)
+            throw Meshing_error("re-triangulating patch " + name + " along the layers: piece " +
+                                std::to_string(i + 1) + " of " + std::to_string(count) + " (the layer strip at " +
+                                describe_point(position(piece_strip.front().front())) +
+                                ") cannot be re-triangulated within " + std::to_string(rings) +
+                                " rings of triangles of its sheet: " + failure.reason +
+                                " (the strip leaves its patch, or the patch folds too much around it)");
+        }
       }
     }
-    throw Meshing_error("re-triangulating patch " + name +
-                        " along the layers: the layer side faces on it do not fit in the patch (their outer "
-                        "chain crosses the patch boundary, or the patch is too curved to be flattened around them)");
+
+    // the pieces' triangles, in piece order (deterministic numbering of the new vertices)
+    Patch_retriangulation_report report;
+    report.patch = name;
+    for(const Piece& piece : pieces) {
+      if(!piece.alive)
+        continue;
+      const Piece_triangulation& result = *piece.result;
+      ++report.pieces;
+      report.parameterised_pieces += result.chart == Chart_kind::parameterised;
+      report.rings = (std::max)(report.rings, piece.rings);
+      report.replaced_triangles += piece.faces.size();
+      report.strip_faces += piece.strip.size();
+      report.new_triangles += result.triangles.size();
+      report.min_angle_before = (std::min)(report.min_angle_before, result.min_angle_before);
+      report.min_angle_after = (std::min)(report.min_angle_after, result.min_angle_after);
+      std::vector<Vertex_index> new_vertex;
+      for(const Point_3& q : result.new_points)
+        new_vertex.push_back(stack_.mesh.add_vertex(q));
+      for(const auto& t : result.triangles) {
+        std::array<Vertex_index, 3> triangle;
+        for(std::size_t k = 0; k < 3; ++k) {
+          const std::int64_t c = t[k];
+          triangle[k] = c < 0                                  ? new_vertex[std::size_t(-1 - c)]
+                        : Vertex_index(c) >= first_provisional ? hybrid(vertex_descriptor(Vertex_index(c) - first_provisional))
+                                                               : Vertex_index(c);
+        }
+        out.triangles.push_back(triangle);
+        out.patches.push_back(p);
+      }
+      for(face_descriptor f : piece.faces)
+        replaced[std::size_t(f)] = true;
+    }
+    out.reports.push_back(report);
   }
 
-  Patch_retriangulation_report triangulate_region(Patch_id p, const std::vector<face_descriptor>& region,
-                                                  const std::vector<std::vector<Vertex_index>>& strip,
-                                                  Non_viscous_triangles& out)
+  Piece_triangulation triangulate_region(Patch_id p, std::size_t sheet, const std::vector<face_descriptor>& region,
+                                         const std::vector<std::vector<Vertex_index>>& strip)
   {
     const Mesh& mesh = surface_.mesh();
-    Patch_retriangulation_report report;
-    report.patch = surface_.patch_names()[std::size_t(p)];
-    report.replaced_triangles = region.size();
-    report.strip_faces = strip.size();
+    Piece_triangulation report;
 
     // directed boundary edges of the region and of the strip (both oriented out of the domain)
     std::set<Edge_key> region_edges, strip_edges;
-    Vector_3 normal(0, 0, 0);
-    Point_3 origin;
     for(face_descriptor f : region) {
       std::array<Vertex_index, 3> t;
       std::array<Point_3, 3> q;
@@ -300,8 +479,6 @@ private:
       }
       for(std::size_t i = 0; i < 3; ++i)
         region_edges.insert({t[i], t[(i + 1) % 3]});
-      origin = q[0];
-      normal = normal + CGAL::cross_product(q[1] - q[0], q[2] - q[0]);
       report.min_angle_before = (std::min)(report.min_angle_before, smallest_angle_degrees<K>(q[0], q[1], q[2]));
     }
     for(const auto& face : strip)
@@ -323,7 +500,7 @@ private:
     for(const Edge_key& e : strip_boundary)
       wall_edges += region_boundary.count(e);
     if(wall_edges == 0)
-      throw Region_too_small();
+      throw Region_too_small{"the strip does not stand on the region's boundary"};
 
     // the top of each column on the patch: the highest layer of the node among the strip's vertices
     std::map<std::size_t, int> column_top;
@@ -353,10 +530,10 @@ private:
         continue;
       const Edge_key c{lifted(e.first), lifted(e.second)};
       if(c.first == c.second)
-        throw Region_too_small();
+        throw Region_too_small{"a boundary edge of the region collapses onto a column"};
       constraints.push_back(c);
     }
-    skip_vertices_covered_by_columns(p, region, column_ends, column_top, constraints);
+    skip_vertices_covered_by_columns(p, sheet, region, column_ends, column_top, constraints);
     // the boundary is a set of closed loops
     std::map<Vertex_index, int> balance;
     for(const Edge_key& c : constraints) {
@@ -365,36 +542,43 @@ private:
     }
     for(const auto& b : balance)
       if(b.second != 0)
-        throw Region_too_small();
+        throw Region_too_small{"the boundary of the region minus the strip is not a set of closed loops"};
 
-    // a plane frame (e1, e2, normal): counterclockwise in 2D is out of the domain in 3D
-    const double length = std::sqrt(CGAL::to_double(normal.squared_length()));
-    if(!(length > 0))
-      throw Region_too_small();
-    const Vector_3 n = normal / length;
-    Vector_3 axis = std::abs(CGAL::to_double(n.x())) < 0.6 ? Vector_3(1, 0, 0) : Vector_3(0, 1, 0);
-    Vector_3 e1 = axis - (axis * n) * n;
-    e1 = e1 / std::sqrt(CGAL::to_double(e1.squared_length()));
-    const Vector_3 e2 = CGAL::cross_product(n, e1);
-    const auto flat = [&](const Point_3& q) { return Point_2((q - origin) * e1, (q - origin) * e2); };
+    // the chart: the region's plane where it is nearly flat, else its conformal
+    // parameterisation; counterclockwise in it is out of the domain in 3D
+    using Chart = Region_chart<K, Mesh>;
+    const auto strip_fits = [&](const Chart& chart) {
+      for(const auto& face : strip)
+        for(std::size_t i = 1; i + 1 < face.size(); ++i)
+          if(CGAL::orientation(chart(position(face[0])), chart(position(face[i])), chart(position(face[i + 1]))) !=
+             CGAL::LEFT_TURN)
+            return false;
+      return true;
+    };
+    // a plane chart shortens the lengths of a face turned by more than 60 degrees from it by half and more
+    std::optional<Chart> chart = Chart::plane(mesh, region, 0.5);
+    if(!chart || !strip_fits(*chart)) {
+      chart = Chart::parameterised(mesh, region);
+      if(!chart)
+        throw Region_too_small{"the region has no chart in which all its triangles keep their orientation"};
+      if(!strip_fits(*chart))
+        throw Region_too_small{"a layer side face flips in the region's chart"};
+    }
+    report.chart = chart->kind();
+    // the chart point of a vertex of the boundary: a parameterised chart knows the region's own vertices
+    const auto chart_point = [&](Vertex_index v) {
+      if(chart->kind() == Chart_kind::plane)
+        return (*chart)(position(v));
+      if(v >= first_provisional)
+        return (*chart)(mesh, vertex_descriptor(v - first_provisional));
+      if(is_stack_vertex(v) && layer_of(v) == 0)
+        return (*chart)(mesh, vertex_descriptor(typename Mesh::size_type(stack_.surface_vertex_of_node[node_of(v)])));
+      return (*chart)(position(v));
+    };
     std::map<Vertex_index, Point_2> flat_of;
     for(const Edge_key& c : constraints)
       for(Vertex_index v : {c.first, c.second})
-        flat_of.emplace(v, flat(position(v)));
-    // the flattening must keep every face of the region and of the strip counterclockwise
-    for(face_descriptor f : region) {
-      std::array<Point_2, 3> q;
-      std::size_t k = 0;
-      for(vertex_descriptor v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-        q[k++] = flat(mesh.point(v));
-      if(CGAL::orientation(q[0], q[1], q[2]) != CGAL::LEFT_TURN)
-        throw_not_flat(report.patch);
-    }
-    for(const auto& face : strip)
-      for(std::size_t i = 1; i + 1 < face.size(); ++i)
-        if(CGAL::orientation(flat(position(face[0])), flat(position(face[i])), flat(position(face[i + 1]))) !=
-           CGAL::LEFT_TURN)
-          throw_not_flat(report.patch);
+        flat_of.emplace(v, chart_point(v));
 
     // the inner points kept: original vertices strictly inside (region minus strip), not too close to the chain
     CDT boundary_only;
@@ -406,7 +590,7 @@ private:
         const Vertex_index h = provisional(v);
         if(h < first_provisional || !seen.insert(h).second)
           continue; // a node, or a vertex of the boundary
-        const Point_2 q = flat(mesh.point(v));
+        const Point_2 q = (*chart)(mesh, v);
         typename CDT::Locate_type type;
         int li;
         const auto located = boundary_only.locate(q, type, li);
@@ -436,7 +620,7 @@ private:
       }
       if(cdt.number_of_vertices() != flat_of.size() + inner.size() ||
          number_of_constrained_edges(cdt) != constraints.size())
-        throw Region_too_small(); // an inner point on the boundary
+        throw Region_too_small{"an inner point falls on the boundary"};
       mark_domain(cdt);
       if(pass == 3)
         break;
@@ -467,36 +651,37 @@ private:
       }
     }
 
-    // the triangles, inner points lifted back onto the reference surface
-    std::map<typename CDT::Vertex_handle, Vertex_index> new_vertex;
-    const auto vertex_of = [&](typename CDT::Vertex_handle v) {
-      if(v->info() != free_vertex) // a vertex of the boundary: now a vertex of the mesh
-        return v->info() >= first_provisional ? hybrid(vertex_descriptor(v->info() - first_provisional)) : v->info();
+    // the triangles, inner points lifted back onto the reference surface (of the piece's sheet)
+    std::map<typename CDT::Vertex_handle, std::int64_t> new_vertex;
+    const auto vertex_of = [&](typename CDT::Vertex_handle v) -> std::int64_t {
+      if(v->info() != free_vertex) // a vertex of the boundary
+        return std::int64_t(v->info());
       auto found = new_vertex.find(v);
       if(found != new_vertex.end())
         return found->second;
-      const double x = CGAL::to_double(v->point().x()), y = CGAL::to_double(v->point().y());
-      const Point_3 in_plane = origin + x * e1 + y * e2;
-      const Vertex_index id = stack_.mesh.add_vertex(lift(p, in_plane, n));
+      const Point_3 on_chart = chart->point(v->point());
+      report.new_points.push_back(chart->kind() == Chart_kind::plane ? lift(p, sheet, on_chart, chart->normal())
+                                                                     : brep_.closest_point_on_sheet(sheet, on_chart));
+      const std::int64_t id = -std::int64_t(report.new_points.size());
       new_vertex.emplace(v, id);
       return id;
+    };
+    const auto point_of = [&](std::int64_t c) -> const Point_3& {
+      return c < 0 ? report.new_points[std::size_t(-1 - c)] : position(Vertex_index(c));
     };
     for(auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
       if(f->info().nesting % 2 != 1)
         continue;
-      const std::array<Vertex_index, 3> t{{vertex_of(f->vertex(0)), vertex_of(f->vertex(1)), vertex_of(f->vertex(2))}};
-      const auto& q = stack_.mesh.points();
+      const std::array<std::int64_t, 3> t{{vertex_of(f->vertex(0)), vertex_of(f->vertex(1)), vertex_of(f->vertex(2))}};
+      const Point_3 &a = point_of(t[0]), &b = point_of(t[1]), &c = point_of(t[2]);
       // still out of the domain after the lift: on the side of the patch's normal at its centroid (exact on
       // the constructed points)
-      const Point_3 centroid = CGAL::centroid(q[t[0]], q[t[1]], q[t[2]]);
-      if(CGAL::orientation(q[t[0]], q[t[1]], q[t[2]], q[t[0]] + brep_.normal(std::size_t(p), centroid)) !=
-         CGAL::POSITIVE)
-        throw Meshing_error("re-triangulating patch " + report.patch + ": a new triangle at " +
-                            describe_point(q[t[0]]) + " folds over when put back on the surface");
-      report.min_angle_after = (std::min)(report.min_angle_after, smallest_angle_degrees<K>(q[t[0]], q[t[1]], q[t[2]]));
-      out.triangles.push_back(t);
-      out.patches.push_back(p);
-      ++report.new_triangles;
+      const Point_3 centroid = CGAL::centroid(a, b, c);
+      if(CGAL::orientation(a, b, c, a + brep_.normal(std::size_t(p), centroid)) != CGAL::POSITIVE)
+        throw Meshing_error("re-triangulating patch " + surface_.patch_names()[std::size_t(p)] +
+                            ": a new triangle at " + describe_point(a) + " folds over when put back on the surface");
+      report.min_angle_after = (std::min)(report.min_angle_after, smallest_angle_degrees<K>(a, b, c));
+      report.triangles.push_back(t);
     }
     return report;
   }
@@ -507,7 +692,7 @@ private:
   // column's foot and top (exact angle and distance comparisons), is dropped
   // and the border runs from the column's top to the first vertex beyond. The
   // patch across the edge slides the same column and drops it too.
-  void skip_vertices_covered_by_columns(Patch_id p, const std::vector<face_descriptor>& region,
+  void skip_vertices_covered_by_columns(Patch_id p, std::size_t sheet, const std::vector<face_descriptor>& region,
                                         const std::set<std::size_t>& column_ends,
                                         const std::map<std::size_t, int>& column_top,
                                         std::vector<Edge_key>& constraints)
@@ -537,15 +722,16 @@ private:
             continue;
           const auto v = surface_vertex.find(x);
           if(v == surface_vertex.end())
-            throw Region_too_small();
+            throw Region_too_small{"a column passes a vertex outside the region"};
           if(surface_.dimension(v->second) == 0)
             throw Meshing_error("re-triangulating patch " + surface_.patch_names()[std::size_t(p)] +
                                 ": the layers sliding from " + describe_point(foot_point) +
                                 " pass the B-rep corner at " + describe_point(q) +
                                 " (the stack is thicker than the edge is long there): use a thinner stack");
           for(face_descriptor f : CGAL::faces_around_target(mesh.halfedge(v->second), mesh))
-            if(f != mesh.null_face() && surface_.patch(f) == p && !in_region.count(f))
-              throw Region_too_small();
+            if(f != mesh.null_face() && surface_.patch(f) == p && sheet_of_face_[std::size_t(f)] == long(sheet) &&
+               !in_region.count(f))
+              throw Region_too_small{"a column passes a vertex of triangles outside the region"};
           for(std::size_t j = 0; j < constraints.size(); ++j)
             if(j != i && (outgoing ? constraints[j].first == x : constraints[j].second == x)) {
               if(outgoing)
@@ -557,23 +743,28 @@ private:
               break;
             }
           if(!merged)
-            throw Region_too_small();
+            throw Region_too_small{"a column passes a vertex the region's boundary does not continue from"};
         }
       }
     }
   }
 
-  // The point of the reference surface of patch `p` on the line through `q`
-  // along the plane's normal `n` nearest to `q`: a lift along the normal keeps
-  // the flat triangulation's orientation, where the closest point could shift
-  // a point of a curved patch sideways; the closest point if the line misses.
-  Point_3 lift(Patch_id p, const Point_3& q, const Vector_3& n)
+  // The point of the reference surface of sheet `sheet` (of patch `p`) on the
+  // line through `q` along the plane's normal `n` nearest to `q`: a lift along
+  // the normal keeps the flat triangulation's orientation, where the closest
+  // point could shift a point of a curved patch sideways; the closest point if
+  // the line misses.
+  Point_3 lift(Patch_id p, std::size_t sheet, const Point_3& q, const Vector_3& n)
   {
     using Line_3 = typename K::Line_3;
-    if(!patch_tree_ || patch_tree_patch_ != p) {
-      const auto& faces = brep_.surface(std::size_t(p)).faces;
-      patch_tree_ = std::make_unique<Patch_tree>(faces.begin(), faces.end(), brep_.reference_mesh());
-      patch_tree_patch_ = p;
+    if(!patch_tree_ || patch_tree_sheet_ != long(sheet)) {
+      patch_tree_faces_.clear();
+      for(auto f : brep_.surface(std::size_t(p)).faces)
+        if(brep_.sheet_of_reference_face(f) == sheet)
+          patch_tree_faces_.push_back(f);
+      patch_tree_ = std::make_unique<Patch_tree>(patch_tree_faces_.begin(), patch_tree_faces_.end(),
+                                                 brep_.reference_mesh());
+      patch_tree_sheet_ = long(sheet);
     }
     std::vector<typename Patch_tree::template Intersection_and_primitive_id<Line_3>::Type> hits;
     patch_tree_->all_intersections(Line_3(q, n), std::back_inserter(hits));
@@ -589,7 +780,7 @@ private:
           best_distance = d;
         }
       }
-    return found ? best : brep_.closest_point_on_surface(std::size_t(p), q);
+    return found ? best : brep_.closest_point_on_sheet(sheet, q);
   }
 
   static std::size_t number_of_constrained_edges(const CDT& cdt)
@@ -598,12 +789,6 @@ private:
     for(auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e)
       count += cdt.is_constrained(*e);
     return count;
-  }
-
-  [[noreturn]] static void throw_not_flat(const std::string& patch)
-  {
-    (void)patch;
-    throw Region_too_small();
   }
 
   double distance_to_chain(const Point_2& q, const std::vector<Edge_key>& constraints,
@@ -628,7 +813,7 @@ private:
       const std::size_t before = cdt.number_of_vertices();
       const auto v = cdt.insert(entry.second);
       if(cdt.number_of_vertices() == before)
-        throw Region_too_small(); // two boundary points at one place in the plane
+        throw Region_too_small{"two boundary points at one place in the chart"};
       v->info() = entry.first;
       handle[entry.first] = v;
     }
@@ -636,12 +821,12 @@ private:
       for(const Edge_key& c : constraints)
         cdt.insert_constraint(handle[c.first], handle[c.second]);
     } catch(const typename CDT::Intersection_of_constraints_exception&) {
-      throw Region_too_small();
+      throw Region_too_small{"the strip's outer chain crosses the region's boundary"};
     }
     // no constraint went through another boundary point
     for(const Edge_key& c : constraints)
       if(!cdt.is_edge(handle[c.first], handle[c.second]))
-        throw Region_too_small();
+        throw Region_too_small{"a boundary edge passes through another boundary point"};
     mark_domain(cdt);
     // the domain lies on the left of each boundary edge, and only there
     for(const Edge_key& c : constraints) {
@@ -654,7 +839,7 @@ private:
       const auto right = left_is_f ? f->neighbor(i) : f;
       if(cdt.is_infinite(left) || left->info().nesting % 2 != 1 ||
          (!cdt.is_infinite(right) && right->info().nesting % 2 == 1))
-        throw Region_too_small();
+        throw Region_too_small{"the region minus the strip does not lie on the left of its boundary"};
     }
   }
 
@@ -702,8 +887,10 @@ private:
   std::vector<Vertex_index> hybrid_of_surface_vertex_;
   std::vector<std::int64_t> stack_vertex_;               // inflated numbering -> stack.mesh, -1 if dropped
   std::vector<std::pair<long, int>> node_layer_;        // stack.mesh vertex -> (node, layer), or -1
-  std::unique_ptr<Patch_tree> patch_tree_;              // the AABB tree of the patch being lifted onto
-  Patch_id patch_tree_patch_ = -1;
+  std::vector<long> sheet_of_face_;                     // per surface face of the patch at work: its sheet
+  std::vector<typename Brep<K>::face_descriptor> patch_tree_faces_;
+  std::unique_ptr<Patch_tree> patch_tree_; // the AABB tree of the sheet being lifted onto
+  long patch_tree_sheet_ = -1;
 };
 
 /// The triangles of the patches that are not inflated, those touching the
