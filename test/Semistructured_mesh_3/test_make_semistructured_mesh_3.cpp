@@ -225,20 +225,24 @@ TEST(MakeSemistructuredMesh3, NoViscousPatchGivesTetrahedraAlone)
 
 namespace {
 
-// The patches re-triangulated along the layers of `spec` (floor and cylinder
-// viscous): the new triangles and the strips' faces cover exactly each
-// patch's area, and the new triangulation closes the front; returns the
-// reports.
-std::vector<SSM::Patch_retriangulation_report> expect_retriangulated_patches_conform(const std::string& spec)
+// The patches re-triangulated along the layers of `spec` (its gallery case's
+// viscous patches): the new triangles and the strips' faces cover each
+// patch's area (within `tolerance`, relative: exactly for plane patches with
+// straight edges; where new points go back onto a curved patch, or a column
+// sliding along a curved edge drops a vertex of it, nearly), and the new
+// triangulation closes the front; returns the reports.
+std::vector<SSM::Patch_retriangulation_report> expect_retriangulated_patches_conform(const std::string& spec,
+                                                                                   double tolerance = 1e-9)
 {
   SCOPED_TRACE(spec);
   const auto& brep = brep_of(spec);
+  const std::vector<std::string> walls = SSM::gallery_case_of_spec(spec).viscous_patches;
   const auto surface = SSM::mesh_surface(brep, P::target_edge_length(edge_length));
-  auto stack = SSM::inflate_layers(brep, surface, {"floor", "cylinder"},
+  auto stack = SSM::inflate_layers(brep, surface, walls,
                                    P::number_of_layers(3, P::first_layer_height(0.004, P::growth_ratio(1.3))));
   std::vector<bool> viscous(surface.patch_names().size(), false);
   for(std::size_t p = 0; p < viscous.size(); ++p)
-    viscous[p] = surface.patch_names()[p] == "floor" || surface.patch_names()[p] == "cylinder";
+    viscous[p] = std::find(walls.begin(), walls.end(), surface.patch_names()[p]) != walls.end();
   const auto plain = SSM::internal::Patch_retriangulation::retriangulate_patches_along_layers(brep, surface, viscous, stack);
   EXPECT_FALSE(plain.reports.empty());
   std::map<SSM::Patch_id, double> original, remade, strip;
@@ -264,7 +268,7 @@ std::vector<SSM::Patch_retriangulation_report> expect_retriangulated_patches_con
     EXPECT_GE(r.min_angle_after, 0.5 * r.min_angle_before) << r.patch;
   }
   for(const std::string& name : SSM::gallery_case_of_spec(spec).patch_names) {
-    if(name != "floor" && name != "cylinder") {
+    if(std::find(walls.begin(), walls.end(), name) == walls.end()) {
       EXPECT_TRUE(touched.count(name)) << name;
     }
   }
@@ -272,7 +276,7 @@ std::vector<SSM::Patch_retriangulation_report> expect_retriangulated_patches_con
     const SSM::Patch_id p = entry.first;
     if(viscous[std::size_t(p)])
       continue;
-    EXPECT_NEAR(remade[p] + strip[p], entry.second, 1e-9 * entry.second) << surface.patch_names()[std::size_t(p)];
+    EXPECT_NEAR(remade[p] + strip[p], entry.second, tolerance * entry.second) << surface.patch_names()[std::size_t(p)];
   }
   // conformity: tops + non-viscous triangles form a closed manifold front
   std::vector<std::array<SSM::Vertex_index, 3>> front;
@@ -297,6 +301,67 @@ TEST(MakeSemistructuredMesh3, RetriangulatedPatchesCoverTheirAreaAndConform)
 {
   for(const auto& r : expect_retriangulated_patches_conform("box_cylinder"))
     EXPECT_EQ(r.pieces, 1u) << r.patch;
+}
+
+// A curved patch whose strips no plane flattens: the outer half of a U-bend,
+// along the seams in the bend plane (the normal turns by 180 degrees along
+// them), is re-triangulated in a conformal chart, its new points on the
+// torus, and the mesh ends valid.
+TEST(MakeSemistructuredMesh3, CurvedPatchIsRetriangulatedInAConformalChart)
+{
+  const std::string spec = "pipe_bend?roll=90&angle=180&resolution=32";
+  const auto reports = expect_retriangulated_patches_conform(spec, 0.01);
+  const auto outer = std::find_if(reports.begin(), reports.end(), [](const auto& r) { return r.patch == "wall_outer"; });
+  ASSERT_NE(outer, reports.end());
+  EXPECT_GT(outer->parameterised_pieces, 0u);
+  EXPECT_GE(outer->min_angle_after, 10.0);
+  const auto result = CGAL::make_semistructured_mesh_3(
+    brep_of(spec), P::viscous_patches(std::vector<std::string>{"wall_inner"},
+                                      P::number_of_layers(3, P::first_layer_height(0.004, P::target_edge_length(edge_length)))));
+  EXPECT_TRUE(result.check.valid());
+  expect_faces_on_their_patches(brep_of(spec), result.mesh);
+}
+
+// The chart of a band all around a cylinder: no plane keeps its triangles'
+// orientation; the conformal map does, and goes back and forth.
+TEST(MakeSemistructuredMesh3, RegionChartUnrollsABandAroundAnAxis)
+{
+  using Mesh = SSM::Classified_surface_mesh<K>::Mesh;
+  using Chart = SSM::internal::Patch_retriangulation::Region_chart<K, Mesh>;
+  Mesh band;
+  const int around = 24, rows = 3;
+  std::vector<std::vector<Mesh::Vertex_index>> v(rows + 1);
+  for(int j = 0; j <= rows; ++j)
+    for(int i = 0; i < around; ++i) {
+      const double a = 2 * CGAL_PI * i / around;
+      v[std::size_t(j)].push_back(band.add_vertex(Point(std::cos(a), std::sin(a), 0.2 * j)));
+    }
+  std::vector<Mesh::Face_index> region;
+  for(int j = 0; j < rows; ++j)
+    for(int i = 0; i < around; ++i) { // outward normals
+      const auto a = v[std::size_t(j)][std::size_t(i)], b = v[std::size_t(j)][std::size_t((i + 1) % around)],
+                 c = v[std::size_t(j + 1)][std::size_t((i + 1) % around)], d = v[std::size_t(j + 1)][std::size_t(i)];
+      region.push_back(band.add_face(a, b, c));
+      region.push_back(band.add_face(a, c, d));
+    }
+  EXPECT_FALSE(Chart::plane(band, region, 0.5));
+  EXPECT_FALSE(Chart::plane(band, region, -1)); // not even with any turn allowed
+  const auto chart = Chart::parameterised(band, region);
+  ASSERT_TRUE(chart);
+  EXPECT_EQ(chart->kind(), SSM::internal::Patch_retriangulation::Chart_kind::parameterised);
+  double area_2 = 0;
+  for(auto f : region) {
+    std::vector<K::Point_2> q;
+    for(auto x : CGAL::vertices_around_face(band.halfedge(f), band))
+      q.push_back((*chart)(band, x));
+    EXPECT_EQ(CGAL::orientation(q[0], q[1], q[2]), CGAL::LEFT_TURN);
+    area_2 += CGAL::to_double(CGAL::area(q[0], q[1], q[2]));
+  }
+  const double area_3 = 2 * around * 0.2 * rows * std::sin(CGAL_PI / around); // the faces' exact area
+  EXPECT_NEAR(area_2, area_3, 1e-9 * area_3);
+  // a point of the band's triangles goes to the chart and back to itself
+  for(const Point& p : {band.point(v[1][5]), CGAL::midpoint(band.point(v[1][7]), band.point(v[2][8]))})
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(chart->point((*chart)(p)), p)), 1e-9) << p;
 }
 
 // A patch of several faces (the two side walls and the ceiling as one patch

@@ -6,12 +6,15 @@
 // (user manual, "Re-triangulating the patches next to the layers"). A region
 // that is nearly flat is projected onto the plane of its mean normal, as an
 // affine map keeps the Delaunay triangulation of the plane that of the patch.
-// A curved region (a casing, a duct wall, a band all around a cylinder) is
+// A curved region (a casing, a duct wall, a strip along a bend) is
 // parameterised by least-squares conformal maps (CGAL's LSCM, free border):
 // conformal, so the Delaunay rule in the chart still means well-shaped
-// triangles on the surface, and able to unroll an annulus or a band around
-// an axis, which no plane can. The chart is accepted only if every face of
-// the region keeps its orientation in it (exact orientation test).
+// triangles on the surface. A band closed around an axis, which neither a
+// plane nor LSCM unrolls, is mapped by mean value coordinates with its
+// longest border on a circle and its other borders closed by fans (one to
+// one by construction, and nearly conformal on well-shaped triangles). A
+// chart is accepted only if every face of the region keeps its orientation
+// in it (exact orientation test).
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PATCH_RETRIANGULATION_REGION_CHART_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PATCH_RETRIANGULATION_REGION_CHART_H
@@ -23,6 +26,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/LSCM_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
 #include <array>
@@ -120,41 +124,51 @@ public:
       if(local.add_face(t[0], t[1], t[2]) == Local_mesh::null_face())
         return std::nullopt; // not a manifold piece of surface
     }
+    const std::size_t region_faces = local.number_of_faces(), region_vertices = local.number_of_vertices();
     const auto border = CGAL::Polygon_mesh_processing::longest_border(local).first;
     if(border == Local_mesh::null_halfedge())
       return std::nullopt; // a closed region has no chart
     auto uv = local.template add_property_map<typename Local_mesh::Vertex_index, Point_2>("v:uv").first;
-    if(SMP::parameterize(local, SMP::LSCM_parameterizer_3<Local_mesh>(), border, uv) != SMP::OK)
-      return std::nullopt;
-    // the chart at the region's scale (distances in it compare with lengths on the surface), counterclockwise
-    double area_3 = 0, area_2 = 0;
-    for(auto f : local.faces()) {
-      const auto h = local.halfedge(f);
-      const auto a = local.source(h), b = local.target(h), c = local.target(local.next(h));
-      area_3 += std::sqrt(CGAL::to_double(CGAL::squared_area(local.point(a), local.point(b), local.point(c))));
-      area_2 += CGAL::to_double(CGAL::area(get(uv, a), get(uv, b), get(uv, c)));
+    if(SMP::parameterize(local, SMP::LSCM_parameterizer_3<Local_mesh>(), border, uv) == SMP::OK &&
+       chart->take(uv, region_faces, region_vertices))
+      return chart;
+    // A band closed around an axis (an annulus) has no free conformal map
+    // that LSCM finds: its other borders are closed by a fan around a vertex
+    // of their own (a topological disk then), the longest border is fixed on
+    // a circle, and the mean value coordinates map the disk one to one
+    // (Floater's theorem: positive weights, convex border).
+    std::vector<typename Local_mesh::Halfedge_index> others;
+    std::vector<bool> seen(local.number_of_halfedges(), false);
+    for(auto h : local.halfedges())
+      if(local.is_border(h) && !seen[std::size_t(h)]) {
+        bool is_longest = false;
+        for(auto g : CGAL::halfedges_around_face(h, local)) {
+          seen[std::size_t(g)] = true;
+          is_longest = is_longest || g == border;
+        }
+        if(!is_longest)
+          others.push_back(h);
+      }
+    for(auto h : others) {
+      std::vector<typename Local_mesh::Halfedge_index> loop;
+      double x = 0, y = 0, z = 0;
+      for(auto g : CGAL::halfedges_around_face(h, local)) {
+        loop.push_back(g);
+        const Point_3& q = local.point(local.source(g));
+        x += CGAL::to_double(q.x());
+        y += CGAL::to_double(q.y());
+        z += CGAL::to_double(q.z());
+      }
+      const double count = double(loop.size());
+      const auto cone = local.add_vertex(Point_3(x / count, y / count, z / count));
+      for(auto g : loop)
+        if(local.add_face(local.source(g), local.target(g), cone) == Local_mesh::null_face())
+          return std::nullopt;
     }
-    if(!(area_3 > 0) || !(std::abs(area_2) > 0) || !std::isfinite(area_2))
-      return std::nullopt;
-    const double scale = std::sqrt(area_3 / std::abs(area_2)), mirror = area_2 < 0 ? -1 : 1;
-    chart->uv_.resize(local.number_of_vertices());
-    for(auto v : local.vertices()) {
-      const Point_2& q = get(uv, v);
-      chart->uv_[std::size_t(v)] = Point_2(mirror * scale * CGAL::to_double(q.x()), scale * CGAL::to_double(q.y()));
-      chart->local_of_surface_vertex_.emplace(std::size_t(chart->surface_vertex_[std::size_t(v)]), v);
-    }
-    for(auto f : local.faces()) {
-      const auto t = local_corners(local, f);
-      const auto& w = chart->uv_;
-      if(CGAL::orientation(w[std::size_t(t[0])], w[std::size_t(t[1])], w[std::size_t(t[2])]) != CGAL::LEFT_TURN)
-        return std::nullopt;
-      chart->flat_triangles_->push_back(Triangle_3(lift_2(w[std::size_t(t[0])]), lift_2(w[std::size_t(t[1])]),
-                                                   lift_2(w[std::size_t(t[2])])));
-      chart->flat_faces_.push_back(f);
-    }
-    chart->tree_ = std::make_shared<Local_tree>(local.faces_begin(), local.faces_end(), local);
-    chart->flat_tree_ = std::make_shared<Flat_tree>(chart->flat_triangles_->begin(), chart->flat_triangles_->end());
-    return chart;
+    if(SMP::parameterize(local, SMP::Mean_value_coordinates_parameterizer_3<Local_mesh>(), border, uv) == SMP::OK &&
+       chart->take(uv, region_faces, region_vertices))
+      return chart;
+    return std::nullopt;
   }
 
   Chart_kind kind() const { return kind_; }
@@ -201,6 +215,47 @@ public:
   }
 
 private:
+  // Takes the parameterisation `uv` of the first `faces` faces and `vertices`
+  // vertices of the local mesh (the region) as the chart, at the region's
+  // scale (distances in it compare with lengths on the surface) and
+  // counterclockwise; false if a face of the region flips in it.
+  template <class UV_map>
+  bool take(const UV_map& uv, std::size_t faces, std::size_t vertices)
+  {
+    const Local_mesh& local = *local_;
+    double area_3 = 0, area_2 = 0;
+    for(std::size_t i = 0; i < faces; ++i) {
+      const auto t = local_corners(local, typename Local_mesh::Face_index(typename Local_mesh::size_type(i)));
+      area_3 += std::sqrt(CGAL::to_double(CGAL::squared_area(local.point(t[0]), local.point(t[1]), local.point(t[2]))));
+      area_2 += CGAL::to_double(CGAL::area(get(uv, t[0]), get(uv, t[1]), get(uv, t[2])));
+    }
+    if(!(area_3 > 0) || !(std::abs(area_2) > 0) || !std::isfinite(area_2))
+      return false;
+    const double scale = std::sqrt(area_3 / std::abs(area_2)), mirror = area_2 < 0 ? -1 : 1;
+    uv_.assign(vertices, Point_2(0, 0));
+    local_of_surface_vertex_.clear();
+    for(std::size_t i = 0; i < vertices; ++i) {
+      const typename Local_mesh::Vertex_index v{typename Local_mesh::size_type(i)};
+      const Point_2& q = get(uv, v);
+      uv_[i] = Point_2(mirror * scale * CGAL::to_double(q.x()), scale * CGAL::to_double(q.y()));
+      local_of_surface_vertex_.emplace(std::size_t(surface_vertex_[i]), v);
+    }
+    flat_triangles_ = std::make_shared<std::vector<Triangle_3>>();
+    flat_faces_.clear();
+    for(std::size_t i = 0; i < faces; ++i) {
+      const typename Local_mesh::Face_index f{typename Local_mesh::size_type(i)};
+      const auto t = local_corners(local, f);
+      const Point_2 &a = uv_[std::size_t(t[0])], &b = uv_[std::size_t(t[1])], &c = uv_[std::size_t(t[2])];
+      if(CGAL::orientation(a, b, c) != CGAL::LEFT_TURN)
+        return false;
+      flat_triangles_->push_back(Triangle_3(lift_2(a), lift_2(b), lift_2(c)));
+      flat_faces_.push_back(f);
+    }
+    tree_ = std::make_shared<Local_tree>(flat_faces_.begin(), flat_faces_.end(), local);
+    flat_tree_ = std::make_shared<Flat_tree>(flat_triangles_->begin(), flat_triangles_->end());
+    return true;
+  }
+
   static std::array<Point_3, 3> corners(const Mesh& mesh, face_descriptor f)
   {
     std::array<Point_3, 3> q;
