@@ -508,6 +508,52 @@ TEST(RemoveInvalidPrisms, SharpConcaveVGrooveDeeperThanTheStack)
   }
 }
 
+// In a sharp concave corner the stacks of the two flanks meet on faces along
+// the bisector, as short as a layer is thick, between cells that reach a
+// wall spacing along their flanks: OpenFOAM's skewness of those faces is
+// about 2.5 cot(opening / 2) whatever the sizes (9.3 at 30 degrees), above
+// checkMesh's 4. The checks remove the cells on them (max_face_skewness,
+// 3.9 by default), and only near the corner.
+TEST(RemoveInvalidPrisms, SkewFacesOfASharpConcaveCornerAreRemoved)
+{
+  const double opening = 30, depth = 0.6, groove_x = 0.5, length = 1.0, height = 0.5, width = 0.4;
+  const double half_top = depth * std::tan(opening / 2 * CGAL_PI / 180);
+  const auto c = case_of(extruded_profile({{{0, 0}},
+                                           {{groove_x - half_top, 0}},
+                                           {{groove_x, -depth}},
+                                           {{groove_x + half_top, 0}},
+                                           {{length, 0}},
+                                           {{length, height}},
+                                           {{0, height}}},
+                                          {"wall", "wall", "wall", "wall", "outlet", "farfield", "inlet"}, width, 0.1),
+                         0.025, {"wall"});
+  const int layers = 4;
+  const double first_height = 0.001; // layers far thinner than the wall spacing
+  const Result unlimited = layers_and_removal(c, c.viscous, layers, first_height, P::max_face_skewness(1e9));
+  const Result bounded = layers_and_removal(c, c.viscous, layers, first_height, P::max_face_skewness(3.9));
+  const Result by_default = layers_and_removal(c, c.viscous, layers, first_height, CGAL::parameters::default_values());
+  std::cout << "V-groove 30, layers 0.001 to 0.0017: worst face skewness " << unlimited.report.max_face_skewness
+            << " without the bound, " << bounded.report.max_face_skewness << " with it ("
+            << bounded.report.total().full_coverage() << "% of the wall faces with all their layers, "
+            << unlimited.report.total().full_coverage() << "% without)\n";
+  EXPECT_GT(unlimited.report.max_face_skewness, 4.0);
+  EXPECT_LE(bounded.report.max_face_skewness, 3.9);
+  EXPECT_EQ(by_default.report.max_face_skewness, bounded.report.max_face_skewness);
+  expect_contract(bounded, c, "V-groove 30, skewness bounded");
+  expect_report_adds_up(bounded, "V-groove 30, skewness bounded");
+  EXPECT_GT(bounded.report.total().removed(SSM::Prism_removal_reason::quality), 0u);
+  // what it costs: the faces near the groove's bottom, no others
+  const Column_geometry g = column_geometry(bounded, c);
+  const double reach = 4 * g.longest_wall_edge;
+  for(std::size_t col = 0; col < g.centroid.size(); ++col) {
+    const Point_3& p = g.centroid[col];
+    if(std::sqrt(CGAL::square(p.x() - groove_x) + CGAL::square(p.z() + depth)) > reach) {
+      EXPECT_EQ(g.layers_kept[col], layers) << "a face far from the corner at " << p << " lost layers";
+    }
+  }
+  EXPECT_THROW(layers_and_removal(c, c.viscous, layers, first_height, P::max_face_skewness(0)), SSM::Input_error);
+}
+
 TEST(RemoveInvalidPrisms, TightConvexCornerAtTheApexOfAThinPyramid)
 {
   // A square pyramid on the floor, 0.3 high on a base 0.12 wide: opposite faces

@@ -34,7 +34,8 @@ enum class Prism_removal_reason : int {
   invalid_volume = 0,  ///< a tetrahedron of an admissible split is not positive (exact)
   crossing_cell,       ///< it crosses an accepted cell of the layers (exact, front order)
   crossing_boundary,   ///< it crosses a boundary face of the domain (exact)
-  quality,             ///< it breaks a quality bound (twist, skew, aspect ratio, split dihedral angle)
+  quality,             ///< it breaks a quality bound (twist, skew, aspect ratio, split dihedral angle, or the
+                       ///< skewness of one of its faces, OpenFOAM's measure)
   above_removed,       ///< a prism below it in its column was removed
   neighbour_rings,     ///< removed with the rings of neighbours grown around a removed prism
   stepped_front        ///< removed or collapsed (into a pyramid or tetrahedron) to make the stepped front
@@ -131,6 +132,9 @@ struct Prism_layer_report
   /// (longest edge over the height onto it, times sqrt(3)/2: 1 for an
   /// equilateral triangle).
   double max_front_aspect_ratio = 0;
+  /// The largest skewness (OpenFOAM's measure) of a face of the kept cells
+  /// shared by two of them or lying on a patch the layers slide on.
+  double max_face_skewness = 0;
   /// Per node: the layer its column of vertices reaches (0 = the wall).
   std::vector<int> node_height;
   /// Per vertex of the inflated stack: its index in the final `stack.mesh`, or -1 if it was dropped.
@@ -209,6 +213,8 @@ inline void print_report(std::ostream& out, const Prism_layer_report& report)
     quality.add({p.name, format_number(p.min_split_dihedral_angle), format_number(p.max_prism_twist_angle),
                  format_number(p.max_prism_skew_angle)});
   quality.print(out);
+  out << "Faces of the layers: worst skewness " << format_number(report.max_face_skewness)
+      << " (OpenFOAM's measure, of the cells kept)\n";
   out << "Front: worst triangle aspect ratio " << format_number(report.max_front_aspect_ratio) << ", "
       << report.removed_columns.size() << " wall faces left bare\n";
 }

@@ -37,7 +37,8 @@ namespace Semistructured_mesh_3 {
 /// The checks, in front order (layer 1 of all columns, then layer 2, ...):
 /// - every tetrahedron of every admissible split of the cell is positive
 ///   (`CGAL::orientation`, as `check_mesh()` judges cells);
-/// - the quality bounds below hold (measured in doubles);
+/// - the quality bounds below hold (measured in doubles), the skewness of
+///   its faces among them;
 /// - the cell does not cross any face of `surface` (every patch, inflated or
 ///   not) nor any cell accepted before it; two cells of one layer that cross
 ///   each other both fail. Candidates come from a spatial index; each pair is
@@ -106,6 +107,13 @@ namespace Semistructured_mesh_3 {
 ///     \cgalParamDescription{the least dihedral angle, in degrees, of the tetrahedra of a cell's admissible splits}
 ///     \cgalParamType{`double`} \cgalParamDefault{0 (no bound)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{max_face_skewness}
+///     \cgalParamDescription{the largest skewness, OpenFOAM's measure, of a face two layer cells share or of a
+///                            side face on a patch the layers slide on (checkMesh fails a mesh above 4); a skew
+///                            face fails its cells, which geometry forces in sharp concave corners (below about
+///                            64 degrees) and where a patch continues the wall flat}
+///     \cgalParamType{`double`} \cgalParamDefault{3.9}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{neighbour_rings}
 ///     \cgalParamDescription{rings of columns removed around a failing cell, from its layer up (>= 0)}
 ///     \cgalParamType{`int`} \cgalParamDefault{0}
@@ -142,6 +150,7 @@ Prism_layer_report remove_invalid_prisms(Layer_stack<GT>& stack, const Brep<GT>&
   settings.neighbour_rings = choose_parameter(get_parameter(np, internal_np::neighbour_rings), 0);
   settings.max_layer_step = choose_parameter(get_parameter(np, internal_np::max_layer_step),
                                              (std::max)(1, (std::min)(stack.number_of_layers, 1000)));
+  settings.max_face_skewness = choose_parameter(get_parameter(np, internal_np::max_face_skewness), 3.9);
   settings.parallel = choose_parameter(get_parameter(np, internal_np::parallel_prism_checks), true);
   const auto check_range = [](const char* name, double value, double low, double high) {
     if(!(value >= low && value <= high))
@@ -154,6 +163,7 @@ Prism_layer_report remove_invalid_prisms(Layer_stack<GT>& stack, const Brep<GT>&
   check_range("min_split_dihedral_angle", b.min_split_dihedral_angle, 0, 70);
   check_range("neighbour_rings", settings.neighbour_rings, 0, 1000);
   check_range("max_layer_step", settings.max_layer_step, 1, 1000);
+  check_range("max_face_skewness", settings.max_face_skewness, 0.1, std::numeric_limits<double>::max());
   if(stack.surface_face_of_column.empty()) {
     Prism_layer_report empty;
     empty.number_of_layers = stack.number_of_layers;

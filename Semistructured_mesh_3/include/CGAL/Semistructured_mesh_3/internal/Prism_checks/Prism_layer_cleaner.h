@@ -3,7 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The driver of remove_invalid_prisms(): rounds of the front-ordered check
-// (crossing_search.h), tag growth (grow_tags.h), stepped front
+// (crossing_search.h) and of the faces' skewness (face_skewness.h), tag
+// growth (grow_tags.h), stepped front
 // (stepped_front.h) and collapse (collapse_columns.h) until every cell
 // passes; then the layer region is written back (write_layer_region.h) and
 // the report made (layer_report.h).
@@ -19,6 +20,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/uniform_numbering.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/crossing_search.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/face_skewness.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/grow_tags.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/layer_report.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/stepped_front.h>
@@ -41,6 +43,7 @@ struct Removal_settings
   Quality_bounds bounds;
   int neighbour_rings = 0;
   int max_layer_step = 1;
+  double max_face_skewness = 3.9; // OpenFOAM's measure; checkMesh fails a mesh with a face above 4
   bool parallel = true;
 };
 
@@ -100,6 +103,20 @@ public:
           history.tag_reason[c] = reason_of(verdict[i]);
         }
       }
+      // the skewness of the faces of the cells that passed: a skew face tags its cells as a quality failure
+      std::vector<int> skew_tag(columns_.size(), top + 1);
+      const Skew_faces skew =
+        tag_skew_faces(cells, stack_.mesh.points(), n, sliding_, settings_.max_face_skewness, skew_tag);
+      report.max_face_skewness = skew.worst;
+      for(std::size_t c = 0; c < columns_.size(); ++c)
+        if(skew_tag[c] < tag[c]) {
+          rejected = true;
+          tag[c] = skew_tag[c];
+          if(skew_tag[c] < history.tag_layer[c]) {
+            history.tag_layer[c] = skew_tag[c];
+            history.tag_reason[c] = Prism_removal_reason::quality;
+          }
+        }
       if(!rejected)
         break;
       std::vector<int> grown = tag;

@@ -1,0 +1,173 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The skewness of the faces of the layer cells, as OpenFOAM's checkMesh
+// measures it (Finite_volume_geometry.h): every face two cells share, and
+// every side face that lies on a patch the layers slide on (a boundary face
+// of the finished mesh). A valid stack can still be skew past what a solver
+// accepts where its geometry forces it, and nowhere else:
+// - in a sharp concave corner between two viscous walls the two stacks meet
+//   on a face along the bisector, as short as a layer is thick, while the
+//   cells on either side reach a surface spacing along their walls: for
+//   layers much thinner than the spacing the skewness of that face is about
+//   2.5 cot(a / 2) whatever the sizes (a the corner's angle), above 4 below
+//   about 64 degrees;
+// - where a patch continues the wall flat, a column sliding on it lies in the
+//   wall's plane, and its side face on the patch is far from the cell centre
+//   for its height.
+// Such a face tags its cells at their layer (the removal takes them with the
+// cells above, and the front steps or collapses around them, as for any
+// failing cell). The measure is a quality figure in doubles, never a
+// validity decision.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_FACE_SKEWNESS_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_FACE_SKEWNESS_H
+
+#include <CGAL/Hybrid_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/internal/Finite_volume_geometry.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+namespace Prism_checks {
+
+/// What `tag_skew_faces()` found.
+struct Skew_faces
+{
+  std::size_t number_of_faces = 0; ///< faces above the bound
+  double worst = 0;                ///< the largest skewness measured
+};
+
+namespace face_skewness_detail {
+
+struct Cell_geometry
+{
+  std::array<Face_centre_and_area, 5> faces;
+  std::array<std::array<Vector_3d, 4>, 5> points;
+  std::array<int, 5> sizes{};
+  int number_of_faces = 0;
+  Vector_3d centre;
+};
+
+inline int number_of_faces_of(int size) { return size == 4 ? 4 : 5; }
+
+inline const int* local_face(int size, int f)
+{
+  return size == 4 ? Cell_faces<4>::face[f] : size == 5 ? Cell_faces<5>::face[f] : Cell_faces<6>::face[f];
+}
+
+template <class Point>
+Cell_geometry geometry_of(const Layer_cell& cell, const std::vector<Point>& points)
+{
+  Cell_geometry g;
+  g.number_of_faces = number_of_faces_of(cell.size);
+  for(int f = 0; f < g.number_of_faces; ++f) {
+    const int* corners = local_face(cell.size, f);
+    const int n = corners[3] < 0 ? 3 : 4;
+    for(int i = 0; i < n; ++i)
+      g.points[std::size_t(f)][std::size_t(i)] =
+        Vector_3d::from_point(points[std::size_t(cell.vertices[std::size_t(corners[i])])]);
+    g.sizes[std::size_t(f)] = n;
+    g.faces[std::size_t(f)] = face_centre_and_area(g.points[std::size_t(f)].data(), n);
+  }
+  g.centre = cell_centre_and_volume(g.faces.data(), g.number_of_faces).centre;
+  return g;
+}
+
+} // namespace face_skewness_detail
+
+/// Measures the skewness of the faces of `cells` (vertices numbered
+/// `layer * number_of_nodes + node` in `points`) and, where a face's exceeds
+/// `max_skewness`, lowers `tag[c]` to the layer of each cell on it (column
+/// `c`). `sliding[node]` gives the patches a node slides on (-1: none): an
+/// unshared side face whose two nodes slide on a common patch lies on it.
+template <class Point>
+Skew_faces tag_skew_faces(const std::vector<Layer_cell>& cells, const std::vector<Point>& points,
+                          std::size_t number_of_nodes, const std::vector<std::array<Patch_id, 2>>& sliding,
+                          double max_skewness, std::vector<int>& tag)
+{
+  namespace D = face_skewness_detail;
+  using Key = std::array<Vertex_index, 4>;
+  constexpr Vertex_index none = (std::numeric_limits<Vertex_index>::max)();
+  // every face of every cell, by its sorted vertices (a triangle's fourth is `none`)
+  std::vector<std::pair<Key, std::uint64_t>> faces;
+  faces.reserve(5 * cells.size());
+  for(std::size_t i = 0; i < cells.size(); ++i) {
+    const Layer_cell& cell = cells[i];
+    for(int f = 0; f < D::number_of_faces_of(cell.size); ++f) {
+      const int* corners = D::local_face(cell.size, f);
+      Key key{{none, none, none, none}};
+      for(int j = 0; j < 4 && corners[j] >= 0; ++j)
+        key[std::size_t(j)] = cell.vertices[std::size_t(corners[j])];
+      std::sort(key.begin(), key.end());
+      faces.push_back({key, std::uint64_t(i) * 8 + std::uint64_t(f)});
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  Skew_faces found;
+  const auto fail = [&](std::size_t i, double skewness) {
+    found.worst = (std::max)(found.worst, skewness);
+    if(!(skewness > max_skewness))
+      return false;
+    tag[cells[i].column] = (std::min)(tag[cells[i].column], cells[i].layer);
+    return true;
+  };
+  const auto node_of = [&](Vertex_index v) { return std::size_t(v) % number_of_nodes; };
+  for(std::size_t k = 0; k < faces.size();) {
+    std::size_t end = k + 1;
+    while(end < faces.size() && faces[end].first == faces[k].first)
+      ++end;
+    const std::size_t owner = std::size_t(faces[k].second / 8);
+    const int owner_face = int(faces[k].second % 8);
+    const D::Cell_geometry g = D::geometry_of(cells[owner], points);
+    const auto& f = g.faces[std::size_t(owner_face)];
+    const Vector_3d* face_points = g.points[std::size_t(owner_face)].data();
+    const int n = g.sizes[std::size_t(owner_face)];
+    if(end == k + 2) { // shared by two cells
+      const std::size_t neighbour = std::size_t(faces[k + 1].second / 8);
+      const Vector_3d neighbour_centre = D::geometry_of(cells[neighbour], points).centre;
+      const double skewness = interior_face_skewness(g.centre, neighbour_centre, f, face_points, n);
+      if(fail(owner, skewness)) {
+        fail(neighbour, skewness);
+        ++found.number_of_faces;
+      }
+    } else if(end == k + 1) {
+      // a side face (two nodes) whose nodes slide on a common patch: a boundary face of the mesh
+      const Key& key = faces[k].first;
+      std::array<std::size_t, 4> nodes{};
+      std::size_t distinct = 0;
+      for(Vertex_index v : key) {
+        if(v == none)
+          continue;
+        const std::size_t node = node_of(v);
+        if(std::find(nodes.begin(), nodes.begin() + std::ptrdiff_t(distinct), node) ==
+           nodes.begin() + std::ptrdiff_t(distinct))
+          nodes[distinct++] = node;
+      }
+      bool on_patch = false;
+      if(distinct == 2)
+        for(Patch_id p : sliding[nodes[0]])
+          on_patch = on_patch || (p >= 0 && (sliding[nodes[1]][0] == p || sliding[nodes[1]][1] == p));
+      if(on_patch && fail(owner, boundary_face_skewness(g.centre, f, face_points, n)))
+        ++found.number_of_faces;
+    }
+    k = end;
+  }
+  return found;
+}
+
+} // namespace Prism_checks
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_FACE_SKEWNESS_H
