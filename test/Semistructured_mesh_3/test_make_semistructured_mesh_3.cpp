@@ -5,7 +5,7 @@
 // variants are valid too; the re-triangulated patches cover exactly the patch
 // minus the layer strip and conform to it; per-patch numbers of layers
 // (floor vs cylinder) end valid with each patch's count; bad options are
-// refused by name.
+// refused by name; the final check on the patches names a lost one.
 #include <CGAL/make_semistructured_mesh_3.h>
 
 #include <CGAL/Semistructured_mesh_3/gallery.h>
@@ -313,4 +313,52 @@ TEST(MakeSemistructuredMesh3, BadOptionsAreRefusedByName)
                 brep, P::viscous_patches(std::vector<std::string>{"floor"}, P::patch_layer_specs(too_many)));
             }).find("number_of_layers of patch 'floor'"),
             std::string::npos);
+}
+
+// The pipeline's last check on the patches: every patch of the surface mesh
+// is on the boundary of the finished mesh with nearly its area. A mesh
+// whose cylinder was lost (its wall faces dropped, the cells left) is
+// refused naming the patch; so is one whose floor lost a part.
+TEST(MakeSemistructuredMesh3, FinalPatchCheckNamesALostPatch)
+{
+  const auto result = mesh_with_layers("box_cylinder");
+  const auto& mesh = result.mesh;
+  const std::vector<double> areas = SSM::internal::Pipeline::boundary_patch_areas(mesh);
+  std::vector<std::pair<std::string, double>> expected;
+  for(std::size_t p = 0; p < mesh.patch_names().size(); ++p) {
+    EXPECT_GT(areas[p], 0) << mesh.patch_names()[p];
+    expected.emplace_back(mesh.patch_names()[p], areas[p]);
+  }
+  EXPECT_NO_THROW(SSM::internal::Pipeline::check_boundary_patches(mesh, expected));
+
+  const auto message = [&](const CGAL::Hybrid_mesh_3<K>& broken) {
+    try {
+      SSM::internal::Pipeline::check_boundary_patches(broken, expected);
+    } catch(const SSM::Meshing_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no Meshing_error");
+  };
+  CGAL::Hybrid_mesh_3<K> lost = mesh;
+  const SSM::Patch_id cylinder = lost.find_patch("cylinder");
+  auto& triangles = lost.boundary_triangles();
+  triangles.erase(std::remove_if(triangles.begin(), triangles.end(), [&](const auto& t) { return t.patch == cylinder; }),
+                  triangles.end());
+  const std::string lost_message = message(lost);
+  EXPECT_NE(lost_message.find("patch 'cylinder' is not on the boundary of the finished mesh"), std::string::npos)
+    << lost_message;
+  EXPECT_EQ(lost_message.find("'floor'"), std::string::npos) << lost_message;
+
+  // a tenth of the floor's triangles given to the ceiling: both patches named, with their areas
+  CGAL::Hybrid_mesh_3<K> moved = mesh;
+  const SSM::Patch_id floor = moved.find_patch("floor"), ceiling = moved.find_patch("ceiling");
+  std::size_t count = 0, floor_triangles = 0;
+  for(const auto& t : moved.boundary_triangles())
+    floor_triangles += t.patch == floor;
+  for(auto& t : moved.boundary_triangles())
+    if(t.patch == floor && 10 * count++ < floor_triangles)
+      t.patch = ceiling;
+  const std::string moved_message = message(moved);
+  EXPECT_NE(moved_message.find("patch 'floor' has the area"), std::string::npos) << moved_message;
+  EXPECT_NE(moved_message.find("patch 'ceiling' has the area"), std::string::npos) << moved_message;
 }

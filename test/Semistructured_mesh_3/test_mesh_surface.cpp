@@ -3,12 +3,14 @@
 // edge a chain of mesh edges, min angle >= 20 degrees away from B-rep
 // vertices), vertices lie on the reference geometry and are classified on
 // the right B-rep entity, faces keep their patch and orientation; sizing
-// (global, per patch, curvature) is followed; both meshers work; the
-// ssmesh surface command writes its output and summary. This is the one
-// test file that instantiates Mesh_3.
+// (global, per patch, curvature) is followed; both meshers work; bodies
+// with no B-rep edge on them are meshed, and a sheet lost or shrunk is an
+// error naming it; the ssmesh surface command writes its output and
+// summary. This is the one test file that instantiates Mesh_3.
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/IO/read_tagged_surface.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/IO/write_tagged_stl.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
 #include <CGAL/Semistructured_mesh_3/surface_mesh_quality.h>
@@ -23,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -297,6 +300,136 @@ TEST(MeshSurface, DefectsOfTheResultAreMeshingErrors)
   } catch(const SSM::Meshing_error& e) {
     EXPECT_NE(std::string(e.what()).find("not one chain"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+// The area of `out` on each patch.
+std::vector<double> patch_areas(const Classified& out)
+{
+  std::vector<double> areas(out.patch_names().size(), 0.);
+  for(auto f : out.mesh().faces())
+    areas[std::size_t(out.patch(f))] += CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, out.mesh()));
+  return areas;
+}
+
+std::size_t patch_of(const Brep& brep, const std::string& name)
+{
+  for(std::size_t s = 0; s < brep.number_of_surfaces(); ++s)
+    if(brep.surface(s).name == name)
+      return s;
+  return std::size_t(-1);
+}
+
+const std::map<std::string, double> sphere_sizes{{"sphere1", 0.08}, {"sphere2", 0.08}};
+
+std::string meshing_error_of(const std::function<void()>& f)
+{
+  try {
+    f();
+  } catch(const SSM::Meshing_error& e) {
+    return e.what();
+  } catch(const std::exception& e) {
+    return std::string("not a Meshing_error: ") + e.what();
+  }
+  return "no exception";
+}
+
+} // namespace
+
+// Bodies with no B-rep edge on them: with features, Mesh_3's initialisation
+// protects the feature edges only, and these two spheres (radius 0.2, 0.01
+// apart, in a box meshed at 0.4) were left out of the surface mesh without a
+// word: the box alone came out, closed and manifold. mesh_surface() seeds the
+// sheets the initialisation leaves without a facet of their own; both spheres
+// come out with their patch and nearly their area (inscribed triangles of
+// edge 0.08 on a radius of 0.2: 2% less).
+TEST(MeshSurface, BodiesWithNoBrepEdgeOnThemAreMeshed)
+{
+  const Brep brep(brep_test::two_spheres_in_box(0.01));
+  const Classified out =
+    SSM::mesh_surface(brep, SSM::parameters::target_edge_length(0.4, SSM::parameters::patch_edge_lengths(sphere_sizes)));
+  expect_valid_surface_mesh(out, brep, "two spheres");
+  const std::vector<double> areas = patch_areas(out);
+  for(const std::string name : {"sphere1", "sphere2"}) {
+    const std::size_t s = patch_of(brep, name);
+    ASSERT_LT(s, areas.size()) << name;
+    EXPECT_GT(areas[s], 0.97 * brep.surface(s).area) << name;
+    EXPECT_LT(areas[s], brep.surface(s).area) << name << ": inscribed in a convex body";
+  }
+}
+
+// The check at the end of mesh_surface(): a sheet missing from the result, or
+// with much less than its area, is a Meshing_error naming the patch, its
+// area, a point on it, and the gap to the nearest surface when that is below
+// the size, with a size that would resolve it.
+TEST(MeshSurface, ALostOrShrunkenSheetIsAMeshingErrorNamingIt)
+{
+  const Brep brep(brep_test::two_spheres_in_box(0.01));
+  SSM::internal::Surface_sizing sizing;
+  sizing.target_edge_length = 0.4;
+  sizing.patch_edge_lengths = sphere_sizes;
+  const Classified good = SSM::mesh_surface(
+    brep, SSM::parameters::target_edge_length(0.4, SSM::parameters::patch_edge_lengths(sphere_sizes)));
+  EXPECT_NO_THROW(SSM::internal::check_surface_sheets(brep, good, sizing, "test"));
+  const SSM::Patch_id sphere2 = SSM::Patch_id(patch_of(brep, "sphere2"));
+
+  // sphere2 removed whole: the mesh is still closed and manifold
+  Classified lost = good;
+  for(auto f : good.mesh().faces())
+    if(good.patch(f) == sphere2)
+      CGAL::Euler::remove_face(lost.mesh().halfedge(f), lost.mesh());
+  const std::string lost_message =
+    meshing_error_of([&] { SSM::internal::check_surface_sheets(brep, lost, sizing, "test"); });
+  for(const char* part : {"test: a sheet of patch 'sphere2' is missing (its area is 0.5",
+                          "the gap between 'sphere2' and 'sphere1' is 0.01, below the surface size 0.08 there: give a "
+                          "size below 0.0033 near it"})
+    EXPECT_NE(lost_message.find(part), std::string::npos) << part << " not in: " << lost_message;
+  EXPECT_EQ(lost_message.find("'sphere1' is missing"), std::string::npos) << lost_message;
+
+  // half of sphere2 removed: it shrank
+  Classified half = good;
+  for(auto f : good.mesh().faces())
+    if(good.patch(f) == sphere2 && good.mesh().point(good.mesh().target(good.mesh().halfedge(f))).y() > 0.6)
+      CGAL::Euler::remove_face(half.mesh().halfedge(f), half.mesh());
+  const std::string half_message =
+    meshing_error_of([&] { SSM::internal::check_surface_sheets(brep, half, sizing, "test"); });
+  EXPECT_NE(half_message.find("test: a sheet of patch 'sphere2' shrank to 0.2"), std::string::npos) << half_message;
+}
+
+// A pebble of radius 0.05 as close to the floor and to the front of the box
+// as its radius, at the box's size 0.4: Mesh_3 runs out of its budget there
+// and remeshing shrinks the pebble to a third of its area. mesh_surface()
+// refuses it naming both failures, the pebble, the gap and a size that
+// resolves it; ssmesh surface and ssmesh mesh exit with 1 and write nothing.
+TEST(MeshSurface, AnUnresolvedSmallBodyIsAMeshingErrorNamingIt)
+{
+  const auto input = brep_test::pebble_in_box();
+  const Brep brep(input);
+  const std::string message =
+    meshing_error_of([&] { SSM::mesh_surface(brep, SSM::parameters::target_edge_length(0.4)); });
+  for(const char* part : {"surface meshing with Mesh_3: ", "isotropic remeshing failed too",
+                          "a sheet of patch 'pebble' shrank to", "the gap between 'pebble' and",
+                          "is 0.05, below the surface size 0.4 there: give a size below 0.017 near it"})
+    EXPECT_NE(message.find(part), std::string::npos) << part << " not in: " << message;
+#ifdef SSM3_SSMESH
+  const std::string stl = output_dir + "/pebble_in_box.stl";
+  SSM::write_tagged_stl(stl, input);
+  for(const std::string command : {"surface", "mesh"}) {
+    const std::string out = output_dir + "/pebble_in_box_" + command + (command == "mesh" ? ".vtu" : ".vtp");
+    const std::string log = output_dir + "/pebble_in_box_" + command + ".log";
+    std::remove(out.c_str());
+    const std::string run =
+      std::string(SSM3_SSMESH) + " " + command + " " + stl + " --size 0.4 -o " + out + " > " + log + " 2>&1";
+    const int status = std::system(run.c_str());
+    EXPECT_EQ(WEXITSTATUS(status), 1) << run;
+    std::ifstream in(log);
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_NE(text.str().find("a sheet of patch 'pebble' shrank to"), std::string::npos) << text.str();
+    EXPECT_FALSE(std::ifstream(out).good()) << out;
+  }
+#endif
 }
 
 TEST(MeshSurface, WrittenFilesReadBack)

@@ -239,6 +239,12 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
     row("coverage", fixed(100 * result.coverage(), 1) + "% of " + std::to_string(result.number_of_wall_faces) +
                       " wall faces have all their layers, " + fixed(cells.partial_coverage(), 1) + "% some; " +
                       std::to_string(result.layers.removed_columns.size()) + " left bare");
+    // per viscous patch: its wall faces, and how many of them no layer cell stands on
+    std::string walls;
+    for(const auto& p : result.layers.patches)
+      walls += (walls.empty() ? "" : ", ") + p.name + " " + std::to_string(p.wall_faces) + " (" +
+               std::to_string(p.wall_faces - p.faces_with_some_layer) + " bare)";
+    row("wall faces", walls);
     row("prism checks", std::to_string(cells.prisms_kept) + " of " + std::to_string(cells.prisms_inflated) +
                           " prisms kept, " + std::to_string(cells.pyramids) + " pyramids and " +
                           std::to_string(cells.tetrahedra) + " tetrahedra from collapses, " +

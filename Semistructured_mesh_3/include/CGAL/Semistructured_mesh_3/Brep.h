@@ -221,6 +221,10 @@ public:
   std::size_t sheet_of_reference_face(face_descriptor f) const { return sheet_of_face_[std::size_t(f)]; }
   /// The surface sheet `k` belongs to.
   std::size_t surface_of_sheet(std::size_t k) const { return sheet_surface_.at(k); }
+  /// The reference faces of sheet `k`.
+  const std::vector<face_descriptor>& sheet_faces(std::size_t k) const { return sheet_faces_.at(k); }
+  /// The area of sheet `k` on the reference mesh.
+  double sheet_area(std::size_t k) const { return sheet_areas_.at(k); }
   /// The sheet of surface `s` that `p` lies on (or is nearest to).
   std::size_t sheet_at(std::size_t s, const Point_3& p) const
   {
@@ -529,6 +533,10 @@ private:
         }
       }
     }
+    sheet_areas_.assign(sheet_faces.size(), 0.);
+    for(std::size_t k = 0; k < sheet_faces.size(); ++k)
+      for(face_descriptor f : sheet_faces[k])
+        sheet_areas_[k] += CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, mesh));
     std::vector<std::size_t> sheets_of_surface(surfaces_.size(), 0);
     for(std::size_t s : sheet_surface_)
       ++sheets_of_surface[s];
@@ -541,6 +549,7 @@ private:
       sheet_trees_.back()->build();
       sheet_trees_.back()->accelerate_distance_queries();
     }
+    sheet_faces_ = std::move(sheet_faces);
 
     // Search trees, built now so that the const queries never build anything.
     surface_trees_.clear();
@@ -610,6 +619,8 @@ private:
   std::vector<std::vector<Vector_3>> vertex_tangents_;
   std::vector<std::unique_ptr<Face_tree>> surface_trees_;
   std::vector<std::size_t> sheet_of_face_, sheet_surface_;
+  std::vector<std::vector<face_descriptor>> sheet_faces_;
+  std::vector<double> sheet_areas_;
   std::vector<std::unique_ptr<Face_tree>> sheet_trees_; // empty where the surface has one sheet
   std::unique_ptr<Face_tree> all_faces_tree_;
   std::vector<std::unique_ptr<Segment_tree>> edge_trees_;

@@ -12,6 +12,7 @@
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/internal/check_surface_sheets.h>
 #include <CGAL/Semistructured_mesh_3/internal/improve_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/internal/mesh_brep_surfaces_with_Mesh_3.h>
 #include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
@@ -143,11 +144,19 @@ void check_surface_mesh(const Brep<K>& brep, const Classified_surface_mesh<K>& o
 ///         finite, or a patch name that does not exist.
 /// \throws Meshing_error if the result is not closed and manifold, has
 ///         crossing faces, or a B-rep edge did not come out as one chain of
-///         mesh edges. When Mesh_3's facets do not form a closed manifold
-///         surface, or cross each other (parts of the model thinner than the
-///         sizes), or its refinement needs far more vertices than the sizes
-///         ask for, isotropic remeshing is used instead; the error is thrown
-///         only if both fail.
+///         mesh edges, or a sheet of the B-rep (see `Brep`; a closed body
+///         with no B-rep edge on it is one) is missing or has less than
+///         1 - min(1/2, (kappa h)^2 / 4 + 1%) of its reference area, for the
+///         largest curvature kappa of its surface and of the B-rep edges on
+///         it and the surface's edge length h without curvature bound: the
+///         message names the patch, the sheet's area, a point on it and,
+///         where it can be told, why (the gap to another surface below the
+///         size, with a size that resolves it). When Mesh_3's facets do not
+///         form a closed manifold surface, or cross each other (parts of the
+///         model thinner than the sizes), or miss a sheet, or its refinement
+///         needs far more vertices than the sizes ask for, isotropic
+///         remeshing is used instead; the error is thrown only if both fail,
+///         and names both failures.
 template <class K, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
                                         const NamedParameters& np = CGAL::parameters::default_values())
@@ -179,6 +188,8 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
       // resolve; remeshing moves each vertex on its own side.
       if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
         throw Meshing_error("surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
+      // A sheet Mesh_3 did not mesh is still there for remeshing, which starts from the reference.
+      internal::check_surface_sheets(brep, out, sizing, "surface meshing with Mesh_3");
     } catch(const Meshing_error& e) {
       mesh_3_failure = e.what();
       try {
@@ -194,6 +205,7 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
   internal::improve_surface_mesh(brep, out, 10);
   try {
     internal::check_surface_mesh(brep, out);
+    internal::check_surface_sheets(brep, out, sizing, "surface meshing");
   } catch(const Meshing_error& e) {
     if(mesh_3_failure.empty())
       throw;

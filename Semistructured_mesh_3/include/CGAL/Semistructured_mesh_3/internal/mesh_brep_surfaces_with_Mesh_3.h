@@ -17,20 +17,24 @@
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/internal/check_surface_sheets.h>
 #include <CGAL/Semistructured_mesh_3/internal/surface_sizing.h>
 #include <CGAL/Semistructured_mesh_3/internal/trace_brep_edges.h>
 #include <CGAL/Semistructured_mesh_3/internal/validate_tagged_surface.h>
 
+#include <CGAL/Mesh_3/C3T3_helpers.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/make_mesh_3.h>
+#include <CGAL/refine_mesh_3.h>
 
 #include <functional>
 #include <limits>
 #include <map>
+#include <set>
 #include <vector>
 
 namespace CGAL {
@@ -153,6 +157,110 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
   // taken if they form a closed manifold surface without crossings. Else the
   // manifold run follows, whose budget is then twice the vertices of the
   // first run: resolving a few non-manifold edges takes far fewer points.
+  // With features, Mesh_3 5.5 starts from the protecting balls of the
+  // feature edges alone, and adds points on the surfaces only if these give
+  // no restricted facet at all: a sheet with no B-rep edge on it (a sphere)
+  // is found only if a Voronoi edge of the protection happens to cross it.
+  // Such a facet, whose vertices all lie on other sheets, is no hold either:
+  // the refinement elsewhere can destroy it before it is refined (a sphere of
+  // radius 0.2 in a box meshed at 0.3 had facets after the protection and
+  // none at the end), and the sheet is then left out without a word. So a
+  // sheet with no restricted facet after the initialisation that has a
+  // vertex on the sheet (inside it or on a B-rep edge or vertex around it)
+  // gets a few points of its own, exactly on it (reference vertices, spread
+  // out, always the same). The other sheets get none, so that their meshes
+  // are Mesh_3's. See the user manual, "B-rep and surface meshing", section
+  // "Every sheet is meshed".
+  std::vector<std::set<std::size_t>> sheets_of_edge(brep.number_of_edges());
+  for(auto e : reference.edges()) {
+    const int entity = brep.reference_edge_entity(e);
+    if(entity >= 0)
+      for(auto h : {reference.halfedge(e), reference.opposite(reference.halfedge(e))})
+        if(!reference.is_border(h))
+          sheets_of_edge[std::size_t(entity)].insert(brep.sheet_of_reference_face(reference.face(h)));
+  }
+  // Corners of Mesh_3 -> B-rep vertices (the same points: the polyline ends).
+  std::vector<std::pair<typename Domain::Corner_index, Point_3>> corners;
+  domain.get_corners(std::back_inserter(corners));
+  std::map<typename Domain::Corner_index, int> vertex_of_corner;
+  for(const auto& [index, point] : corners)
+    for(std::size_t i = 0; i < brep.number_of_vertices(); ++i)
+      if(brep.vertex(i).point == point)
+        vertex_of_corner[index] = int(i);
+  // The B-rep edge nearest to `p` (a Mesh_3 corner that is no B-rep vertex lies on a loop).
+  const auto nearest_edge = [&](const Point_3& p) {
+    int nearest = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
+      const double d = CGAL::to_double(CGAL::squared_distance(brep.closest_point_on_edge(e, p), p));
+      if(d < best) {
+        best = d;
+        nearest = int(e);
+      }
+    }
+    return nearest;
+  };
+  std::vector<std::size_t> seeded_sheets;
+  const auto seed_sheets_without_facets = [&](C3t3& c3t3, CGAL::Mesh_3::C3T3_helpers<C3t3, Domain>& helper) {
+    // whether vertex `vh` lies on sheet `k`: from its Mesh_3 dimension and index
+    const auto on_sheet = [&](typename Tr::Vertex_handle vh, std::size_t k) {
+      const Index index = c3t3.index(vh);
+      const auto on_edge = [&](int e) { return e >= 0 && sheets_of_edge[std::size_t(e)].count(k) > 0; };
+      switch(c3t3.in_dimension(vh)) {
+      case 0: {
+        const auto v = vertex_of_corner.find(domain.corner_index(index));
+        if(v == vertex_of_corner.end())
+          return on_edge(nearest_edge(vh->point().point()));
+        for(std::size_t e : brep.vertex(std::size_t(v->second)).edges)
+          if(on_edge(int(e)))
+            return true;
+        return false;
+      }
+      case 1: {
+        const auto e = edge_of_curve.find(domain.curve_index(index));
+        return e != edge_of_curve.end() && on_edge(e->second);
+      }
+      case 2: {
+        const int patch = int(domain.surface_patch_index(index)) - 1;
+        return patch == int(brep.surface_of_sheet(k)) && brep.sheet_at(std::size_t(patch), vh->point().point()) == k;
+      }
+      default: return false;
+      }
+    };
+    std::vector<bool> held(brep.number_of_sheets(), false);
+    std::vector<typename Tr::Facet> facets;
+    for(auto it = c3t3.facets_in_complex_begin(); it != c3t3.facets_in_complex_end(); ++it) {
+      facets.push_back(*it);
+      const int patch = int(c3t3.surface_patch_index(*it)) - 1;
+      if(patch < 0 || std::size_t(patch) >= brep.number_of_surfaces())
+        continue;
+      const std::size_t k = brep.sheet_at(std::size_t(patch), it->first->get_facet_surface_center(it->second));
+      for(int i = 1; i < 4 && !held[k]; ++i)
+        held[k] = on_sheet(it->first->vertex((it->second + i) & 3), k);
+    }
+    std::vector<std::size_t> seeded;
+    const auto cwp = c3t3.triangulation().geom_traits().construct_weighted_point_3_object();
+    for(std::size_t k = 0; k < brep.number_of_sheets(); ++k) {
+      if(held[k])
+        continue;
+      if(seeded.empty()) // the points inserted change cells: the restricted facets are found anew below
+        for(const auto& f : facets)
+          c3t3.remove_from_complex(f);
+      seeded.push_back(k);
+      const Index index = domain.index_from_surface_patch_index(
+        typename Domain::Surface_patch_index(int(brep.surface_of_sheet(k)) + 1));
+      for(const Point_3& p : spread_points_on_sheet(brep, k, 8)) {
+        const auto v = c3t3.triangulation().insert(cwp(p));
+        if(v != typename Tr::Vertex_handle()) { // null if hidden by a protecting ball
+          c3t3.set_dimension(v, 2);
+          c3t3.set_index(v, index);
+        }
+      }
+    }
+    if(!seeded.empty())
+      helper.update_restricted_facets();
+    return seeded;
+  };
   std::size_t budget = vertex_budget;
   std::size_t first_run_vertices = 0;
   bool out_of_budget = false;
@@ -162,33 +270,43 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
                                                           CGAL::parameters::pointer_to_error_code = &error_code);
     C3t3 c3t3;
     const auto manifold_option = manifold ? CGAL::parameters::manifold() : CGAL::parameters::non_manifold();
+    // What make_mesh_3 does (CGAL 5.5), with the sheets the initialisation
+    // misses seeded before the refinement; see the user manual, "B-rep and
+    // surface meshing", section "Every sheet is meshed".
+    const auto mesh_3 = [&](const Criteria& criteria) {
+      CGAL::Mesh_3::internal::init_c3t3_with_features(c3t3, domain, criteria, false, budget, &error_code);
+      CGAL::Mesh_3::C3T3_helpers<C3t3, Domain> helper(c3t3, domain);
+      bool need_more_init = c3t3.triangulation().dimension() != 3;
+      if(!need_more_init) {
+        helper.update_restricted_facets();
+        need_more_init = c3t3.number_of_facets() == 0;
+      }
+      if(need_more_init) { // Mesh_3's own surface points, as make_mesh_3 adds them
+        CGAL::Mesh_3::internal::init_c3t3(c3t3, domain, criteria, -1);
+        if(c3t3.triangulation().dimension() == 3)
+          helper.update_restricted_facets();
+      }
+      if(c3t3.triangulation().dimension() == 3)
+        seeded_sheets = seed_sheets_without_facets(c3t3, helper);
+      CGAL::refine_mesh_3(c3t3, domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
+                          CGAL::parameters::no_reset_c3t3(), manifold_option, options);
+    };
     if(sizing.curvature_tolerance > 0) {
-      Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
-                        CGAL::parameters::facet_size = facet_field,
-                        CGAL::parameters::facet_distance = sizing.curvature_tolerance,
-                        CGAL::parameters::facet_topology = topology);
-      c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
-                                     manifold_option, options);
+      const Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
+                              CGAL::parameters::facet_size = facet_field,
+                              CGAL::parameters::facet_distance = sizing.curvature_tolerance,
+                              CGAL::parameters::facet_topology = topology);
+      mesh_3(criteria);
     } else {
-      Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
-                        CGAL::parameters::facet_size = facet_field, CGAL::parameters::facet_topology = topology);
-      c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
-                                     manifold_option, options);
+      const Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
+                              CGAL::parameters::facet_size = facet_field, CGAL::parameters::facet_topology = topology);
+      mesh_3(criteria);
     }
     first_run_vertices = c3t3.triangulation().number_of_vertices();
     out_of_budget = error_code != CGAL::CGAL_MESH_3_NO_ERROR;
     if(out_of_budget)
       throw Meshing_error("surface meshing with Mesh_3: refinement stopped at its budget of " + std::to_string(budget) +
                           " vertices (parts of the model thinner than the sizes, or sharp wedges meeting at a corner?)");
-
-    // Corners of Mesh_3 -> B-rep vertices (the same points: the polyline ends).
-    std::vector<std::pair<typename Domain::Corner_index, Point_3>> corners;
-    domain.get_corners(std::back_inserter(corners));
-    std::map<typename Domain::Corner_index, int> vertex_of_corner;
-    for(const auto& [index, point] : corners)
-      for(std::size_t i = 0; i < brep.number_of_vertices(); ++i)
-        if(brep.vertex(i).point == point)
-          vertex_of_corner[index] = int(i);
 
     // Gather the surface facets into a soup, with their patch and vertex classification.
     std::map<typename Tr::Vertex_handle, std::size_t> point_of;
@@ -259,16 +377,8 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
     for(auto v : mesh.vertices()) { // vertices are created in point order
       auto [dimension, entity] = classification[std::size_t(v)];
       const auto& p = mesh.point(v);
-      if(dimension == 1 && entity < 0) { // a Mesh_3 corner on a loop: the nearest loop edge
-        double best = std::numeric_limits<double>::infinity();
-        for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
-          const double d = CGAL::to_double(CGAL::squared_distance(brep.closest_point_on_edge(e, p), p));
-          if(d < best) {
-            best = d;
-            entity = int(e);
-          }
-        }
-      }
+      if(dimension == 1 && entity < 0) // a Mesh_3 corner on a loop: the nearest loop edge
+        entity = nearest_edge(p);
       if(dimension > 2 || entity < 0) {
         dimension = 2;
         entity = int(brep.closest_point_on_any_surface(p).first);

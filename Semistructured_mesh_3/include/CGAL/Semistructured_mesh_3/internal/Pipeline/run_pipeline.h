@@ -18,6 +18,7 @@
 #include <CGAL/Semistructured_mesh_3/fill_with_tetrahedra.h>
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
 #include <CGAL/Semistructured_mesh_3/internal/Patch_retriangulation/retriangulate_patches_along_layers.h>
+#include <CGAL/Semistructured_mesh_3/internal/Pipeline/check_boundary_patches.h>
 #include <CGAL/Semistructured_mesh_3/internal/Pipeline/check_interior_front.h>
 #include <CGAL/Semistructured_mesh_3/internal/pipeline_named_parameters.h>
 #include <CGAL/Semistructured_mesh_3/internal/prism_check_named_parameters.h>
@@ -27,6 +28,7 @@
 #include <CGAL/Semistructured_mesh_3/split_into_tetrahedra.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <algorithm>
 #include <array>
@@ -145,6 +147,14 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
     stage("surface", [&] { surface = mesh_surface(brep, np); });
     result.number_of_surface_triangles = surface.number_of_faces();
     result.number_of_surface_vertices = surface.number_of_vertices();
+    // each patch with its area, which the finished mesh must have on its boundary too
+    std::vector<std::pair<std::string, double>> patch_areas;
+    for(const std::string& name : surface.patch_names())
+      patch_areas.emplace_back(name, 0.);
+    for(auto f : surface.mesh().faces())
+      if(surface.patch(f) >= 0 && std::size_t(surface.patch(f)) < patch_areas.size())
+        patch_areas[std::size_t(surface.patch(f))].second +=
+          CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, surface.mesh()));
     Hybrid_mesh_3<K>& mesh = result.mesh;
 
     if(!with_layers) {
@@ -173,6 +183,16 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
       result.number_of_wall_faces = stack.surface_face_of_column.size();
       stage("prism checks", [&] { result.layers = remove_invalid_prisms(stack, brep, surface, np); });
       result.number_of_complete_columns = result.layers.total().faces_with_all_layers;
+      // a viscous patch stands under layer cells or is a bare wall: with neither, it was lost
+      for(const std::string& name : result.viscous_patches) {
+        std::size_t wall_faces = 0;
+        for(const auto& p : result.layers.patches)
+          if(p.name == name)
+            wall_faces += p.wall_faces;
+        if(wall_faces == 0)
+          throw Meshing_error("the viscous patch '" + name +
+                              "' has no wall face: no layer cell stands on it and no bare wall triangle is left of it");
+      }
 
       std::vector<bool> is_viscous(surface.patch_names().size(), false);
       for(std::size_t p = 0; p < surface.patch_names().size(); ++p)
@@ -224,6 +244,7 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
       if(!result.check.valid())
         throw Meshing_error("the finished mesh is not valid (" + std::to_string(result.check.number_of_defects()) +
                             " defects): " + first_defects(result.check));
+      check_boundary_patches(mesh, patch_areas);
     });
     return std::move(result);
   });
