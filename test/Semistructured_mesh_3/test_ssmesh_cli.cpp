@@ -148,6 +148,12 @@ TEST(SsmeshCli, MeshRunsTheWholePipelineOnAGalleryCase)
   EXPECT_TRUE(contains(mesh.output, "Prisms removed, by reason")) << mesh.output;
   EXPECT_TRUE(contains(mesh.output, "\n  cylinder ")) << mesh.output;
   EXPECT_TRUE(contains(mesh.output, "\n  floor ")) << mesh.output;
+  // the wall faces of each viscous patch, and how many no layer cell stands on
+  const std::size_t walls = mesh.output.find("\n  wall faces ");
+  ASSERT_NE(walls, std::string::npos) << mesh.output;
+  const std::string walls_row = mesh.output.substr(walls, mesh.output.find('\n', walls + 1) - walls);
+  EXPECT_TRUE(contains(walls_row, " floor ") && contains(walls_row, ", cylinder ") && contains(walls_row, " bare)"))
+    << walls_row;
   const CGAL::Hybrid_mesh_3<> read = SSM::IO::read_gmsh(file);
   EXPECT_GT(read.prisms().size(), 0u);
   EXPECT_GT(read.tetrahedra().size(), 0u);

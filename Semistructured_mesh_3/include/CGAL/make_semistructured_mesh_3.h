@@ -71,7 +71,13 @@ namespace CGAL {
 /// \throws Semistructured_mesh_3::Input_error for a bad option (naming it),
 ///         e.g. an unknown viscous patch or a growth ratio out of range.
 /// \throws Semistructured_mesh_3::Meshing_error when a stage cannot make a
-///         valid result; the message names the stage and where.
+///         valid result; the message names the stage and where. Among
+///         these: a sheet lost by the surface meshing (see
+///         `Semistructured_mesh_3::mesh_surface()`), a viscous patch on which
+///         no layer cell stands and no bare wall triangle is left, and a
+///         patch of the surface mesh that is not on the boundary of the
+///         finished mesh or whose area there differs by more than 1% from its
+///         area in the surface mesh (the message names the patch).
 template <class K, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Semistructured_mesh_3::Semistructured_mesh_result<K>
 make_semistructured_mesh_3(const Semistructured_mesh_3::Brep<K>& brep,

@@ -29,9 +29,9 @@ namespace Pipeline {
 /// mesh may differ from its area in the surface mesh. The layers move the
 /// nodes where a viscous patch meets another patch along that patch, and the
 /// patches they stand on are re-triangulated around them, which changes the
-/// areas by far less than this (at most 0.2% over the gallery; see the user
-/// manual); a lost body changes its patch's area by all of it.
-constexpr double boundary_patch_area_tolerance = 0.05;
+/// areas by far less than this (3.5e-5 at most on the gallery cases measured
+/// in the user manual); a lost body changes its patch's area by all of it.
+constexpr double boundary_patch_area_tolerance = 0.01;
 
 /// The area of each patch of `mesh` (by patch id) over its boundary
 /// triangles and quadrilaterals (a quadrilateral by half the cross product of
