@@ -342,8 +342,9 @@ TEST(MakeSemistructuredMesh3, FinalPatchCheckNamesALostPatch)
   CGAL::Hybrid_mesh_3<K> lost = mesh;
   const SSM::Patch_id cylinder = lost.find_patch("cylinder");
   auto& triangles = lost.boundary_triangles();
-  triangles.erase(std::remove_if(triangles.begin(), triangles.end(), [&](const auto& t) { return t.patch == cylinder; }),
-                  triangles.end());
+  triangles.erase(
+    std::remove_if(triangles.begin(), triangles.end(), [&](const auto& t) { return t.patch == cylinder; }),
+    triangles.end());
   const std::string lost_message = message(lost);
   EXPECT_NE(lost_message.find("patch 'cylinder' is not on the boundary of the finished mesh"), std::string::npos)
     << lost_message;

@@ -347,8 +347,8 @@ std::string meshing_error_of(const std::function<void()>& f)
 TEST(MeshSurface, BodiesWithNoBrepEdgeOnThemAreMeshed)
 {
   const Brep brep(brep_test::two_spheres_in_box(0.01));
-  const Classified out =
-    SSM::mesh_surface(brep, SSM::parameters::target_edge_length(0.4, SSM::parameters::patch_edge_lengths(sphere_sizes)));
+  const Classified out = SSM::mesh_surface(
+    brep, SSM::parameters::target_edge_length(0.4, SSM::parameters::patch_edge_lengths(sphere_sizes)));
   expect_valid_surface_mesh(out, brep, "two spheres");
   const std::vector<double> areas = patch_areas(out);
   for(const std::string name : {"sphere1", "sphere2"}) {

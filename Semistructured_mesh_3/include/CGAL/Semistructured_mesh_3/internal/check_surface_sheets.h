@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -33,11 +34,14 @@ namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 
-inline std::string format_length(double value)
+// Two significant digits for a length or a share, four for an area (no exponent below 10^4).
+inline std::string format_length(double value, int digits = 2)
 {
   std::ostringstream out;
-  out.precision(2);
-  out << value;
+  if(std::abs(value) >= std::pow(10., digits))
+    out << std::fixed << std::setprecision(0) << value;
+  else
+    out << std::setprecision(digits) << value;
   return out.str();
 }
 
@@ -205,11 +209,12 @@ void check_surface_sheets(const Brep<K>& brep, const Classified_surface_mesh<K>&
       continue;
     const std::string name = "'" + brep.surface(s).name + "'";
     const auto points = spread_points_on_sheet(brep, k, 1);
-    std::string text = (areas[k] > 0 ? "a sheet of patch " + name + " shrank to " + format_length(areas[k])
+    std::string text = (areas[k] > 0 ? "a sheet of patch " + name + " shrank to " + format_length(areas[k], 4)
                                      : "a sheet of patch " + name + " is missing") +
-                       " (its area is " + format_length(reference) + "; at least " +
-                       format_length((1 - tolerance) * reference) + " expected, " + format_length(100 * tolerance) +
-                       "% less for the curvature at size " + format_length(lengths[s]) + ")";
+                       " (its area is " + format_length(reference, 4) + "; at least " +
+                       format_length((1 - tolerance) * reference, 4) + " expected, " +
+                       format_length(100 * tolerance) + "% less for the curvature at size " +
+                       format_length(lengths[s]) + ")";
     const Sheet_gap<K> gap = measure_sheet_gap(brep, k);
     const std::size_t other = gap.other_sheet != std::size_t(-1) ? brep.surface_of_sheet(gap.other_sheet) : s;
     const double size = (std::max)(lengths[s], lengths[other]);

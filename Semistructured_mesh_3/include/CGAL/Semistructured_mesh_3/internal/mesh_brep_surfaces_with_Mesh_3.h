@@ -149,14 +149,6 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
   for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
     expected_vertices += brep.edge(e).length / edge_lengths[e];
   const std::size_t vertex_budget = std::size_t(20 * expected_vertices) + 10000;
-  // Mesh_3's manifold refinement updates, at every insertion, the status of
-  // the facets around the vertices involved (about half of the time on the
-  // gallery cases), and where sharp wedges meet at a corner (a trailing edge
-  // at a wing tip or at a pylon's foot) it does not converge: it inserts
-  // points until the budget. A run without it comes first; its facets are
-  // taken if they form a closed manifold surface without crossings. Else the
-  // manifold run follows, whose budget is then twice the vertices of the
-  // first run: resolving a few non-manifold edges takes far fewer points.
   // With features, Mesh_3 5.5 starts from the protecting balls of the
   // feature edges alone, and adds points on the surfaces only if these give
   // no restricted facet at all: a sheet with no B-rep edge on it (a sphere)
@@ -165,11 +157,11 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
   // the refinement elsewhere can destroy it before it is refined (a sphere of
   // radius 0.2 in a box meshed at 0.3 had facets after the protection and
   // none at the end), and the sheet is then left out without a word. So a
-  // sheet with no restricted facet after the initialisation that has a
-  // vertex on the sheet (inside it or on a B-rep edge or vertex around it)
-  // gets a few points of its own, exactly on it (reference vertices, spread
-  // out, always the same). The other sheets get none, so that their meshes
-  // are Mesh_3's. See the user manual, "B-rep and surface meshing", section
+  // sheet that has, after the initialisation, no restricted facet with a
+  // vertex on it (inside it, or on a B-rep edge or vertex around it) gets a
+  // few points of its own, exactly on it (reference vertices, spread out,
+  // always the same). The other sheets get none, so that their meshes are
+  // Mesh_3's. See the user manual, "B-rep and surface meshing", section
   // "Every sheet is meshed".
   std::vector<std::set<std::size_t>> sheets_of_edge(brep.number_of_edges());
   for(auto e : reference.edges()) {
@@ -200,7 +192,6 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
     }
     return nearest;
   };
-  std::vector<std::size_t> seeded_sheets;
   const auto seed_sheets_without_facets = [&](C3t3& c3t3, CGAL::Mesh_3::C3T3_helpers<C3t3, Domain>& helper) {
     // whether vertex `vh` lies on sheet `k`: from its Mesh_3 dimension and index
     const auto on_sheet = [&](typename Tr::Vertex_handle vh, std::size_t k) {
@@ -238,15 +229,15 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
       for(int i = 1; i < 4 && !held[k]; ++i)
         held[k] = on_sheet(it->first->vertex((it->second + i) & 3), k);
     }
-    std::vector<std::size_t> seeded;
+    bool seeded = false;
     const auto cwp = c3t3.triangulation().geom_traits().construct_weighted_point_3_object();
     for(std::size_t k = 0; k < brep.number_of_sheets(); ++k) {
       if(held[k])
         continue;
-      if(seeded.empty()) // the points inserted change cells: the restricted facets are found anew below
+      if(!seeded) // the points inserted change cells: the restricted facets are found anew below
         for(const auto& f : facets)
           c3t3.remove_from_complex(f);
-      seeded.push_back(k);
+      seeded = true;
       const Index index = domain.index_from_surface_patch_index(
         typename Domain::Surface_patch_index(int(brep.surface_of_sheet(k)) + 1));
       for(const Point_3& p : spread_points_on_sheet(brep, k, 8)) {
@@ -257,10 +248,17 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
         }
       }
     }
-    if(!seeded.empty())
+    if(seeded)
       helper.update_restricted_facets();
-    return seeded;
   };
+  // Mesh_3's manifold refinement updates, at every insertion, the status of
+  // the facets around the vertices involved (about half of the time on the
+  // gallery cases), and where sharp wedges meet at a corner (a trailing edge
+  // at a wing tip or at a pylon's foot) it does not converge: it inserts
+  // points until the budget. A run without it comes first; its facets are
+  // taken if they form a closed manifold surface without crossings. Else the
+  // manifold run follows, whose budget is then twice the vertices of the
+  // first run: resolving a few non-manifold edges takes far fewer points.
   std::size_t budget = vertex_budget;
   std::size_t first_run_vertices = 0;
   bool out_of_budget = false;
@@ -287,7 +285,7 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
           helper.update_restricted_facets();
       }
       if(c3t3.triangulation().dimension() == 3)
-        seeded_sheets = seed_sheets_without_facets(c3t3, helper);
+        seed_sheets_without_facets(c3t3, helper);
       CGAL::refine_mesh_3(c3t3, domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
                           CGAL::parameters::no_reset_c3t3(), manifold_option, options);
     };
