@@ -23,6 +23,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <type_traits>
@@ -151,12 +152,13 @@ void check_surface_mesh(const Brep<K>& brep, const Classified_surface_mesh<K>& o
 ///         it and the surface's edge length h without curvature bound: the
 ///         message names the patch, the sheet's area, a point on it and,
 ///         where it can be told, why (the gap to another surface below the
-///         size, with a size that resolves it). When Mesh_3's facets do not
-///         form a closed manifold surface, or cross each other (parts of the
-///         model thinner than the sizes), or miss a sheet, or its refinement
-///         needs far more vertices than the sizes ask for, isotropic
-///         remeshing is used instead; the error is thrown only if both fail,
-///         and names both failures.
+///         size, with a size that resolves it). When Mesh_3's facets miss a
+///         sheet, Mesh_3 runs once more with points of their own on it; when
+///         they still do, or do not form a closed manifold surface, or cross
+///         each other (parts of the model thinner than the sizes), or its
+///         refinement needs far more vertices than the sizes ask for,
+///         isotropic remeshing is used instead; the error is thrown only if
+///         both fail, and names both failures.
 template <class K, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
                                         const NamedParameters& np = CGAL::parameters::default_values())
@@ -188,6 +190,16 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
       // resolve; remeshing moves each vertex on its own side.
       if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
         throw Meshing_error("surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
+      // A sheet Mesh_3 met only through a facet of the initialisation that the
+      // refinement destroyed: once more with points of its own on it (see the
+      // user manual, "B-rep and surface meshing", section "Every sheet is meshed").
+      const std::vector<bool> short_of_area = internal::short_sheets(brep, out, sizing);
+      if(std::find(short_of_area.begin(), short_of_area.end(), true) != short_of_area.end()) {
+        out = internal::mesh_brep_surfaces_with_Mesh_3(brep, surface_lengths, sizing, short_of_area);
+        if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
+          throw Meshing_error(
+            "surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
+      }
       // A sheet Mesh_3 did not mesh is still there for remeshing, which starts from the reference.
       internal::check_surface_sheets(brep, out, sizing, "surface meshing with Mesh_3");
     } catch(const Meshing_error& e) {

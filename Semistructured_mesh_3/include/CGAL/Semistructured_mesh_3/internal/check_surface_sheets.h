@@ -181,6 +181,26 @@ std::vector<double> mesh_area_per_sheet(const Brep<K>& brep, const Classified_su
   return areas;
 }
 
+/// Per sheet of `brep`: whether `out` misses it or has less than
+/// `1 - sheet_area_tolerance()` of its reference area there, for the edge
+/// lengths of `sizing` without curvature bound (an upper bound on what
+/// either mesher makes).
+template <class K>
+std::vector<bool> short_sheets(const Brep<K>& brep, const Classified_surface_mesh<K>& out, const Surface_sizing& sizing)
+{
+  Surface_sizing plain = sizing;
+  plain.curvature_tolerance = 0;
+  const std::vector<double> lengths = surface_edge_lengths(brep, plain);
+  const std::vector<double> areas = mesh_area_per_sheet(brep, out);
+  std::vector<bool> short_of_area(brep.number_of_sheets(), false);
+  for(std::size_t k = 0; k < brep.number_of_sheets(); ++k) {
+    const std::size_t s = brep.surface_of_sheet(k);
+    const double tolerance = sheet_area_tolerance(surface_and_edge_curvature(brep, s), lengths[s]);
+    short_of_area[k] = brep.sheet_area(k) > 0 && !(areas[k] >= (1 - tolerance) * brep.sheet_area(k));
+  }
+  return short_of_area;
+}
+
 /// Throws `Meshing_error` if a sheet of `brep` is missing from `out` or has
 /// less than `1 - sheet_area_tolerance()` of its reference area there, for
 /// the edge lengths of `sizing` without curvature bound (an upper bound on
@@ -197,14 +217,15 @@ void check_surface_sheets(const Brep<K>& brep, const Classified_surface_mesh<K>&
   plain.curvature_tolerance = 0;
   const std::vector<double> lengths = surface_edge_lengths(brep, plain);
   const std::vector<double> areas = mesh_area_per_sheet(brep, out);
+  const std::vector<bool> short_of_area = short_sheets(brep, out, sizing);
   std::string message;
   std::size_t failures = 0;
   for(std::size_t k = 0; k < brep.number_of_sheets(); ++k) {
+    if(!short_of_area[k])
+      continue;
     const std::size_t s = brep.surface_of_sheet(k);
     const double reference = brep.sheet_area(k);
     const double tolerance = sheet_area_tolerance(surface_and_edge_curvature(brep, s), lengths[s]);
-    if(!(reference > 0) || areas[k] >= (1 - tolerance) * reference)
-      continue;
     if(++failures > 3)
       continue;
     const std::string name = "'" + brep.surface(s).name + "'";

@@ -34,17 +34,19 @@
 #include <functional>
 #include <limits>
 #include <map>
-#include <set>
 #include <vector>
 
 namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 
+/// `seed_anyway`: the sheets (by index, may be empty) that get points of
+/// their own even if the initialisation gives them restricted facets.
 template <class K>
 Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
                                                           const std::vector<double>& surface_lengths,
-                                                          const Surface_sizing& sizing)
+                                                          const Surface_sizing& sizing,
+                                                          const std::vector<bool>& seed_anyway = {})
 {
   using Point_3 = typename K::Point_3;
   using Polyhedron = CGAL::Surface_mesh<Point_3>;
@@ -152,25 +154,17 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
   // With features, Mesh_3 5.5 starts from the protecting balls of the
   // feature edges alone, and adds points on the surfaces only if these give
   // no restricted facet at all: a sheet with no B-rep edge on it (a sphere)
-  // is found only if a Voronoi edge of the protection happens to cross it.
-  // Such a facet, whose vertices all lie on other sheets, is no hold either:
-  // the refinement elsewhere can destroy it before it is refined (a sphere of
-  // radius 0.2 in a box meshed at 0.3 had facets after the protection and
-  // none at the end), and the sheet is then left out without a word. So a
-  // sheet that has, after the initialisation, no restricted facet with a
-  // vertex on it (inside it, or on a B-rep edge or vertex around it) gets a
-  // few points of its own, exactly on it (reference vertices, spread out,
-  // always the same). The other sheets get none, so that their meshes are
-  // Mesh_3's. See the user manual, "B-rep and surface meshing", section
-  // "Every sheet is meshed".
-  std::vector<std::set<std::size_t>> sheets_of_edge(brep.number_of_edges());
-  for(auto e : reference.edges()) {
-    const int entity = brep.reference_edge_entity(e);
-    if(entity >= 0)
-      for(auto h : {reference.halfedge(e), reference.opposite(reference.halfedge(e))})
-        if(!reference.is_border(h))
-          sheets_of_edge[std::size_t(entity)].insert(brep.sheet_of_reference_face(reference.face(h)));
-  }
+  // is found only if a Voronoi edge of the protection happens to cross it,
+  // and is otherwise left out without a word. So a sheet with no restricted
+  // facet after the initialisation gets a few points of its own, exactly on
+  // it (reference vertices, spread out, always the same); the sheets that
+  // have facets get none, so that their meshes are Mesh_3's. A facet whose
+  // vertices all lie elsewhere is no hold, though: the refinement elsewhere
+  // can destroy it before refining it (a sphere of radius 0.2 in a box
+  // meshed at 0.3 had facets after the protection and none at the end).
+  // mesh_surface() then runs Mesh_3 again with such sheets in `seed_anyway`.
+  // See the user manual, "B-rep and surface meshing", section "Every sheet
+  // is meshed".
   // Corners of Mesh_3 -> B-rep vertices (the same points: the polyline ends).
   std::vector<std::pair<typename Domain::Corner_index, Point_3>> corners;
   domain.get_corners(std::back_inserter(corners));
@@ -193,46 +187,18 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
     return nearest;
   };
   const auto seed_sheets_without_facets = [&](C3t3& c3t3, CGAL::Mesh_3::C3T3_helpers<C3t3, Domain>& helper) {
-    // whether vertex `vh` lies on sheet `k`: from its Mesh_3 dimension and index
-    const auto on_sheet = [&](typename Tr::Vertex_handle vh, std::size_t k) {
-      const Index index = c3t3.index(vh);
-      const auto on_edge = [&](int e) { return e >= 0 && sheets_of_edge[std::size_t(e)].count(k) > 0; };
-      switch(c3t3.in_dimension(vh)) {
-      case 0: {
-        const auto v = vertex_of_corner.find(domain.corner_index(index));
-        if(v == vertex_of_corner.end())
-          return on_edge(nearest_edge(vh->point().point()));
-        for(std::size_t e : brep.vertex(std::size_t(v->second)).edges)
-          if(on_edge(int(e)))
-            return true;
-        return false;
-      }
-      case 1: {
-        const auto e = edge_of_curve.find(domain.curve_index(index));
-        return e != edge_of_curve.end() && on_edge(e->second);
-      }
-      case 2: {
-        const int patch = int(domain.surface_patch_index(index)) - 1;
-        return patch == int(brep.surface_of_sheet(k)) && brep.sheet_at(std::size_t(patch), vh->point().point()) == k;
-      }
-      default: return false;
-      }
-    };
-    std::vector<bool> held(brep.number_of_sheets(), false);
+    std::vector<bool> has_facet(brep.number_of_sheets(), false);
     std::vector<typename Tr::Facet> facets;
     for(auto it = c3t3.facets_in_complex_begin(); it != c3t3.facets_in_complex_end(); ++it) {
       facets.push_back(*it);
       const int patch = int(c3t3.surface_patch_index(*it)) - 1;
-      if(patch < 0 || std::size_t(patch) >= brep.number_of_surfaces())
-        continue;
-      const std::size_t k = brep.sheet_at(std::size_t(patch), it->first->get_facet_surface_center(it->second));
-      for(int i = 1; i < 4 && !held[k]; ++i)
-        held[k] = on_sheet(it->first->vertex((it->second + i) & 3), k);
+      if(patch >= 0 && std::size_t(patch) < brep.number_of_surfaces())
+        has_facet[brep.sheet_at(std::size_t(patch), it->first->get_facet_surface_center(it->second))] = true;
     }
     bool seeded = false;
     const auto cwp = c3t3.triangulation().geom_traits().construct_weighted_point_3_object();
     for(std::size_t k = 0; k < brep.number_of_sheets(); ++k) {
-      if(held[k])
+      if(has_facet[k] && !(k < seed_anyway.size() && seed_anyway[k]))
         continue;
       if(!seeded) // the points inserted change cells: the restricted facets are found anew below
         for(const auto& f : facets)
