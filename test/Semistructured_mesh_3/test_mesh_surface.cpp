@@ -359,6 +359,36 @@ TEST(MeshSurface, BodiesWithNoBrepEdgeOnThemAreMeshed)
   }
 }
 
+// A facet of Mesh_3's initialisation on a body is no hold: this sphere (radius
+// 0.2 around (1.2, 0.6, 0.6), at 0.08 in the box at 0.4) gets facets from the
+// protection of the box's edges, which the refinement elsewhere destroys, so
+// Mesh_3 run once leaves it out. mesh_surface() finds it short and runs
+// Mesh_3 once more with points of its own on it.
+TEST(MeshSurface, ABodyMetOnlyByChanceIsMeshedOnceMore)
+{
+  brep_test::Surface input;
+  brep_test::add_box(input, Point(-2, -1.2, -1.2), Point(2, 1.2, 1.2), 4, false, "");
+  brep_test::add_icosphere(input, Point(1.2, 0.6, 0.6), 0.2, 3, "sphere");
+  const Brep brep(input);
+  const std::size_t sphere = patch_of(brep, "sphere");
+  SSM::internal::Surface_sizing sizing;
+  sizing.target_edge_length = 0.4;
+  sizing.patch_edge_lengths = {{"sphere", 0.08}};
+  const std::vector<double> lengths = SSM::internal::surface_edge_lengths(brep, sizing);
+  const Classified once = SSM::internal::mesh_brep_surfaces_with_Mesh_3(brep, lengths, sizing);
+  EXPECT_EQ(patch_areas(once)[sphere], 0.) << "Mesh_3 run once meshed the sphere: this test no longer shows the case";
+  const std::vector<bool> short_of_area = SSM::internal::short_sheets(brep, once, sizing);
+  for(std::size_t k = 0; k < brep.number_of_sheets(); ++k)
+    EXPECT_EQ(short_of_area[k], brep.surface_of_sheet(k) == sphere) << "sheet " << k;
+  const Classified twice = SSM::internal::mesh_brep_surfaces_with_Mesh_3(brep, lengths, sizing, short_of_area);
+  EXPECT_GT(patch_areas(twice)[sphere], 0.97 * brep.surface(sphere).area);
+
+  const Classified out = SSM::mesh_surface(
+    brep, SSM::parameters::target_edge_length(0.4, SSM::parameters::patch_edge_lengths(sizing.patch_edge_lengths)));
+  expect_valid_surface_mesh(out, brep, "a sphere met by chance");
+  EXPECT_GT(patch_areas(out)[sphere], 0.97 * brep.surface(sphere).area);
+}
+
 // The check at the end of mesh_surface(): a sheet missing from the result, or
 // with much less than its area, is a Meshing_error naming the patch, its
 // area, a point on it, and the gap to the nearest surface when that is below
