@@ -2,11 +2,13 @@
 # Every gallery case meshed end to end by `ssmesh mesh` (hybrid, then
 # --tets-only), written as an OpenFOAM case and judged by OpenFOAM's
 # checkMesh; prints one table row per run (surface triangles, cells by type,
-# coverage, least dihedral angle, our exact check, checkMesh's verdict, time
-# per stage). test_gallery_end_to_end asserts the same verdicts; this script
-# gathers the figures.
+# coverage, least dihedral angle, our exact check, checkMesh's verdict and
+# largest skewness, time per stage). test_gallery_end_to_end asserts the
+# same verdicts; this script gathers the figures. A CASE may be a whole
+# specification (`box_cylinder?merged=1`); --merged runs every case also with
+# its patches merged by kind, --hybrid-only skips the --tets-only runs.
 #
-# Usage: gallery_end_to_end.py SSMESH WORK_DIR [CASE ...] [-- SSMESH_OPTIONS ...]
+# Usage: gallery_end_to_end.py SSMESH WORK_DIR [--merged] [--hybrid-only] [CASE ...] [-- SSMESH_OPTIONS ...]
 # checkMesh must be on PATH (Debian's openfoam package; WM_PROJECT_DIR is set
 # to /usr/share/openfoam if unset).
 import os
@@ -16,7 +18,8 @@ import sys
 import time
 
 ALL_CASES = ["box_cylinder", "leaned_cylinder", "flat_plate", "cylinder_slab", "annular_cascade",
-             "turbine_vane", "half_nacelle", "transition_duct", "lobed_mixer", "wing_pylon_nacelle"]
+             "turbine_vane", "half_nacelle", "transition_duct", "lobed_mixer", "wing_pylon_nacelle",
+             "pipe_bend", "two_spheres", "cylinder_near_floor", "slotted_wing"]
 
 
 def field(pattern, text, default="-"):
@@ -25,7 +28,7 @@ def field(pattern, text, default="-"):
 
 
 def run_case(ssmesh, work, case, variant, options):
-    out = os.path.join(work, case + ("_tets" if variant else "")) + "/"
+    out = os.path.join(work, re.sub(r"[?=&]", "_", case) + ("_tets" if variant else "")) + "/"
     start = time.time()
     p = subprocess.run([ssmesh, "mesh", "gallery:" + case, "-o", out] + variant + options,
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -51,6 +54,7 @@ def run_case(ssmesh, work, case, variant, options):
             row["checkMesh"] = "Mesh OK"
         else:
             row["checkMesh"] = field(r"(Failed \d+ mesh checks)", c.stdout, "checkMesh failed")
+        row["skewness"] = field(r"Max skewness = ([\d.e+-]+)", c.stdout)
     return row
 
 
@@ -63,20 +67,26 @@ def main():
     if "--" in rest:
         options = rest[rest.index("--") + 1:]
         rest = rest[:rest.index("--")]
+    merged = "--merged" in rest
+    hybrid_only = "--hybrid-only" in rest
+    rest = [a for a in rest if a not in ("--merged", "--hybrid-only")]
     cases = rest or ALL_CASES
+    if merged:
+        cases = [c for case in cases for c in (case, case + "?merged=1")]
     os.makedirs(work, exist_ok=True)
-    print("| case | surface triangles | prisms/pyramids/tets | coverage | min dihedral | check_mesh | checkMesh | time per stage (s) |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| case | surface triangles | prisms/pyramids/tets | coverage | min dihedral | check_mesh | checkMesh | "
+          "max skewness | time per stage (s) |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for case in cases:
-        for variant in ([], ["--tets-only"]):
+        for variant in ([], ["--tets-only"])[: 1 if hybrid_only else 2]:
             r = run_case(ssmesh, work, case, variant, options)
             if r["exit"] != 0:
-                print("| %s | %s | - | - | - | exit %d: %s | - | wall %.1f |" %
+                print("| %s | %s | - | - | - | exit %d: %s | - | - | wall %.1f |" %
                       (r["case"], r["surface"], r["exit"], r["error"][:160], r["wall"]), flush=True)
             else:
-                print("| %s | %s | %s | %s | %s | %s | %s | %s |" %
+                print("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" %
                       (r["case"], r["surface"], r["cells"], r["coverage"], r["min_dihedral"], r["check"],
-                       r["checkMesh"], r["times"]), flush=True)
+                       r["checkMesh"], r.get("skewness", "-"), r["times"]), flush=True)
 
 
 if __name__ == "__main__":

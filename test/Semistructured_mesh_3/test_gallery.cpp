@@ -960,6 +960,136 @@ TEST(Gallery, PipeBend)
   EXPECT_THROW(SSM::make_gallery_surface("pipe_bend?bend_radius=0.55"), SSM::Input_error);
 }
 
+// Close walls. two_spheres: the box minus two spheres (inscribed
+// tessellations: the tessellation bound with curvature 1/r); the gap between
+// their facing poles is exact.
+TEST(Gallery, TwoSpheres)
+{
+  for(const std::string spec : {"two_spheres", "two_spheres?radius=1&gap=0.1&farfield=0.5&resolution=16"}) {
+    SCOPED_TRACE(spec);
+    const auto values = SSM::internal::gallery::parse_gallery_spec(spec, SSM::gallery_cases());
+    const double r = values["radius"], gap = values["gap"], far = values["farfield"] * 2 * r;
+    const double half_x = 2 * r + gap / 2 + far, half_yz = r + far;
+    Expected e;
+    e.patch_names = {"inlet", "outlet", "farfield", "sphere1", "sphere2"};
+    const double box = 2 * half_x * 4 * half_yz * half_yz;
+    e.volume = box - 2 * 4. / 3 * pi * r * r * r;
+    e.volume_tolerance =
+      tessellation_bound(SSM::make_gallery_surface(spec), {{"sphere1", 1 / r}, {"sphere2", 1 / r}}) + 1e-10 * box;
+    for(const char* end : {"inlet", "outlet"})
+      e.sharp_between.emplace_back(end, "farfield");
+    e.sharp_lines_inside["farfield"] = 4; // the box edges along x between its four far-field faces
+    for(int k = 0; k < 2; ++k) {
+      const double centre = (k == 0 ? -1 : 1) * (r + gap / 2);
+      e.on_surface[k == 0 ? "sphere1" : "sphere2"] = [=](const Point& p) {
+        return std::sqrt(CGAL::square(p.x() - centre) + CGAL::square(p.y()) + CGAL::square(p.z())) - r;
+      };
+    }
+    e.on_surface["inlet"] = [=](const Point& p) { return p.x() + half_x; };
+    e.on_surface["outlet"] = [=](const Point& p) { return p.x() - half_x; };
+    e.on_surface["farfield"] = [=](const Point& p) { return std::max(std::abs(p.y()), std::abs(p.z())) - half_yz; };
+    check_surface(spec, e);
+    // the facing poles are the gap apart
+    const Surface s = SSM::make_gallery_surface(spec);
+    double inner[2] = {-1e300, 1e300};
+    for(auto v : vertices(s.mesh())) {
+      const Point& q = s.mesh().point(v);
+      if(std::abs(q.y()) + std::abs(q.z()) < 1e-12 && std::abs(q.x()) < r) {
+        if(q.x() < 0)
+          inner[0] = std::max(inner[0], q.x());
+        else
+          inner[1] = std::min(inner[1], q.x());
+      }
+    }
+    EXPECT_NEAR(inner[1] - inner[0], gap, 1e-12);
+  }
+}
+
+// cylinder_near_floor: the slab minus the cylinder (an inscribed polygon),
+// the cylinder `gap` above the floor.
+TEST(Gallery, CylinderNearFloor)
+{
+  const double r = 0.5, gap = 0.05, upstream = 4, downstream = 8, height = 4, thickness = 0.5;
+  const int resolution = 192;
+  Expected e;
+  e.patch_names = {"sides", "inlet", "outlet", "floor", "top", "cylinder"};
+  const double exact_hole = pi * r * r * thickness;
+  const double polygon_hole = resolution / 2. * std::sin(2 * pi / resolution) * r * r * thickness;
+  const double box = (upstream + downstream) * (r + gap + height) * thickness;
+  e.volume = box - exact_hole;
+  e.volume_tolerance = exact_hole - polygon_hole + 1e-10 * box;
+  e.sharp_between = {{"sides", "inlet"}, {"sides", "outlet"}, {"sides", "floor"}, {"sides", "top"},
+                     {"sides", "cylinder"}, {"inlet", "floor"}, {"inlet", "top"}, {"outlet", "floor"},
+                     {"outlet", "top"}};
+  e.on_surface["cylinder"] = [=](const Point& p) { return std::hypot(p.x(), p.y()) - r; };
+  e.on_surface["floor"] = [=](const Point& p) { return p.y() + r + gap; };
+  e.on_surface["top"] = [=](const Point& p) { return p.y() - height; };
+  e.on_surface["sides"] = [=](const Point& p) { return std::min(std::abs(p.z()), std::abs(p.z() - thickness)); };
+  check_surface("cylinder_near_floor", e);
+  double lowest = 1e300;
+  const Surface s = SSM::make_gallery_surface("cylinder_near_floor");
+  for(auto f : faces(s.mesh()))
+    if(s.patch(f) == s.find_patch("cylinder"))
+      for(auto v : vertices_around_face(halfedge(f, s.mesh()), s.mesh()))
+        lowest = std::min(lowest, s.mesh().point(v).y());
+  EXPECT_NEAR(lowest - (-(r + gap)), gap, 1e-12); // the gap between the cylinder and the floor
+}
+
+// slotted_wing: the slab minus the two extruded sections (planar and ruled
+// faces only: the volume is exact), the slot as wide as asked.
+TEST(Gallery, SlottedWing)
+{
+  namespace G = SSM::internal::gallery;
+  for(const std::string spec : {"slotted_wing", "slotted_wing?slot=0.005&deflection=35&resolution=32"}) {
+    SCOPED_TRACE(spec);
+    const auto values = G::parse_gallery_spec(spec, SSM::gallery_cases());
+    const Surface s = SSM::make_gallery_surface(spec);
+    const double far = values["farfield"], t = values["thickness"];
+    // the sections: the boundary loops of the elements on the face z = 0
+    std::map<int, std::vector<Point>> at_zero;
+    for(auto f : faces(s.mesh())) {
+      const int patch = s.patch(f);
+      if(patch != s.find_patch("main") && patch != s.find_patch("flap"))
+        continue;
+      for(auto v : vertices_around_face(halfedge(f, s.mesh()), s.mesh()))
+        if(s.mesh().point(v).z() == 0)
+          at_zero[patch].push_back(s.mesh().point(v));
+    }
+    ASSERT_EQ(at_zero.size(), 2u);
+    Expected e;
+    e.patch_names = {"sides", "inlet", "outlet", "farfield", "main", "flap"};
+    // the elements' sections: the holes in the face z = 0 of the sides patch
+    const int sides = s.find_patch("sides");
+    double sides_area = 0;
+    for(auto f : faces(s.mesh()))
+      if(s.patch(f) == sides && s.mesh().point(target(halfedge(f, s.mesh()), s.mesh())).z() == 0)
+        sides_area += std::sqrt(CGAL::to_double(CGAL::squared_area(
+          s.mesh().point(source(halfedge(f, s.mesh()), s.mesh())), s.mesh().point(target(halfedge(f, s.mesh()), s.mesh())),
+          s.mesh().point(target(next(halfedge(f, s.mesh()), s.mesh()), s.mesh())))));
+    const double holes = (1 + 3 * far) * 2 * far - sides_area;
+    EXPECT_GT(holes, 0.08); // about the two NACA 0012 areas, 0.0822 (1 + flap_chord^2)
+    EXPECT_LT(holes, 0.0822 * (1 + std::pow(values["flap_chord"], 2)) * 1.01);
+    e.volume = (1 + 3 * far) * 2 * far * t - holes * t;
+    e.volume_tolerance = 1e-9 * e.volume;
+    e.sharp_between = {{"sides", "main"}, {"sides", "flap"}, {"sides", "inlet"}, {"sides", "outlet"},
+                       {"sides", "farfield"}, {"inlet", "farfield"}, {"outlet", "farfield"}};
+    e.sharp_lines_inside = {{"main", 1}, {"flap", 1}}; // the trailing edges
+    e.on_surface["sides"] = [=](const Point& p) { return std::min(std::abs(p.z()), std::abs(p.z() - t)); };
+    e.on_surface["farfield"] = [=](const Point& p) { return std::abs(p.y()) - far; };
+    check_surface(spec, e);
+    // the slot: the least distance between the two sections at z = 0
+    const auto& a = at_zero.begin()->second;
+    const auto& b = std::next(at_zero.begin())->second;
+    double least = 1e300;
+    for(const Point& p : a)
+      for(const Point& q : b)
+        least = std::min(least, std::sqrt(CGAL::squared_distance(p, q)));
+    EXPECT_GE(least, values["slot"] * (1 - 1e-6)); // vertex to vertex: at least the slot (measured to segments)
+    EXPECT_LE(least, values["slot"] * 3);
+  }
+  EXPECT_THROW(SSM::make_gallery_surface("slotted_wing?slot=0.5"), SSM::Input_error); // out of its range
+}
+
 // `merged=1`: the same surface with the patches of a kind under one name; the
 // viscous patches keep theirs.
 TEST(Gallery, MergedByKind)

@@ -1,8 +1,11 @@
 // Every gallery case meshed end to end by `ssmesh mesh` with its default
-// options, hybrid and --tets-only, written as an OpenFOAM case: ssmesh's own
-// exact check passes, and OpenFOAM's checkMesh, an independent judge, says
-// "Mesh OK." with the cell counts ssmesh reported. benchmark/gallery_end_to_end.py
-// runs the same and tabulates the figures.
+// options, hybrid and --tets-only, in its own patch layout and with its
+// patches merged by kind (merged=1: the side or periodic faces as one patch,
+// the far field as one, ...), written as an OpenFOAM case: ssmesh's own
+// exact check passes, every patch of the input is on the mesh's boundary,
+// and OpenFOAM's checkMesh, an independent judge, says "Mesh OK." with the
+// cell counts ssmesh reported. benchmark/gallery_end_to_end.py runs the same
+// and tabulates the figures.
 #include "run_command.h"
 
 #include <gtest/gtest.h>
@@ -21,10 +24,15 @@ namespace {
 struct Gallery_run
 {
   std::string gallery_case;
+  bool merged;
   bool tets_only;
 };
 
-std::string name_of(const Gallery_run& run) { return run.gallery_case + (run.tets_only ? "_tets_only" : "_hybrid"); }
+std::string spec_of(const Gallery_run& run) { return run.gallery_case + (run.merged ? "?merged=1" : ""); }
+std::string name_of(const Gallery_run& run)
+{
+  return run.gallery_case + (run.merged ? "_merged" : "") + (run.tets_only ? "_tets_only" : "_hybrid");
+}
 std::string name_of(const testing::TestParamInfo<Gallery_run>& info) { return name_of(info.param); }
 void PrintTo(const Gallery_run& run, std::ostream* out) { *out << name_of(run); }
 
@@ -57,7 +65,7 @@ TEST_P(GalleryEndToEnd, ValidByOurCheckAndByCheckMesh)
   const Gallery_run& run = GetParam();
   const fs::path folder = fs::path(SSM3_TEST_OUTPUT_DIR) / ("end_to_end_" + name_of(run));
   fs::remove_all(folder);
-  const auto meshed = ssm3_test::run_command(std::string(SSM3_SSMESH) + " mesh gallery:" + run.gallery_case + " -o " +
+  const auto meshed = ssm3_test::run_command(std::string(SSM3_SSMESH) + " mesh 'gallery:" + spec_of(run) + "' -o " +
                                              folder.string() + "/" + (run.tets_only ? " --tets-only" : ""));
   ASSERT_EQ(meshed.exit_code, 0) << meshed.text;
   EXPECT_NE(meshed.text.find("\n  check            valid (exact)"), std::string::npos) << meshed.text;
@@ -87,9 +95,11 @@ INSTANTIATE_TEST_SUITE_P(Gallery, GalleryEndToEnd, testing::ValuesIn([] {
                            std::vector<Gallery_run> runs;
                            for(const char* name : {"box_cylinder", "leaned_cylinder", "flat_plate", "cylinder_slab",
                                                    "annular_cascade", "turbine_vane", "half_nacelle", "transition_duct",
-                                                   "lobed_mixer", "wing_pylon_nacelle"})
-                             for(bool tets_only : {false, true})
-                               runs.push_back({name, tets_only});
+                                                   "lobed_mixer", "wing_pylon_nacelle", "pipe_bend", "two_spheres",
+                                                   "cylinder_near_floor", "slotted_wing"})
+                             for(bool merged : {false, true})
+                               for(bool tets_only : {false, true})
+                                 runs.push_back({name, merged, tets_only});
                            return runs;
                          }()),
                          [](const testing::TestParamInfo<Gallery_run>& info) { return name_of(info); });

@@ -443,10 +443,11 @@ TEST(InflateLayers, PerPatchNumbersOfLayersMeetInARampAndStayValid)
   for(std::size_t i = 0; i < stack.number_of_nodes(); ++i)
     EXPECT_EQ(stack.vertex(i, stack.node_layers[i]), stack.vertex(i, stack.number_of_layers));
 
-  // the prism checks start from these counts: nothing removed here at 45 degrees, the report gives each
-  // patch's count, and the front they leave is valid and closed
+  // the prism checks start from these counts: nothing crosses here at 45 degrees (the crossing checks alone,
+  // without the bound on face skewness, remove nothing), the report gives each patch's count, and the front
+  // they leave is valid and closed
   auto cleaned = stack;
-  const auto layers = SSM::remove_invalid_prisms(cleaned, *c.brep, c.surface);
+  const auto layers = SSM::remove_invalid_prisms(cleaned, *c.brep, c.surface, P::max_face_skewness(1e9));
   ASSERT_EQ(layers.patches.size(), 2u);
   for(const auto& p : layers.patches) {
     EXPECT_EQ(p.number_of_layers, p.name == "floor" ? 3 : 9) << p.name;

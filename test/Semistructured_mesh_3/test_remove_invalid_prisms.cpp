@@ -184,7 +184,8 @@ TEST(RemoveInvalidPrisms, ValidLayersAreKeptWhole)
                                    P::number_of_layers(4, P::first_layer_height(1e-3 * c.cylinder_diameter)));
   r.stack = r.inflated;
   ASSERT_TRUE(SSM::check_mesh(r.inflated.mesh).valid());
-  r.report = SSM::remove_invalid_prisms(r.stack, *c.brep, c.surface);
+  // the crossing checks alone (no bound on the face skewness)
+  r.report = SSM::remove_invalid_prisms(r.stack, *c.brep, c.surface, P::max_face_skewness(1e9));
   print(r, "leaned 45, automatic thickness");
   expect_contract(r, c, "leaned 45");
   expect_report_adds_up(r, "leaned 45");
@@ -194,6 +195,25 @@ TEST(RemoveInvalidPrisms, ValidLayersAreKeptWhole)
   EXPECT_EQ(r.report.number_of_rounds, 1);
   EXPECT_EQ(r.stack.mesh.number_of_vertices(), r.inflated.mesh.number_of_vertices());
   EXPECT_GT(r.report.number_of_exact_tests, r.inflated.mesh.prisms().size()); // the neighbours were tested
+
+  // by default the skew faces of the 45-degree corner go (a quality removal, and the cells above and around
+  // them), and nothing else: no cell is invalid or crossing
+  Result bounded;
+  bounded.inflated = r.inflated;
+  bounded.stack = r.inflated;
+  bounded.report = SSM::remove_invalid_prisms(bounded.stack, *c.brep, c.surface);
+  print(bounded, "leaned 45, face skewness at most 3.9");
+  expect_contract(bounded, c, "leaned 45, bounded");
+  expect_report_adds_up(bounded, "leaned 45, bounded");
+  const auto total = bounded.report.total();
+  EXPECT_GT(r.report.max_face_skewness, bounded.report.max_face_skewness);
+  EXPECT_LE(bounded.report.max_face_skewness, 3.9);
+  EXPECT_EQ(total.removed(SSM::Prism_removal_reason::invalid_volume), 0u);
+  EXPECT_EQ(total.removed(SSM::Prism_removal_reason::crossing_cell), 0u);
+  EXPECT_EQ(total.removed(SSM::Prism_removal_reason::crossing_boundary), 0u);
+  if(total.total_removed() > 0)
+    EXPECT_GT(total.removed(SSM::Prism_removal_reason::quality), 0u);
+  EXPECT_GT(total.full_coverage(), 95.0);
 }
 
 TEST(RemoveInvalidPrisms, LeanedCylinderAt20_15_10Degrees)

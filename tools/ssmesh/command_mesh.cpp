@@ -90,6 +90,7 @@ struct Settings
   double size = 0; // 0: the surface mesher's default
   std::map<std::string, double> patch_sizes; // surface edge lengths by patch name
   bool tets_only = false;
+  double gap_fraction = 0.4; // the most of a gap in front of a wall its layers may fill
   std::map<std::string, SSM::Layer_spec> patch_specs; // a field left at 0: the global value
 };
 
@@ -104,6 +105,13 @@ double positive(const std::string& where, double value)
 {
   if(!(value > 0) || !std::isfinite(value))
     throw SSM::Input_error(where + " needs a positive number, not " + std::to_string(value));
+  return value;
+}
+
+double fraction(const std::string& where, double value)
+{
+  if(!(value > 0 && value < 1))
+    throw SSM::Input_error(where + " needs a fraction in (0, 1), not " + std::to_string(value));
   return value;
 }
 
@@ -166,6 +174,8 @@ void read_config(const std::string& file, Settings& settings)
         settings.patch_sizes[patch] = positive("config " + file + ": key '" + name + "'", number(value, name));
       }
     }
+    else if(key == "gap_fraction")
+      settings.gap_fraction = fraction(where, number(node, key));
     else if(key == "tets_only") {
       const std::string text = node.get_value<std::string>();
       if(text != "true" && text != "false")
@@ -198,7 +208,8 @@ void read_config(const std::string& file, Settings& settings)
       }
     } else
       throw SSM::Input_error("config " + file + ": unknown key '" + key +
-                             "' (known: viscous, layers, first_height, growth, size, patch_sizes, tets_only, patches)");
+                             "' (known: viscous, layers, first_height, growth, size, patch_sizes, gap_fraction, "
+                             "tets_only, patches)");
   }
 }
 
@@ -292,7 +303,9 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
     brep, surface_mesh, settings.viscous,
     P::number_of_layers(settings.layers,
                         P::first_layer_height(settings.first_height,
-                                              P::growth_ratio(settings.growth, P::patch_layer_specs(settings.patch_specs))))
+                                              P::growth_ratio(settings.growth,
+                                                              P::patch_layer_specs(settings.patch_specs,
+                                                                                   P::gap_fraction(settings.gap_fraction)))))
       .visitor(std::ref(progress)));
 
   std::size_t junctions = 0;
@@ -363,6 +376,9 @@ int run_mesh(const Arguments& args)
     } else if(a == "--patch-size") {
       const auto size = parse_patch_size(value_of(i));
       overrides.push_back([size](Settings& s) { s.patch_sizes[size.first] = size.second; });
+    } else if(a == "--gap-fraction") {
+      const double f = fraction("option --gap-fraction", number(a, value_of(i)));
+      overrides.push_back([f](Settings& s) { s.gap_fraction = f; });
     } else if(a == "--tets-only")
       overrides.push_back([](Settings& s) { s.tets_only = true; });
     else if(a == "--config")
@@ -443,7 +459,8 @@ int run_mesh(const Arguments& args)
                                                        settings.size,
                                                        P::patch_edge_lengths(
                                                          settings.patch_sizes,
-                                                         P::tetrahedra_only(settings.tets_only))))))))
+                                                         P::tetrahedra_only(settings.tets_only,
+                                                                            P::gap_fraction(settings.gap_fraction)))))))))
             .visitor(std::ref(progress)));
   // what the layers achieved, per patch: cells kept and removed by reason, coverage, thickness, worst quality
   if(!result.viscous_patches.empty())
@@ -456,7 +473,8 @@ int run_mesh(const Arguments& args)
 
 const Registration registration(
   "mesh", {"mesh INPUT -o OUT [--viscous P1,P2] [--layers N] [--first-height H] [--growth R] [--size S]\n"
-           "          [--patch-size NAME=S ...] [--tets-only] [--config FILE.json] [--stop-after surface|layers]",
+           "          [--patch-size NAME=S ...] [--gap-fraction F] [--tets-only] [--config FILE.json]\n"
+           "          [--stop-after surface|layers]",
            "mesh a tagged surface file or gallery:NAME end to end: prism layers on the viscous patches (a gallery "
            "case's by default, with its sizing if it has one), tetrahedra elsewhere, checked exactly before it is written (.vtu .msh .su2 .mesh); "
            "no viscous patch or --layers 0: tetrahedra alone; --tets-only splits the prisms; the JSON config gives "

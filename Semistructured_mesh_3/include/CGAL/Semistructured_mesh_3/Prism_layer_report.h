@@ -82,6 +82,13 @@ struct Patch_layer_report
   /// Per wall face: the mean height of the column's top over its wall, divided
   /// by the same for the inflated stack (1 = the full thickness).
   Value_statistics thickness_fraction;
+  /// Per wall face: the mean over its nodes of the height their column reaches
+  /// divided by the thickness asked for (the automatic thickness field's
+  /// thinning in concave corners and gaps and the removal both count).
+  Value_statistics thickness_of_requested;
+  /// The centroid of the wall face whose column is the thinnest for what was
+  /// asked (the least `thickness_of_requested`).
+  std::array<double, 3> thinnest_column{{0, 0, 0}};
   /// The least dihedral angle (degrees) of the tetrahedra of the admissible splits of the kept cells.
   double min_split_dihedral_angle = 180;
   double max_prism_twist_angle = 0; ///< degrees, over the kept prisms
@@ -159,6 +166,10 @@ struct Prism_layer_report
       t.faces_with_all_layers += p.faces_with_all_layers;
       t.faces_with_some_layer += p.faces_with_some_layer;
       t.thickness_fraction.merge(p.thickness_fraction);
+      if(p.thickness_of_requested.count > 0 &&
+         (t.thickness_of_requested.count == 0 || p.thickness_of_requested.min < t.thickness_of_requested.min))
+        t.thinnest_column = p.thinnest_column;
+      t.thickness_of_requested.merge(p.thickness_of_requested);
       t.min_split_dihedral_angle = (std::min)(t.min_split_dihedral_angle, p.min_split_dihedral_angle);
       t.max_prism_twist_angle = (std::max)(t.max_prism_twist_angle, p.max_prism_twist_angle);
       t.max_prism_skew_angle = (std::max)(t.max_prism_skew_angle, p.max_prism_skew_angle);
@@ -186,15 +197,25 @@ inline void print_report(std::ostream& out, const Prism_layer_report& report)
   out << "Prism layers: " << report.number_of_layers << " layers, " << report.number_of_rounds
       << " rounds of checks (" << report.number_of_exact_tests << " exact tests, " << format_number(report.check_seconds)
       << " s)\n";
+  // thickness: the fraction of the thickness asked for that the columns reach
   internal::Text_table cells({"patch", "layers", "wall faces", "prisms", "kept", "pyramids", "tetrahedra",
                               "all layers", "some layer", "thickness min", "thickness mean"});
   for(const Patch_layer_report& p : rows)
     cells.add({p.name, p.number_of_layers > 0 ? std::to_string(p.number_of_layers) : std::string("-"),
                format_count(p.wall_faces), format_count(p.prisms_inflated), format_count(p.prisms_kept),
                format_count(p.pyramids), format_count(p.tetrahedra), percent(p.full_coverage()),
-               percent(p.partial_coverage()), internal::format_min(p.thickness_fraction),
-               internal::format_mean(p.thickness_fraction)});
+               percent(p.partial_coverage()), internal::format_min(p.thickness_of_requested),
+               internal::format_mean(p.thickness_of_requested)});
   cells.print(out);
+  out << "Thinnest column (of the thickness asked for)\n";
+  internal::Text_table thinnest({"patch", "fraction", "at"});
+  for(const Patch_layer_report& p : report.patches) {
+    std::ostringstream at;
+    at << "(" << format_number(p.thinnest_column[0]) << ", " << format_number(p.thinnest_column[1]) << ", "
+       << format_number(p.thinnest_column[2]) << ")";
+    thinnest.add({p.name, internal::format_min(p.thickness_of_requested), at.str()});
+  }
+  thinnest.print(out);
   out << "Prisms removed, by reason\n";
   std::vector<std::string> header{"patch"};
   for(std::size_t r = 0; r < number_of_prism_removal_reasons; ++r)

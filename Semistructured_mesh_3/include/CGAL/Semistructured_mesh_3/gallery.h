@@ -15,14 +15,17 @@
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/annular_cascade.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/box_cylinder.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_near_floor.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_slab.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/flat_plate.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/half_nacelle.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/lobed_mixer.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/parse_gallery_spec.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/pipe_bend.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/slotted_wing.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/transition_duct.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/turbine_vane.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/two_spheres.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/wing_pylon_nacelle.h>
 
 #include <algorithm>
@@ -69,6 +72,12 @@ inline const std::vector<Gallery_case>& gallery_cases()
     merged(internal::gallery::wing_pylon_nacelle_case(),
            {{"inlet", "farfield"}, {"outlet", "farfield"}, {"farfield", "farfield"}}),
     merged(internal::gallery::pipe_bend_case(), {{"inlet", "ends"}, {"outlet", "ends"}}),
+    merged(internal::gallery::two_spheres_case(),
+           {{"inlet", "farfield"}, {"outlet", "farfield"}, {"farfield", "farfield"}}),
+    merged(internal::gallery::cylinder_near_floor_case(),
+           {{"inlet", "farfield"}, {"outlet", "farfield"}, {"top", "farfield"}}),
+    merged(internal::gallery::slotted_wing_case(),
+           {{"inlet", "farfield"}, {"outlet", "farfield"}, {"farfield", "farfield"}}),
   };
   return cases;
 }
@@ -178,6 +187,12 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
     surface = G::make_wing_pylon_nacelle<GeomTraits>(values);
   else if(name == "pipe_bend")
     surface = G::make_pipe_bend<GeomTraits>(values);
+  else if(name == "two_spheres")
+    surface = G::make_two_spheres<GeomTraits>(values);
+  else if(name == "cylinder_near_floor")
+    surface = G::make_cylinder_near_floor<GeomTraits>(values);
+  else if(name == "slotted_wing")
+    surface = G::make_slotted_wing<GeomTraits>(values);
   else
     throw Error("gallery case " + name + " has no builder (internal error)");
   if(values.integer("merged") == 1)

@@ -106,6 +106,12 @@ namespace Semistructured_mesh_3 {
 ///     \cgalParamDescription{thin the stack at converging normals and small gaps (see above)}
 ///     \cgalParamType{`bool`} \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{gap_fraction}
+///     \cgalParamDescription{the most of the free distance in front of the wall (along the normal, to the
+///                           first face met: an opposite wall, another body) that the stack may fill, so
+///                           that two facing walls each keep every layer in a gap, thinned, in (0, 1)}
+///     \cgalParamType{`double`} \cgalParamDefault{0.4}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{quasinormals}
 ///     \cgalParamDescription{the normals to use, computed before with the same viscous patches}
 ///     \cgalParamType{`Quasinormal_field<K>`} \cgalParamDefault{computed by `compute_quasinormals()` with `np`}
@@ -146,6 +152,10 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
   if(layers < 1 || layers > 1000)
     throw Input_error("inflate_layers: number_of_layers must lie in [1, 1000], not " + std::to_string(layers));
   const bool automatic = choose_parameter(get_parameter(np, internal_np::automatic_thickness), true);
+  L::Thickness_settings settings;
+  settings.gap_fraction = choose_parameter(get_parameter(np, internal_np::gap_fraction), settings.gap_fraction);
+  if(!(settings.gap_fraction > 0 && settings.gap_fraction < 1))
+    throw Input_error("inflate_layers: gap_fraction must lie in (0, 1), not " + std::to_string(settings.gap_fraction));
   const auto per_patch =
     choose_parameter(get_parameter(np, internal_np::patch_layer_specs), std::map<std::string, Layer_spec>());
   const std::vector<double> factors =
@@ -229,7 +239,6 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
     const int top = stack.number_of_layers;
     for(std::size_t i = 0; i < n; ++i)
       stack.nominal_thickness.push_back(L::stack_height(node_spec[i], stack.node_layers[i]));
-    const L::Thickness_settings settings;
 
     internal::run_phase(visitor, "thickness", [&] {
       stack.thickness = stack.nominal_thickness;

@@ -104,6 +104,18 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
       inflated += (Vector_3d::from_point(stack_points[numbering.vertex(v, top)]) - wall).length();
     }
     p.thickness_fraction.add(inflated > 0 ? reached / inflated : 1.0);
+    double of_requested = 0;
+    std::array<double, 3> centroid{{0, 0, 0}};
+    for(std::size_t v : node) {
+      const Vector_3d wall = Vector_3d::from_point(stack_points[numbering.vertex(v, 0)]);
+      const double asked = v < stack.nominal_thickness.size() ? stack.nominal_thickness[v] : 0;
+      const double got = (Vector_3d::from_point(stack_points[numbering.clamped(v, top)]) - wall).length();
+      of_requested += (asked > 0 ? got / asked : 1.0) / 3;
+      centroid[0] += wall.x / 3, centroid[1] += wall.y / 3, centroid[2] += wall.z / 3;
+    }
+    if(p.thickness_of_requested.count == 0 || of_requested < p.thickness_of_requested.min)
+      p.thinnest_column = centroid;
+    p.thickness_of_requested.add(of_requested);
   }
   for(const Layer_cell& cell : cells) {
     Patch_layer_report& p = by_patch[column_patch[cell.column]];
