@@ -2,6 +2,7 @@
 // tetrahedra whose boundary is exactly the input front, with the volume of
 // the region; bad fronts and options raise Input_error naming the defect.
 #include <CGAL/Semistructured_mesh_3/check_mesh.h>
+#include <CGAL/Semistructured_mesh_3/Sizing_field.h>
 #include <CGAL/Semistructured_mesh_3/fill_with_tetrahedra.h>
 
 #include "fill_test_fronts.h"
@@ -325,6 +326,49 @@ TEST(FillWithTetrahedra, Deterministic)
   ASSERT_EQ(a.after.tetrahedra().size(), b.after.tetrahedra().size());
   for(std::size_t t = 0; t < a.after.tetrahedra().size(); ++t)
     ASSERT_EQ(a.after.tetrahedra()[t].vertices, b.after.tetrahedra()[t].vertices);
+}
+
+// The fill follows a Sizing_field (the package's one field, here a box region
+// of size 0.1 in a box front of squares 0.5 wide, growing at 1.2 outside it):
+// the tetrahedra's mean edge inside the region is within a factor 1.6 of
+// 0.1, and they are coarser away from it.
+TEST(FillWithTetrahedra, FollowsTheSizingField)
+{
+  Mesh m;
+  Front front;
+  fill_test::add_box(m, front, {{0, 0, 0}}, {{2, 2, 2}}, {{4, 4, 4}});
+  SSM::Sizing_field<CGAL::Exact_predicates_inexact_constructions_kernel> field;
+  field.global_size = 0.5;
+  field.gap_cells = 0;
+  field.regions.push_back(SSM::Sizing_field<CGAL::Exact_predicates_inexact_constructions_kernel>::box_region({{0.6, 0.6, 0.6}}, {{1.4, 1.4, 1.4}}, 0.1));
+  const Filled f = fill(m, front, SSM::parameters::sizing_field(field));
+  expect_valid_fill(f.before, f.after, f.front, f.report);
+  double inside = 0, outside = 0;
+  std::size_t n_inside = 0, n_outside = 0;
+  for(const auto& t : f.after.tetrahedra()) {
+    double x = 0, y = 0, z = 0, edge = 0;
+    for(int i = 0; i < 4; ++i) {
+      const Point& p = f.after.point(t.vertices[std::size_t(i)]);
+      x += CGAL::to_double(p.x()) / 4;
+      y += CGAL::to_double(p.y()) / 4;
+      z += CGAL::to_double(p.z()) / 4;
+      for(int j = i + 1; j < 4; ++j)
+        edge += std::sqrt(CGAL::to_double(CGAL::squared_distance(p, f.after.point(t.vertices[std::size_t(j)])))) / 6;
+    }
+    const auto in = [](double c, double lo, double hi) { return c > lo && c < hi; };
+    if(in(x, 0.7, 1.3) && in(y, 0.7, 1.3) && in(z, 0.7, 1.3)) {
+      inside += edge;
+      ++n_inside;
+    } else if(!in(x, 0.2, 1.8) || !in(y, 0.2, 1.8) || !in(z, 0.2, 1.8)) {
+      outside += edge;
+      ++n_outside;
+    }
+  }
+  ASSERT_GT(n_inside, 100u);
+  ASSERT_GT(n_outside, 0u);
+  EXPECT_LT(inside / double(n_inside), 1.6 * 0.1);
+  EXPECT_GT(inside / double(n_inside), 0.1 / 1.6);
+  EXPECT_GT(outside / double(n_outside), 2 * inside / double(n_inside));
 }
 
 TEST(FillWithTetrahedra, SizingFieldAndOptions)

@@ -149,6 +149,66 @@ std::vector<std::string> gallery_case_names()
 INSTANTIATE_TEST_SUITE_P(MeshSurface, GalleryCase, ::testing::ValuesIn(gallery_case_names()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
+// The surface follows a graded Sizing_field: on the box [0,2]x[0,1]x[0,1]
+// graded from its inlet (x = 0) at 0.03 + 0.5 x up to 0.4, each edge's length
+// over the field at its midpoint lies within a factor 2.5 of the mean ratio
+// for 95% of the edges, and the mean ratio within [0.5, 1.3] (Mesh_3's
+// facet size bounds the circumradius, so edges come out a little short).
+// Near the inlet the edges are several times shorter than at the outlet.
+TEST(MeshSurface, FollowsAGradedSizingField)
+{
+  const brep_test::Surface surface = brep_test::box(4);
+  const Brep brep(surface);
+  SSM::Sizing_field<K> field;
+  field.global_size = 0.4;
+  field.gap_cells = 0;
+  field.gradings.push_back({{"inlet"}, 1.5, 0.03});
+  const Classified out = SSM::mesh_surface(brep, SSM::parameters::sizing_field(field));
+  expect_valid_surface_mesh(out, brep, "graded box");
+  const auto h = [](double x) { return (std::min)(0.4, 0.03 + 0.5 * x); };
+  std::vector<double> ratios;
+  double near_inlet = 0, near_outlet = 0;
+  int n_inlet = 0, n_outlet = 0;
+  const auto& mesh = out.mesh();
+  for(auto e : mesh.edges()) {
+    const auto& a = mesh.point(mesh.source(mesh.halfedge(e)));
+    const auto& b = mesh.point(mesh.target(mesh.halfedge(e)));
+    const double length = std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
+    const double x = CGAL::to_double(a.x() + b.x()) / 2;
+    ratios.push_back(length / h(x));
+    if(x < 0.1) {
+      near_inlet += length;
+      ++n_inlet;
+    } else if(x > 1.9) {
+      near_outlet += length;
+      ++n_outlet;
+    }
+  }
+  double mean = 0;
+  for(double r : ratios)
+    mean += r / double(ratios.size());
+  EXPECT_GT(mean, 0.5);
+  EXPECT_LT(mean, 1.3);
+  std::size_t within = 0;
+  for(double r : ratios)
+    within += r < 2.5 * mean && r > mean / 2.5;
+  EXPECT_GT(double(within), 0.95 * double(ratios.size())) << "mean ratio " << mean;
+  ASSERT_GT(n_inlet, 0);
+  ASSERT_GT(n_outlet, 0);
+  EXPECT_GT(near_outlet / n_outlet, 3 * near_inlet / n_inlet);
+  // and the unbound field errors are named: a grading from a patch that does not exist
+  SSM::Sizing_field<K> unknown = field;
+  unknown.gradings = {{{"roof"}, 1.5, 0}};
+  try {
+    SSM::mesh_surface(brep, SSM::parameters::sizing_field(unknown));
+    ADD_FAILURE() << "no error for an unknown patch";
+  } catch(const SSM::Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'roof'"), std::string::npos) << e.what();
+  }
+  // a size making more triangles than the budget is refused before meshing
+  EXPECT_THROW(SSM::mesh_surface(brep, SSM::parameters::target_edge_length(1e-6)), SSM::Input_error);
+}
+
 TEST(MeshSurface, BoxAndCavityAndCylinder)
 {
   const std::vector<std::pair<std::string, brep_test::Surface>> shapes = {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -189,7 +190,70 @@ TEST(SsmeshCli, MeshNamesBadOptionsWithExitCodeTwo)
   expect_refused("", "--growth 7", "--growth");
   expect_refused("", "--patch-size floor", "NAME=SIZE");
   expect_refused("", "--patch-size wing=0.1", "wing");
+  // the sizing options
+  expect_refused("", "--grading 5", "--grading");
+  expect_refused("", "--grading 1.2 --grading-from floor,wing", "wing");
+  expect_refused("", "--refine box:0,0,0,1,1:0.1", "X0,Y0,Z0,X1,Y1,Z1");
+  expect_refused("", "--refine ball:0,0,0,1:0.1", "--refine");
+  expect_refused("", "--refine sphere:0,0,0,1:-0.1", "SIZE");
+  expect_refused("", "--refine box:1,0,0,0,1,1:0.1", "low corner");
+  expect_refused("", "--refine wake:wing:1,0,0,2:0.05", "wing");
+  expect_refused("", "--refine wake:cylinder:0,0,0,2:0.05", "direction");
+  expect_refused("", "--gap-cells 0.1", "--gap-cells");
+  expect_refused("", "--max-cells -5", "--max-cells");
+  expect_refused("", "--transition-ratio 50", "--transition-ratio");
+  expect_refused("{\"refinements\": [\"sphere:0,0,0:0.1\"]}", with_config, "refinements");
+  expect_refused("{\"grading\": {\"ratio\": 4}}", with_config, "grading.ratio");
+  expect_refused("{\"grading\": {\"rate\": 1.2}}", with_config, "grading.rate");
+  expect_refused("{\"gap_cells\": -2}", with_config, "gap_cells");
   EXPECT_FALSE(std::ifstream(never).good());
+}
+
+// A size that would make more cells than the budget is refused before any
+// meshing, with the estimate (it ran for minutes without a word before).
+TEST(SsmeshCli, MeshRefusesASizeOverTheCellBudget)
+{
+  const std::string never = output_file("over_budget.msh");
+  std::remove(never.c_str());
+  const auto start = std::chrono::steady_clock::now();
+  const Cli_run run = ssmesh("mesh gallery:box_cylinder --size 1e-9 -o " + never);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_TRUE(contains(run.output, "max_cells")) << run.output;
+  EXPECT_TRUE(contains(run.output, "cells, more than the budget of 50000000")) << run.output;
+  EXPECT_LT(seconds, 60) << run.output;
+  EXPECT_FALSE(std::ifstream(never).good());
+  // a smaller budget refuses a sizing the default one takes
+  const Cli_run small = ssmesh("mesh gallery:box_cylinder --max-cells 1000 -o " + never);
+  EXPECT_EQ(small.exit_code, 2) << small.output;
+  EXPECT_TRUE(contains(small.output, "budget of 1000 cells")) << small.output;
+  const Cli_run surface = ssmesh("surface gallery:box_cylinder --size 1e-9 -o " + output_file("over_budget.vtp"));
+  EXPECT_EQ(surface.exit_code, 2) << surface.output;
+  EXPECT_TRUE(contains(surface.output, "max_cells")) << surface.output;
+}
+
+// A refinement region and a grading make the surface finer; the summary line names them.
+TEST(SsmeshCli, SurfaceTakesRefinementsAndGrading)
+{
+  auto triangles = [](const std::string& text) {
+    const std::string row = "triangles                       ";
+    const std::size_t at = text.find(row);
+    return at == std::string::npos ? -1L : std::stol(text.substr(at + row.size()));
+  };
+  const std::string out = output_file("refined_surface.vtp");
+  const Cli_run plain = ssmesh("surface gallery:box_cylinder -o " + out);
+  ASSERT_EQ(plain.exit_code, 0) << plain.output;
+  const Cli_run boxed = ssmesh("surface gallery:box_cylinder --refine box:1,0,0,3,2,0.2:0.05 -o " + out);
+  ASSERT_EQ(boxed.exit_code, 0) << boxed.output;
+  EXPECT_GT(triangles(boxed.output), triangles(plain.output)) << boxed.output;
+  EXPECT_TRUE(contains(boxed.output, "sizing: global")) << boxed.output;
+  EXPECT_TRUE(contains(boxed.output, "box region at 0.05")) << boxed.output;
+  const Cli_run graded = ssmesh("surface gallery:box_cylinder --size 0.3 --patch-size cylinder=0.04 --grading 1.3 "
+                                "--grading-from cylinder -o " + out);
+  ASSERT_EQ(graded.exit_code, 0) << graded.output;
+  const Cli_run ungraded = ssmesh("surface gallery:box_cylinder --size 0.3 --patch-size cylinder=0.04 -o " + out);
+  ASSERT_EQ(ungraded.exit_code, 0) << ungraded.output;
+  EXPECT_GT(triangles(graded.output), triangles(ungraded.output)) << graded.output << ungraded.output;
 }
 
 // A patch size from the command line or the config changes that patch only.

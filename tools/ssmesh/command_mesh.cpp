@@ -14,6 +14,7 @@
 #include <CGAL/Semistructured_mesh_3/IO/write_mesh.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_surface_mesh.h>
 #include <CGAL/make_semistructured_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/Sizing_field.h>
 #include <CGAL/Semistructured_mesh_3/compute_quasinormals.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
@@ -91,6 +92,9 @@ struct Settings
   std::map<std::string, double> patch_sizes; // surface edge lengths by patch name
   bool tets_only = false;
   std::map<std::string, SSM::Layer_spec> patch_specs; // a field left at 0: the global value
+  Sizing_options sizing;                              // grading, refinement regions, gaps, cell budget
+  double transition = 0;                              // the layers' transition ratio (0: off)
+  bool growth_given = false;
 };
 
 int whole_number_of_layers(const std::string& where, double n)
@@ -154,8 +158,10 @@ void read_config(const std::string& file, Settings& settings)
       settings.layers = whole_number_of_layers(where, number(node, key));
     else if(key == "first_height")
       settings.first_height = positive(where, number(node, key));
-    else if(key == "growth")
+    else if(key == "growth") {
       settings.growth = ratio(where, number(node, key));
+      settings.growth_given = true;
+    }
     else if(key == "size")
       settings.size = positive(where, number(node, key));
     else if(key == "patch_sizes") {
@@ -166,7 +172,48 @@ void read_config(const std::string& file, Settings& settings)
         settings.patch_sizes[patch] = positive("config " + file + ": key '" + name + "'", number(value, name));
       }
     }
-    else if(key == "tets_only") {
+    else if(key == "refinements") {
+      if(node.empty() && !node.data().empty())
+        throw SSM::Input_error(where + " needs a list of regions (strings as for --refine)");
+      for(const auto& item : node) {
+        if(!item.first.empty() || !item.second.empty())
+          throw SSM::Input_error(where + " needs a list of regions (strings as for --refine)");
+        settings.sizing.refinements.push_back(
+          parse_refinement("config key 'refinements'", item.second.get_value<std::string>()));
+      }
+      settings.sizing.refinements_given = true;
+    } else if(key == "grading") {
+      for(const auto& [field, value] : node) {
+        const std::string name = "grading." + field;
+        if(field == "ratio") {
+          settings.sizing.grading = number(value, name);
+          if(!(settings.sizing.grading > 1 && settings.sizing.grading <= 3))
+            throw SSM::Input_error("config " + file + ": key '" + name + "' needs a ratio in (1, 3], not " +
+                                   std::to_string(settings.sizing.grading));
+          settings.sizing.grading_given = true;
+        } else if(field == "from") {
+          settings.sizing.grading_from.clear();
+          if(value.empty())
+            settings.sizing.grading_from = name_list("config key 'grading.from'", value.get_value<std::string>());
+          else
+            for(const auto& item : value)
+              settings.sizing.grading_from.push_back(item.second.get_value<std::string>());
+        } else
+          throw SSM::Input_error("config " + file + ": unknown key '" + name + "' (grading takes ratio and from)");
+      }
+      if(!settings.sizing.grading_given)
+        throw SSM::Input_error(where + " needs a ratio");
+    } else if(key == "gap_cells") {
+      settings.sizing.gap_cells = number(node, key);
+      if(!(settings.sizing.gap_cells == 0 || (settings.sizing.gap_cells >= 0.5 && settings.sizing.gap_cells <= 100)))
+        throw SSM::Input_error(where + " needs 0 (off) or a number in [0.5, 100]");
+    } else if(key == "max_cells")
+      settings.sizing.max_cells = positive(where, number(node, key));
+    else if(key == "transition_ratio") {
+      settings.transition = number(node, key);
+      if(!(settings.transition == 0 || (settings.transition >= 0.05 && settings.transition <= 10)))
+        throw SSM::Input_error(where + " needs 0 (off) or a ratio in [0.05, 10]");
+    } else if(key == "tets_only") {
       const std::string text = node.get_value<std::string>();
       if(text != "true" && text != "false")
         throw SSM::Input_error(where + " needs true or false, not '" + text + "'");
@@ -198,7 +245,8 @@ void read_config(const std::string& file, Settings& settings)
       }
     } else
       throw SSM::Input_error("config " + file + ": unknown key '" + key +
-                             "' (known: viscous, layers, first_height, growth, size, patch_sizes, tets_only, patches)");
+                             "' (known: viscous, layers, first_height, growth, size, patch_sizes, refinements, "
+                             "grading, gap_cells, max_cells, transition_ratio, tets_only, patches)");
   }
 }
 
@@ -218,7 +266,12 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
   };
   std::cout << "summary\n";
   row("surface", std::to_string(result.number_of_surface_triangles) + " triangles, " +
-                   std::to_string(result.number_of_surface_vertices) + " vertices");
+                   std::to_string(result.number_of_surface_vertices) + " vertices (estimated " +
+                   SSM::internal::approximate_count(result.estimated_surface_triangles) + " triangles, " +
+                   SSM::internal::approximate_count(result.estimated_cells) + " cells)");
+  if(result.gap_refinements > 0)
+    row("gaps", std::to_string(result.gap_refinements) + " surface samples refined for gaps, down to size " +
+                  fixed(result.smallest_gap_size, 5));
   if(result.viscous_patches.empty())
     row("layers", "none (tetrahedra alone)");
   else {
@@ -258,6 +311,10 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
                  std::to_string(r.new_triangles) + " triangles, min angle " + fixed(r.min_angle_before, 1) + " -> " +
                  fixed(r.min_angle_after, 1) + " deg)";
     row("re-triangulated", patches.empty() ? std::string("none") : patches);
+    const auto& t = result.layer_transition;
+    if(t.count > 0)
+      row("transition", "last layer height / tetrahedron size on the top faces: min " + fixed(t.min, 2) + ", mean " +
+                          fixed(t.mean, 2) + ", max " + fixed(t.max, 2) + " (" + std::to_string(t.count) + " faces)");
   }
   row("cells", std::to_string(mesh.prisms().size()) + " prisms, " + std::to_string(mesh.pyramids().size()) +
                  " pyramids, " + std::to_string(mesh.tetrahedra().size()) + " tetrahedra (" +
@@ -356,7 +413,34 @@ int run_mesh(const Arguments& args)
       overrides.push_back([h](Settings& s) { s.first_height = h; });
     } else if(a == "--growth") {
       const double r = ratio("option --growth", number(a, value_of(i)));
-      overrides.push_back([r](Settings& s) { s.growth = r; });
+      overrides.push_back([r](Settings& s) {
+        s.growth = r;
+        s.growth_given = true;
+      });
+    } else if(a == "--grading" || a == "--grading-from" || a == "--refine" || a == "--gap-cells" ||
+              a == "--max-cells") {
+      Sizing_options given;
+      given.parse(a, i, value_of);
+      overrides.push_back([a, given](Settings& s) {
+        if(a == "--grading") {
+          s.sizing.grading = given.grading;
+          s.sizing.grading_given = true;
+        } else if(a == "--grading-from")
+          s.sizing.grading_from = given.grading_from;
+        else if(a == "--refine") {
+          s.sizing.refinements.insert(s.sizing.refinements.end(), given.refinements.begin(), given.refinements.end());
+          s.sizing.refinements_given = true;
+        } else if(a == "--gap-cells")
+          s.sizing.gap_cells = given.gap_cells;
+        else
+          s.sizing.max_cells = given.max_cells;
+      });
+    } else if(a == "--transition-ratio") {
+      const double q = number(a, value_of(i));
+      if(!(q == 0 || (q >= 0.05 && q <= 10)))
+        throw SSM::Input_error("option --transition-ratio needs 0 (off) or a ratio in [0.05, 10], not " +
+                               std::to_string(q));
+      overrides.push_back([q](Settings& s) { s.transition = q; });
     } else if(a == "--size") {
       const double h = positive("option --size", number(a, value_of(i)));
       overrides.push_back([h](Settings& s) { s.size = h; });
@@ -405,16 +489,23 @@ int run_mesh(const Arguments& args)
   apply_gallery_sizing(gallery, settings.size, settings.patch_sizes);
   if(settings.first_height == 0 && gallery)
     settings.first_height = gallery->first_layer_height;
+  if(!settings.growth_given && gallery && gallery->growth_ratio > 0)
+    settings.growth = gallery->growth_ratio;
+  settings.sizing.apply_gallery(gallery);
   const SSM::Brep<K> brep(surface);
   if(settings.first_height == 0)
     settings.first_height = 1e-3 * brep.bbox_diagonal();
   if(settings.size == 0)
     settings.size = brep.bbox_diagonal() / 20;
   namespace P = SSM::parameters;
+  // the one sizing field of every stage, bound once (its gap rays are cast here)
+  SSM::Sizing_field<K> field = settings.sizing.field<K>(settings.size, settings.patch_sizes);
+  field.bind(brep, 0, settings.layers > 0 ? settings.viscous : std::vector<std::string>());
+  print_sizing_line(std::cout, field);
 
   if(stop_after == "surface" || stop_after == "layers") {
-    const SSM::Classified_surface_mesh<K> surface_mesh =
-      SSM::mesh_surface(brep, P::target_edge_length(settings.size, P::patch_edge_lengths(settings.patch_sizes)));
+    const SSM::Classified_surface_mesh<K> surface_mesh = SSM::mesh_surface(
+      brep, P::sizing_field(field, P::viscous_patches(settings.viscous, P::max_cells(settings.sizing.max_cells))));
     std::cout << input << ": " << surface_mesh.number_of_faces() << " surface triangles\n";
     if(stop_after == "layers") {
       if(settings.viscous.empty())
@@ -429,6 +520,15 @@ int run_mesh(const Arguments& args)
 
   if(settings.viscous.empty() || settings.layers == 0)
     std::cout << input << ": no viscous patch, tetrahedra alone\n";
+  {
+    // long work is announced: what the sizes are expected to make (the pipeline refuses it above --max-cells)
+    const SSM::internal::Sizing_estimate estimate = SSM::internal::estimate_sizing(brep, field);
+    std::cout << "sizing: about " << SSM::internal::approximate_count(estimate.surface_triangles)
+              << " surface triangles and " << SSM::internal::approximate_count(estimate.tetrahedra)
+              << " tetrahedra expected (budget " << SSM::internal::approximate_count(settings.sizing.max_cells)
+              << " cells)\n"
+              << std::flush;
+  }
   Progress progress;
   const SSM::Semistructured_mesh_result<K> result = CGAL::make_semistructured_mesh_3(
     brep, P::viscous_patches(
@@ -438,12 +538,13 @@ int run_mesh(const Arguments& args)
               P::first_layer_height(
                 settings.first_height,
                 P::growth_ratio(settings.growth,
-                                P::patch_layer_specs(settings.patch_specs,
-                                                     P::target_edge_length(
-                                                       settings.size,
-                                                       P::patch_edge_lengths(
-                                                         settings.patch_sizes,
-                                                         P::tetrahedra_only(settings.tets_only))))))))
+                                P::patch_layer_specs(
+                                  settings.patch_specs,
+                                  P::sizing_field(
+                                    field, P::max_cells(settings.sizing.max_cells,
+                                                        P::layer_transition_ratio(
+                                                          settings.transition,
+                                                          P::tetrahedra_only(settings.tets_only)))))))))
             .visitor(std::ref(progress)));
   // what the layers achieved, per patch: cells kept and removed by reason, coverage, thickness, worst quality
   if(!result.viscous_patches.empty())
@@ -456,12 +557,20 @@ int run_mesh(const Arguments& args)
 
 const Registration registration(
   "mesh", {"mesh INPUT -o OUT [--viscous P1,P2] [--layers N] [--first-height H] [--growth R] [--size S]\n"
-           "          [--patch-size NAME=S ...] [--tets-only] [--config FILE.json] [--stop-after surface|layers]",
+           "          [--patch-size NAME=S ...] [--grading R] [--grading-from P1,P2] [--refine REGION ...]\n"
+           "          [--gap-cells N] [--max-cells N] [--transition-ratio Q] [--tets-only] [--config FILE.json]\n"
+           "          [--stop-after surface|layers]\n"
+           "          REGION: box:X0,Y0,Z0,X1,Y1,Z1:SIZE | sphere:X,Y,Z,R:SIZE | cylinder:X0,Y0,Z0,X1,Y1,Z1,R:SIZE |\n"
+           "                  wake:PATCH:DX,DY,DZ,LENGTH:SIZE[:RATE]",
            "mesh a tagged surface file or gallery:NAME end to end: prism layers on the viscous patches (a gallery "
            "case's by default, with its sizing if it has one), tetrahedra elsewhere, checked exactly before it is written (.vtu .msh .su2 .mesh); "
            "no viscous patch or --layers 0: tetrahedra alone; --tets-only splits the prisms; the JSON config gives "
-           "viscous, layers, first_height, growth, size, patch_sizes {NAME: S}, tets_only and per-patch "
-           "{first_height, growth, layers or thickness}; "
+           "viscous, layers, first_height, growth, size, patch_sizes {NAME: S}, refinements [REGION, ...], "
+           "grading {ratio, from}, gap_cells, max_cells, transition_ratio, tets_only and per-patch "
+           "{first_height, growth, layers or thickness}; --grading R grades the size from the viscous patches "
+           "(or --grading-from), --refine adds a region, --gap-cells N gives gaps between walls N cells across "
+           "(3 by default, 0: off), --transition-ratio Q makes the last layer Q times the tetrahedra's size; "
+           "sizes estimated to make more than --max-cells cells (5e7) are refused before meshing; "
            "exit 1 if no valid mesh could be made",
            &run_mesh});
 

@@ -34,6 +34,9 @@ int run_surface(const Arguments& args)
   SSM::Brep_options brep_options;
   SSM::Tagged_surface_requirements requirements;
   std::map<std::string, double> patch_sizes;
+  Sizing_options sizing;
+  std::vector<std::string> viscous;
+  bool viscous_given = false;
   auto value_of = [&](std::size_t& i) -> const std::string& {
     if(i + 1 >= args.size())
       throw SSM::Input_error("option " + args[i] + " needs a value");
@@ -48,6 +51,11 @@ int run_surface(const Arguments& args)
     else if(a == "--patch-size") {
       const auto [patch, length] = parse_patch_size(value_of(i));
       patch_sizes[patch] = length;
+    } else if(a == "--viscous") {
+      viscous = name_list(a, value_of(i));
+      viscous_given = true;
+    } else if(sizing.parse(a, i, value_of)) {
+      // a sizing option, taken
     } else if(a == "--curvature-tolerance")
       curvature_tolerance = positive_number(a, value_of(i));
     else if(a == "--sharp-angle")
@@ -78,9 +86,16 @@ int run_surface(const Arguments& args)
   const SSM::Tagged_surface_mesh<K> surface =
     from_gallery ? SSM::make_gallery_surface<K>(input) : SSM::IO::read_tagged_surface<K>(input, requirements);
   const SSM::Brep<K> brep(surface, brep_options);
-  apply_gallery_sizing(gallery_case_of(input), size, patch_sizes);
-  const auto np = SSM::parameters::target_edge_length(
-    size, SSM::parameters::patch_edge_lengths(patch_sizes, SSM::parameters::curvature_tolerance(curvature_tolerance)));
+  const auto gallery = gallery_case_of(input);
+  apply_gallery_sizing(gallery, size, patch_sizes);
+  sizing.apply_gallery(gallery);
+  // the walls whose gaps are refined and the patches graded from: a gallery case's viscous patches by default
+  if(!viscous_given && gallery)
+    viscous = gallery->viscous_patches;
+  SSM::Sizing_field<K> field = sizing.template field<K>(size, patch_sizes, curvature_tolerance);
+  field.bind(brep, 0, viscous);
+  const auto np = SSM::parameters::sizing_field(
+    field, SSM::parameters::viscous_patches(viscous, SSM::parameters::max_cells(sizing.max_cells)));
   const SSM::Classified_surface_mesh<K> mesh =
     mesher == "remesh"
       ? SSM::mesh_surface(brep, SSM::parameters::surface_mesher(SSM::Isotropic_remeshing_tag(), np))
@@ -90,6 +105,7 @@ int run_surface(const Arguments& args)
   const SSM::Surface_mesh_quality quality = SSM::measure_surface_mesh_quality(mesh, brep);
   std::cout << "surface mesh of " << input << " (" << (mesher == "remesh" ? "PMP remeshing" : "Mesh_3") << ", "
             << timer.time() << " s)\n";
+  print_sizing_line(std::cout, field);
   SSM::print_surface_mesh_quality(std::cout, quality);
   const bool valid = quality.closed && quality.manifold && !quality.self_intersecting &&
                      quality.preserved_edges == quality.edges && quality.misclassified_vertices == 0;
@@ -104,9 +120,13 @@ int run_surface(const Arguments& args)
 
 const Registration registration("surface",
                                 {"surface INPUT -o OUT [--size S] [--patch-size NAME=S ...] [--curvature-tolerance T]\n"
+                                 "          [--grading R] [--grading-from P1,P2] [--refine REGION ...]\n"
+                                 "          [--gap-cells N] [--viscous P1,P2] [--max-cells N]\n"
                                  "          [--mesher mesh3|remesh] [--sharp-angle A] [--corner-angle A] [--split-angle A]",
                                  "mesh all patches of a tagged surface file (.stl .obj .ply .off .msh) or gallery:NAME "
-                                 "conformingly; write .vtp .stl or .msh and print a summary",
+                                 "conformingly; write .vtp .stl or .msh and print a summary; the sizing options "
+                                 "are those of ssmesh mesh (--viscous names the walls whose gaps are refined and "
+                                 "graded from: a gallery case's by default)",
                                  &run_surface});
 
 } // namespace

@@ -51,6 +51,17 @@ struct Gallery_case
   double edge_length = 0;
   std::map<std::string, double> patch_edge_lengths; ///< by patch name
   double first_layer_height = 0;
+  /// The layers' growth ratio fit for the case (0: the default).
+  double growth_ratio = 0;
+  /// Sizing parts the case carries (see `Sizing_field`): refinement regions
+  /// in the syntax of `ssmesh mesh --refine` (e.g. `box:0,-1,0,5,1,0.2:0.07`),
+  /// and a grading ratio from `grading_from` (empty: the viscous patches;
+  /// 0: no grading). `ssmesh` uses them unless told otherwise.
+  std::vector<std::string> refinements;
+  double grading_ratio = 0;
+  std::vector<std::string> grading_from;
+  /// Cells across a gap (see `Sizing_field::gap_cells`); negative: the default.
+  double gap_cells = -1;
   /// What the parameter `merged=1` does: patches of one kind (the side or
   /// symmetry faces, the far field, the inflow faces) become one patch, as a
   /// CFD user names boundary conditions. Patch name -> merged patch name; the

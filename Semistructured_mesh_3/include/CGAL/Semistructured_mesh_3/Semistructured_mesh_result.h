@@ -15,6 +15,7 @@
 #include <CGAL/Semistructured_mesh_3/Prism_layer_report.h>
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -42,6 +43,24 @@ struct Semistructured_mesh_result
   /// @{
   std::size_t number_of_surface_triangles = 0;
   std::size_t number_of_surface_vertices = 0;
+  /// @}
+
+  /// \name Sizing
+  /// @{
+  /// What the sizing field was expected to make, estimated before meshing (see `Sizing_field`).
+  double estimated_surface_triangles = 0;
+  double estimated_cells = 0;
+  /// The gap part: the surface samples where it lowered the size, and the smallest size it asked for
+  /// (infinite if none).
+  std::size_t gap_refinements = 0;
+  double smallest_gap_size = std::numeric_limits<double>::infinity();
+  /// The ratio of the last layer's height to the mean edge length of the tetrahedron on the top face
+  /// above it, over the top faces that have both (all 0 without layers).
+  struct Transition
+  {
+    std::size_t count = 0;
+    double min = 0, mean = 0, max = 0;
+  } layer_transition;
   /// @}
 
   /// \name Layers

@@ -16,6 +16,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/gallery/annular_cascade.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/box_cylinder.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_slab.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_wake.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/flat_plate.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/half_nacelle.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/lobed_mixer.h>
@@ -69,6 +70,7 @@ inline const std::vector<Gallery_case>& gallery_cases()
     merged(internal::gallery::wing_pylon_nacelle_case(),
            {{"inlet", "farfield"}, {"outlet", "farfield"}, {"farfield", "farfield"}}),
     merged(internal::gallery::pipe_bend_case(), {{"inlet", "ends"}, {"outlet", "ends"}}),
+    merged(internal::gallery::cylinder_wake_case(), {{"top", "farfield"}, {"bottom", "farfield"}}),
   };
   return cases;
 }
@@ -178,6 +180,8 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
     surface = G::make_wing_pylon_nacelle<GeomTraits>(values);
   else if(name == "pipe_bend")
     surface = G::make_pipe_bend<GeomTraits>(values);
+  else if(name == "cylinder_wake")
+    surface = G::make_cylinder_wake<GeomTraits>(values);
   else
     throw Error("gallery case " + name + " has no builder (internal error)");
   if(values.integer("merged") == 1)

@@ -106,6 +106,13 @@ namespace Semistructured_mesh_3 {
 ///     \cgalParamDescription{thin the stack at converging normals and small gaps (see above)}
 ///     \cgalParamType{`bool`} \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{layer_transition_ratio}
+///     \cgalParamDescription{the transition rule at the layers' outer edge: each node takes the number of
+///                           layers whose last height is closest to this ratio times the local tetrahedron
+///                           size (the mean length of its surface edges, which follow the sizing field);
+///                           its patches' numbers of layers are then ignored. 0: off}
+///     \cgalParamType{`double`, 0 or in [0.05, 10]} \cgalParamDefault{0}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{quasinormals}
 ///     \cgalParamDescription{the normals to use, computed before with the same viscous patches}
 ///     \cgalParamType{`Quasinormal_field<K>`} \cgalParamDefault{computed by `compute_quasinormals()` with `np`}
@@ -146,6 +153,10 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
   if(layers < 1 || layers > 1000)
     throw Input_error("inflate_layers: number_of_layers must lie in [1, 1000], not " + std::to_string(layers));
   const bool automatic = choose_parameter(get_parameter(np, internal_np::automatic_thickness), true);
+  const double transition = choose_parameter(get_parameter(np, internal_np::layer_transition_ratio), 0.0);
+  if(!(transition == 0 || (transition >= 0.05 && transition <= 10)))
+    throw Input_error("inflate_layers: layer_transition_ratio must be 0 (off) or lie in [0.05, 10], not " +
+                      std::to_string(transition));
   const auto per_patch =
     choose_parameter(get_parameter(np, internal_np::patch_layer_specs), std::map<std::string, Layer_spec>());
   const std::vector<double> factors =
@@ -223,6 +234,22 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
       }
       bottoms.push_back(t);
     }
+    // the transition rule: each node takes the number of layers whose last
+    // height is the ratio times the local tetrahedron size, the mean length
+    // of its surface edges (the fill starts at the front's sizes)
+    if(transition > 0)
+      for(std::size_t i = 0; i < n; ++i) {
+        const auto v = internal::Quasinormals::Viscous_surface<K>::vertex(stack.surface_vertex_of_node[i]);
+        double length = 0;
+        int edges = 0;
+        for(auto h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
+          length += std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(v))));
+          ++edges;
+        }
+        if(edges > 0)
+          stack.node_layers[i] =
+            L::layers_for_last_height(node_spec[i], transition * length / edges, stack.node_layers[i]);
+      }
     L::ramp_node_layers(neighbors, stack.node_layers);
     stack.number_of_layers =
       n == 0 ? layers : *std::max_element(stack.node_layers.begin(), stack.node_layers.end());

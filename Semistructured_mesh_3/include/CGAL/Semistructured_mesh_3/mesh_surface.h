@@ -15,7 +15,9 @@
 #include <CGAL/Semistructured_mesh_3/internal/check_surface_sheets.h>
 #include <CGAL/Semistructured_mesh_3/internal/improve_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/internal/mesh_brep_surfaces_with_Mesh_3.h>
-#include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
+#include <CGAL/Semistructured_mesh_3/Sizing_field.h>
+#include <CGAL/Semistructured_mesh_3/internal/pipeline_named_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/sizing_parameters.h>
 #include <CGAL/Semistructured_mesh_3/internal/remesh_brep_surfaces.h>
 #include <CGAL/Semistructured_mesh_3/internal/surface_sizing.h>
 #include <CGAL/Semistructured_mesh_3/surface_mesh_quality.h>
@@ -48,6 +50,43 @@ struct Isotropic_remeshing_tag {};
 
 namespace internal {
 
+/// What the field adds to the per-patch lengths of the surface, for Mesh_3's
+/// size functors: nothing when it has no part that varies in space (the mesh
+/// is then the one of the per-patch lengths alone), else the field's size at
+/// a point with the surface's expected number of vertices.
+template <class K>
+Point_sizes<typename K::Point_3> point_sizes(const Semistructured_mesh_3::Sizing_field<K>& field)
+{
+  Point_sizes<typename K::Point_3> sizes;
+  if(field.has_point_parts() || field.number_of_gap_refinements() > 0) {
+    sizes.size = [&field](const typename K::Point_3& p) { return field.point_size(p); };
+    sizes.expected_vertices = field.estimated_surface_triangles() / 2;
+  }
+  return sizes;
+}
+
+/// Isotropic remeshing follows one length per patch (CGAL 5.5): with a field
+/// that varies, each patch takes the smallest size the field asks for on it
+/// (sampled on the reference faces), finer than needed away from the
+/// refinement but never coarser.
+template <class K>
+std::vector<double> remeshing_lengths(const Brep<K>& brep, std::vector<double> lengths,
+                                      const Semistructured_mesh_3::Sizing_field<K>& field)
+{
+  if(!(field.has_point_parts() || field.number_of_gap_refinements() > 0))
+    return lengths;
+  for(std::size_t s = 0; s < brep.number_of_surfaces(); ++s)
+    sample_reference_faces(
+      brep, brep.surface(s).faces, 4.0, 5,
+      [&](const Vector3& c, typename Brep<K>::face_descriptor) {
+        return (std::min)(lengths[s], field.point_size(typename K::Point_3(c.x, c.y, c.z)));
+      },
+      [&](const Vector3&, double, typename Brep<K>::face_descriptor, double h) {
+        lengths[s] = (std::min)(lengths[s], h);
+      });
+  return lengths;
+}
+
 /// The engine behind `mesh_surface()` for a mesher tag (specialized per tag).
 template <class MesherTag, class K>
 struct Surface_mesher_engine;
@@ -56,9 +95,10 @@ template <class K>
 struct Surface_mesher_engine<Isotropic_remeshing_tag, K>
 {
   static Classified_surface_mesh<K> run(const Brep<K>& brep, const std::vector<double>& surface_lengths,
-                                        const Surface_sizing&, unsigned int iterations)
+                                        const Surface_sizing&, const Semistructured_mesh_3::Sizing_field<K>& field,
+                                        unsigned int iterations)
   {
-    return remesh_brep_surfaces(brep, surface_lengths, iterations);
+    return remesh_brep_surfaces(brep, remeshing_lengths(brep, surface_lengths, field), iterations);
   }
 };
 
@@ -66,9 +106,10 @@ template <class K>
 struct Surface_mesher_engine<Mesh_3_tag, K>
 {
   static Classified_surface_mesh<K> run(const Brep<K>& brep, const std::vector<double>& surface_lengths,
-                                        const Surface_sizing& sizing, unsigned int)
+                                        const Surface_sizing& sizing,
+                                        const Semistructured_mesh_3::Sizing_field<K>& field, unsigned int)
   {
-    return mesh_brep_surfaces_with_Mesh_3(brep, surface_lengths, sizing);
+    return mesh_brep_surfaces_with_Mesh_3(brep, surface_lengths, sizing, {}, point_sizes(field));
   }
 };
 
@@ -165,15 +206,17 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
+  // the one sizing field (see the user manual, "Sizing"): the one given, completed by the lengths given
+  const Semistructured_mesh_3::Sizing_field<K> field = internal::sizing_field_of(
+    brep, np, choose_parameter(get_parameter(np, internal_np::viscous_patches), std::vector<std::string>()),
+    "mesh_surface");
   internal::Surface_sizing sizing;
-  sizing.target_edge_length =
-    choose_parameter(get_parameter(np, internal_np::target_edge_length), 0.0);
-  if(!(sizing.target_edge_length >= 0))
-    throw Input_error("mesh_surface: target_edge_length must be positive, not " +
-                      std::to_string(sizing.target_edge_length));
-  sizing.patch_edge_lengths =
-    choose_parameter(get_parameter(np, internal_np::patch_edge_lengths), std::map<std::string, double>());
-  sizing.curvature_tolerance = choose_parameter(get_parameter(np, internal_np::curvature_tolerance), 0.0);
+  sizing.target_edge_length = field.bound_global_size();
+  sizing.patch_edge_lengths = field.patch_sizes;
+  sizing.curvature_tolerance = field.curvature_tolerance;
+  const double max_cells = choose_parameter(get_parameter(np, internal_np::max_cells), 5e7);
+  internal::check_cell_budget(internal::Sizing_estimate{field.estimated_surface_triangles(), 0}, 0, max_cells,
+                              "mesh_surface");
   const unsigned int iterations =
     choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
   using Mesher = std::decay_t<decltype(choose_parameter(get_parameter(np, internal_np::surface_mesher),
@@ -185,7 +228,7 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
     // Mesh_3 can make non-manifold or crossing facets where the model is thinner
     // than the sizes; remeshing the reference keeps its topology, so it takes over.
     try {
-      out = internal::Surface_mesher_engine<Mesh_3_tag, K>::run(brep, surface_lengths, sizing, iterations);
+      out = internal::Surface_mesher_engine<Mesh_3_tag, K>::run(brep, surface_lengths, sizing, field, iterations);
       // Its facets can cross where two sides of a wall are closer than the sizes
       // resolve; remeshing moves each vertex on its own side.
       if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
@@ -195,7 +238,8 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
       // user manual, "B-rep and surface meshing", section "Every sheet is meshed").
       const std::vector<bool> short_of_area = internal::short_sheets(brep, out, sizing);
       if(std::find(short_of_area.begin(), short_of_area.end(), true) != short_of_area.end()) {
-        out = internal::mesh_brep_surfaces_with_Mesh_3(brep, surface_lengths, sizing, short_of_area);
+        out = internal::mesh_brep_surfaces_with_Mesh_3(brep, surface_lengths, sizing, short_of_area,
+                                                        internal::point_sizes(field));
         if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
           throw Meshing_error(
             "surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
@@ -206,13 +250,13 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
       mesh_3_failure = e.what();
       try {
         out = internal::Surface_mesher_engine<Isotropic_remeshing_tag, K>::run(brep, surface_lengths, sizing,
-                                                                               iterations);
+                                                                               field, iterations);
       } catch(const Meshing_error& remeshing_failure) {
         throw Meshing_error(mesh_3_failure + "; isotropic remeshing failed too: " + remeshing_failure.what());
       }
     }
   } else {
-    out = internal::Surface_mesher_engine<Mesher, K>::run(brep, surface_lengths, sizing, iterations);
+    out = internal::Surface_mesher_engine<Mesher, K>::run(brep, surface_lengths, sizing, field, iterations);
   }
   internal::improve_surface_mesh(brep, out, 10);
   try {

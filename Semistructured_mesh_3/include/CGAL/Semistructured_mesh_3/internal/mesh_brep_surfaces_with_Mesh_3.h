@@ -46,7 +46,8 @@ template <class K>
 Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
                                                           const std::vector<double>& surface_lengths,
                                                           const Surface_sizing& sizing,
-                                                          const std::vector<bool>& seed_anyway = {})
+                                                          const std::vector<bool>& seed_anyway = {},
+                                                          const Point_sizes<typename K::Point_3>& point_sizes = {})
 {
   using Point_3 = typename K::Point_3;
   using Polyhedron = CGAL::Surface_mesh<Point_3>;
@@ -118,22 +119,30 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
 
   // Mesh_3's facet size bounds the radius of the surface Delaunay balls: an
   // equilateral triangle of edge length h has circumradius h / sqrt(3).
-  auto facet_size = [&](const Point_3&, const int dimension, const Index& index) {
+  // A sizing field's parts that vary in space (gradings, regions, gaps: see
+  // the user manual, "Sizing") lower these lengths pointwise.
+  const auto& field = point_sizes.size;
+  auto facet_size = [&](const Point_3& p, const int dimension, const Index& index) {
     double length = smallest;
     if(dimension == 2) {
       const int patch = domain.surface_patch_index(index) - 1;
       if(patch >= 0 && std::size_t(patch) < facet_lengths.size())
         length = facet_lengths[std::size_t(patch)];
     }
+    if(field)
+      length = (std::min)(length, field(p));
     return length / std::sqrt(3.0);
   };
-  auto edge_size = [&](const Point_3&, const int dimension, const Index& index) {
+  auto edge_size = [&](const Point_3& p, const int dimension, const Index& index) {
+    double length = smallest;
     if(dimension == 1) {
       const auto found = edge_of_curve.find(domain.curve_index(index));
       if(found != edge_of_curve.end())
-        return edge_lengths[std::size_t(found->second)];
+        length = edge_lengths[std::size_t(found->second)];
     }
-    return smallest;
+    if(field)
+      length = (std::min)(length, field(p));
+    return length;
   };
   using Field = std::function<double(const Point_3&, const int, const Index&)>;
   const Field facet_field = facet_size, edge_field = edge_size;
@@ -150,6 +159,8 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
   }
   for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
     expected_vertices += brep.edge(e).length / edge_lengths[e];
+  if(field)
+    expected_vertices = (std::max)(expected_vertices, point_sizes.expected_vertices);
   const std::size_t vertex_budget = std::size_t(20 * expected_vertices) + 10000;
   // With features, Mesh_3 5.5 starts from the protecting balls of the
   // feature edges alone, and adds points on the surfaces only if these give

@@ -49,6 +49,7 @@ CGAL_SSM3_ADD_NAMED_PARAMETER(target_edge_length)
 CGAL_SSM3_ADD_NAMED_PARAMETER(patch_edge_lengths)
 CGAL_SSM3_ADD_NAMED_PARAMETER(curvature_tolerance)
 CGAL_SSM3_ADD_NAMED_PARAMETER(surface_mesher)
+CGAL_SSM3_ADD_NAMED_PARAMETER(max_cells)
 
 // ---- fill_with_tetrahedra() -------------------------------------------------
 CGAL_SSM3_ADD_NAMED_PARAMETER(sizing_growth_rate)

@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -29,6 +31,15 @@ struct Surface_sizing
   double curvature_tolerance = 0;                   ///< <= 0: no curvature bound
   /// Curvature never asks for edges shorter than the patch length times this.
   double smallest_curvature_fraction = 0.1;
+};
+
+/// What a sizing field adds to the per-patch lengths: the size at a point
+/// (empty: nothing) and the number of surface vertices it is expected to make.
+template <class Point_3>
+struct Point_sizes
+{
+  std::function<double(const Point_3&)> size;
+  double expected_vertices = 0;
 };
 
 /// Length from the curvature bound for curvature `kappa` (infinite where flat).

@@ -73,6 +73,17 @@ inline int layers_for_thickness(const Layer_spec& spec, double total_thickness)
   return best;
 }
 
+/// The number of layers whose last height, `first_layer_height *
+/// growth_ratio^(n-1)`, is closest (in ratio) to `last_height`: the layers'
+/// transition rule (see the user manual, "Sizing"). A ratio of 1 keeps `count`.
+inline int layers_for_last_height(const Layer_spec& spec, double last_height, int count)
+{
+  if(!(spec.growth_ratio > 1) || !(last_height > 0) || !std::isfinite(last_height))
+    return count;
+  const double n = 1 + std::log(last_height / spec.first_layer_height) / std::log(spec.growth_ratio);
+  return int((std::min)(1000.0, (std::max)(1.0, std::round(n))));
+}
+
 /// The number of layers of a patch: its own count, or the one closest to its
 /// total thickness, or the global count.
 inline int patch_number_of_layers(const Layer_spec& spec, int global_count)

@@ -22,6 +22,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Pipeline/check_interior_front.h>
 #include <CGAL/Semistructured_mesh_3/internal/pipeline_named_parameters.h>
 #include <CGAL/Semistructured_mesh_3/internal/prism_check_named_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/sizing_parameters.h>
 #include <CGAL/Semistructured_mesh_3/internal/visitor_parameter.h>
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
 #include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
@@ -33,6 +34,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <set>
@@ -66,12 +68,79 @@ void erase_patch(Hybrid_mesh_3<GT>& mesh, Patch_id id)
     q.patch -= q.patch > id;
 }
 
+/// The ratio of the last layer's height to the mean edge length of the
+/// tetrahedron on each top face (the jump a solver sees at the layers' outer
+/// edge): `tops` are the top faces, the fill's tetrahedra those from
+/// `first_tetrahedron` on.
+template <class K>
+typename Semistructured_mesh_result<K>::Transition
+layer_transition(const Hybrid_mesh_3<K>& mesh, const std::vector<std::array<Vertex_index, 3>>& tops,
+                 std::size_t first_tetrahedron)
+{
+  typename Semistructured_mesh_result<K>::Transition t;
+  const auto distance = [&](Vertex_index a, Vertex_index b) {
+    return std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(a), mesh.point(b))));
+  };
+  // each top vertex: the height of the highest prism standing under it
+  std::map<Vertex_index, std::pair<int, double>> last_height;
+  for(const auto& prism : mesh.prisms())
+    for(int k = 0; k < 3; ++k) {
+      const Vertex_index top = prism.vertices[std::size_t(k + 3)];
+      auto [entry, added] = last_height.emplace(top, std::make_pair(prism.layer, 0.0));
+      if(added || prism.layer >= entry->second.first)
+        entry->second = {prism.layer, distance(top, prism.vertices[std::size_t(k)])};
+    }
+  std::map<std::array<Vertex_index, 3>, double> tetrahedron_size;
+  const auto& tetrahedra = mesh.tetrahedra();
+  for(std::size_t c = first_tetrahedron; c < tetrahedra.size(); ++c) {
+    const auto& v = tetrahedra[c].vertices;
+    double size = 0;
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j)
+        size += distance(v[std::size_t(i)], v[std::size_t(j)]) / 6;
+    for(int skip = 0; skip < 4; ++skip) {
+      std::array<Vertex_index, 3> face;
+      std::size_t n = 0;
+      for(int i = 0; i < 4; ++i)
+        if(i != skip)
+          face[n++] = v[std::size_t(i)];
+      std::sort(face.begin(), face.end());
+      tetrahedron_size.emplace(face, size);
+    }
+  }
+  double sum = 0;
+  for(const auto& top : tops) {
+    std::array<Vertex_index, 3> face = top;
+    std::sort(face.begin(), face.end());
+    const auto tet = tetrahedron_size.find(face);
+    if(tet == tetrahedron_size.end())
+      continue;
+    double height = 0;
+    int found = 0;
+    for(Vertex_index v : top) {
+      const auto h = last_height.find(v);
+      if(h != last_height.end()) {
+        height += h->second.second;
+        ++found;
+      }
+    }
+    if(found == 0)
+      continue;
+    const double ratio = height / found / tet->second;
+    t.min = t.count == 0 ? ratio : (std::min)(t.min, ratio);
+    t.max = t.count == 0 ? ratio : (std::max)(t.max, ratio);
+    sum += ratio;
+    ++t.count;
+  }
+  t.mean = t.count > 0 ? sum / double(t.count) : 0;
+  return t;
+}
+
 template <class K, class NamedParameters>
 Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using CGAL::parameters::is_default_parameter;
 
   Semistructured_mesh_result<K> result;
   result.viscous_patches = choose_parameter(get_parameter(np, internal_np::viscous_patches), std::vector<std::string>());
@@ -119,18 +188,35 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
     result.viscous_patches.clear();
   result.number_of_layers = with_layers ? layers : 0;
 
-  // the interior's edge length: the surface's unless the caller gives a sizing field
-  const double target_edge_length =
-    choose_parameter(get_parameter(np, internal_np::target_edge_length), brep.bbox_diagonal() / 20);
+  // One sizing field for every stage (see the user manual, "Sizing"): the
+  // surface, the layers' outer edge and the fill; the gaps counted are those
+  // between viscous patches.
+  const Semistructured_mesh_3::Sizing_field<K> field =
+    sizing_field_of(brep, np, result.viscous_patches, "make_semistructured_mesh_3");
+  {
+    const Sizing_estimate estimate = estimate_sizing(brep, field);
+    double viscous_area = 0, area = 0;
+    for(const auto& s : brep.surfaces()) {
+      area += s.area;
+      if(std::find(result.viscous_patches.begin(), result.viscous_patches.end(), s.name) !=
+         result.viscous_patches.end())
+        viscous_area += s.area;
+    }
+    const double prisms = area > 0 ? result.number_of_layers * estimate.surface_triangles * viscous_area / area : 0;
+    result.estimated_surface_triangles = estimate.surface_triangles;
+    result.estimated_cells = estimate.cells(prisms);
+    result.gap_refinements = field.number_of_gap_refinements();
+    result.smallest_gap_size = field.smallest_gap_size();
+    check_cell_budget(estimate, prisms, choose_parameter(get_parameter(np, internal_np::max_cells), 5e7),
+                      "make_semistructured_mesh_3");
+  }
+  // the fill aims at the field (its own grading from the front lowers it there)
   const auto fill = [&](Hybrid_mesh_3<K>& mesh, const std::vector<std::array<Vertex_index, 3>>& front) {
-    if constexpr(is_default_parameter<NamedParameters, internal_np::sizing_field_t>::value)
-      return fill_with_tetrahedra(
-        mesh, front,
-        parameters::sizing_field(std::function<double(const typename K::Point_3&)>(
-                                   [target_edge_length](const typename K::Point_3&) { return target_edge_length; }),
-                                 np));
-    else
-      return fill_with_tetrahedra(mesh, front, np);
+    return fill_with_tetrahedra(
+      mesh, front,
+      parameters::sizing_field(
+        std::function<double(const typename K::Point_3&)>([&field](const typename K::Point_3& p) { return field(p); }),
+        np));
   };
 
   return with_visitor<Semistructured_mesh_default_visitor>(np, [&](auto& visitor) {
@@ -144,7 +230,7 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
     };
 
     Classified_surface_mesh<K> surface;
-    stage("surface", [&] { surface = mesh_surface(brep, np); });
+    stage("surface", [&] { surface = mesh_surface(brep, parameters::sizing_field(field, np)); });
     result.number_of_surface_triangles = surface.number_of_faces();
     result.number_of_surface_vertices = surface.number_of_vertices();
     // each patch with its area, which the finished mesh must have on its boundary too
@@ -176,7 +262,9 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
       stage("fill", [&] { result.fill = fill(mesh, front); });
     } else {
       Layer_stack<K> stack;
-      stage("layers", [&] { stack = inflate_layers(brep, surface, result.viscous_patches, np); });
+      stage("layers", [&] {
+        stack = inflate_layers(brep, surface, result.viscous_patches, parameters::sizing_field(field, np));
+      });
       result.number_of_layers = stack.number_of_layers; // the largest, with per-patch numbers
       result.number_of_layer_nodes = stack.number_of_nodes();
       result.number_of_thinned_nodes = stack.number_of_thinned_nodes;
@@ -222,7 +310,9 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
         });
       });
       mesh = std::move(stack.mesh);
+      const std::size_t tetrahedra_before_fill = mesh.tetrahedra().size();
       stage("fill", [&] { result.fill = fill(mesh, front); });
+      result.layer_transition = layer_transition(mesh, stack.top_triangles, tetrahedra_before_fill);
       // the tops are inside now; the patches that are not inflated get their triangles
       auto& triangles = mesh.boundary_triangles();
       triangles.erase(std::remove_if(triangles.begin(), triangles.end(),
