@@ -137,12 +137,12 @@ TEST(SizingField, TheSmallestPartWins)
   f.gap_cells = 0;
   f.bind(box_brep());
   EXPECT_NEAR(f(Point(0.2, 0.5, 0.5)), 0.15, 1e-12);             // the grading
-  EXPECT_NEAR(f(Point(1.0, 0.5, 0.5)), 0.5, 1e-12);              // the global size (the grading would be 0.55)
+  EXPECT_NEAR(f(Point(1.0, 5, 0.5)), 0.5, 1e-12);                 // the global size, far from every part
   EXPECT_NEAR(f(Point(0.9, 0.5, 0.5)), 0.08 + 0.2 * 0.6, 1e-12); // the box's transition, 0.2 per unit
   EXPECT_NEAR(f(Point(1.8, 0.5, 0.5)), 0.08, 1e-12);             // inside the box
   EXPECT_NEAR(f(Point(1.8, 0.5, 0.95)), 0.03, 1e-12);            // the user function
   // point_size: the parts that vary, without the global size
-  EXPECT_NEAR(f.point_size(Point(1.0, 0.5, 0.5)), 0.08 + 0.2 * 0.5, 1e-12);
+  EXPECT_NEAR(f.point_size(Point(1.0, 5, 0.5)), 0.5, 1e-12); // the grading is capped by the global size
 }
 
 TEST(SizingField, WakeBehindACylinder)
@@ -161,7 +161,8 @@ TEST(SizingField, WakeBehindACylinder)
   // outside: growing at the field's rate (0.2 per unit) from the region
   EXPECT_NEAR(f(Point(3, 1.5, 0.1)), 0.07 + 0.01 * 2.5 + 0.2 * 1.0, 2e-3);
   EXPECT_NEAR(f(Point(6, 0, 0.1)), 0.07 + 0.01 * 4.5 + 0.2 * 1.0, 1e-9);
-  EXPECT_NEAR(f(Point(-5, 0, 0.1)), 1, 1e-9);
+  EXPECT_NEAR(f(Point(-3, 0, 0.1)), 0.07 + 0.2 * 2.5, 1e-9); // upstream of the body too
+  EXPECT_NEAR(f(Point(-8, 0, 0.1)), 1, 1e-9);
   Field no_patch;
   no_patch.regions.push_back(Field::wake_region("tail", {{1, 0, 0}}, 4.5, 0.07));
   EXPECT_THROW(no_patch.bind(brep), SSM::Input_error);
@@ -211,24 +212,26 @@ TEST(SizingField, GapBetweenTwoSpheres)
   const brep_test::Surface surface = brep_test::two_spheres_in_box(0.005, 0.5, Point(0, 0, 0), 3, 4);
   const Brep brep(surface);
   Field f;
-  f.global_size = 0.3;
+  f.global_size = 0.1;
   f.bind(brep, 0, {"sphere1", "sphere2"});
   ASSERT_GT(f.number_of_gap_refinements(), 0u);
-  // the reference spheres are icospheres: the gap between their facets is about 0.005 + facet sag
-  EXPECT_LT(f.smallest_gap_size(), 0.05 / 3);
-  EXPECT_GT(f.smallest_gap_size(), 0.1 * 0.3 - 1e-12); // never below the floor, a tenth of the size
-  EXPECT_LT(f(Point(0, 0, 0)), 0.05);
-  EXPECT_DOUBLE_EQ(f(Point(0, 1.1, 1.1)), 0.3); // far from the gap
+  // the reference spheres are icospheres (facets sag by about 0.002): the gap
+  // is 0.005 to 0.009, three cells across it about 0.002 to 0.003
+  EXPECT_LT(f.smallest_gap_size(), 0.009 / 3);
+  EXPECT_GE(f.smallest_gap_size(), 0.02 * 0.1 - 1e-12); // never below gap_floor times the size
+  EXPECT_LT(f(Point(0, 0, 0)), 0.0035);
+  EXPECT_DOUBLE_EQ(f(Point(0, 1.1, 1.1)), 0.1); // far from the gap
   // the growth away from the gap is at most the field's rate
   const double near = f(Point(0, 0.1, 0)), farther = f(Point(0, 0.3, 0));
   EXPECT_LE(farther - near, 0.2 * 0.2 + 1e-9);
-  // the box is no wall: the spheres' gaps to the box (0.7 and more) are not counted
+  EXPECT_GT(farther, near);
+  // the box is no wall here: the spheres' gaps to it are not counted
   Field walls_only_box = Field();
   walls_only_box.global_size = 0.3;
   walls_only_box.bind(brep, 0, {"floor", "ceiling"});
   EXPECT_EQ(walls_only_box.number_of_gap_refinements(), 0u); // the box's 2.4 high is not closer than 3 x 0.3
   Field off;
-  off.global_size = 0.3;
+  off.global_size = 0.1;
   off.gap_cells = 0;
   off.bind(brep, 0, {"sphere1", "sphere2"});
   EXPECT_EQ(off.number_of_gap_refinements(), 0u);

@@ -45,9 +45,12 @@ namespace CGAL {
 ///        `inflate_layers()` (`number_of_layers`, `first_layer_height`,
 ///        `growth_ratio`, `patch_layer_specs`, ...), of `remove_invalid_prisms()`
 ///        (`max_prism_twist_angle`, `neighbour_rings`, `max_layer_step`, ...) and of
-///        `fill_with_tetrahedra()` (`sizing_growth_rate`, `sizing_field`, ...),
-///        each passed on to its stage. Without `sizing_field` the interior
-///        aims at `target_edge_length`.
+///        `fill_with_tetrahedra()` (`sizing_growth_rate`, ...), each passed on
+///        to its stage. One sizing field drives the surface, the layers'
+///        outer edge and the fill (see `Semistructured_mesh_3::Sizing_field`):
+///        the `sizing_field` given, completed by `target_edge_length`,
+///        `patch_edge_lengths` and `curvature_tolerance`, its gap part
+///        between the viscous patches; the interior aims at it.
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{viscous_patches}
@@ -59,6 +62,23 @@ namespace CGAL {
 ///                           (`Semistructured_mesh_3::split_into_tetrahedra()`)}
 ///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{sizing_field}
+///     \cgalParamDescription{the sizing field of every stage (a callable `double(const K::Point_3&)` is
+///                           taken as its user function)}
+///     \cgalParamType{`Semistructured_mesh_3::Sizing_field<K>` or a callable}
+///     \cgalParamDefault{the field of `target_edge_length`, `patch_edge_lengths`, `curvature_tolerance`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_cells}
+///     \cgalParamDescription{sizes estimated to make more cells than this (tetrahedra, surface triangles
+///                           and prisms) are refused before any meshing, with the estimate}
+///     \cgalParamType{`double`} \cgalParamDefault{5e7}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{layer_transition_ratio}
+///     \cgalParamDescription{the layers' transition rule (see `Semistructured_mesh_3::inflate_layers()`);
+///                           the result reports the ratio of the last layer's height to the tetrahedron
+///                           size on the top faces in any case}
+///     \cgalParamType{`double`} \cgalParamDefault{0: off}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{visitor}
 ///     \cgalParamDescription{progress hooks, also handed to the stages}
 ///     \cgalParamType{a class with the member functions of `Semistructured_mesh_default_visitor`}
@@ -69,7 +89,8 @@ namespace CGAL {
 /// \returns the mesh with the report of each stage and the time it took.
 ///
 /// \throws Semistructured_mesh_3::Input_error for a bad option (naming it),
-///         e.g. an unknown viscous patch or a growth ratio out of range.
+///         e.g. an unknown viscous patch or a growth ratio out of range, or
+///         sizes estimated to make more than `max_cells` cells.
 /// \throws Semistructured_mesh_3::Meshing_error when a stage cannot make a
 ///         valid result; the message names the stage and where. Among
 ///         these: a sheet lost by the surface meshing (see

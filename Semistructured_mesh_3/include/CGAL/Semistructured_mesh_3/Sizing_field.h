@@ -28,6 +28,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -115,9 +116,14 @@ public:
   double gap_cells = 3;
   /// The walls whose gaps count: a gap is refined when both its sides are on
   /// them (a wall facing an inlet, a far field, a symmetry or a periodic plane
-  /// is no gap). Empty: the viscous patches in the pipeline, every patch
-  /// when there is none.
+  /// is no gap, nor are the two faces of a 2D case's slab). Empty: the viscous
+  /// patches (`viscous_patches` of the pipeline or of `mesh_surface()`); with
+  /// none either, the gap part does nothing.
   std::vector<std::string> gap_walls;
+  /// The smallest size the gap part asks for, as a fraction of the size
+  /// without it: a wedge between two walls (an opening below 30 degrees counts
+  /// as facing) or a contact closes its gap to nothing.
+  double gap_floor = 0.02;
   /// A size of the user's, positive and finite.
   User_function user_function;
 
@@ -186,6 +192,8 @@ public:
       bad("growth_rate", growth_rate, "in (1, 3]");
     if(!(gap_cells == 0 || (gap_cells >= 0.5 && gap_cells <= 100)))
       bad("gap_cells", gap_cells, "0 (off) or in [0.5, 100]");
+    if(!(gap_floor > 0 && gap_floor <= 1))
+      bad("gap_floor", gap_floor, "in (0, 1]");
     for(const auto& g : gradings) {
       if(!(g.ratio > 1 && g.ratio <= 3))
         bad("a grading's ratio", g.ratio, "in (1, 3]");
@@ -242,9 +250,10 @@ public:
   /// Binds the field to `brep` (which must outlive it): checks the values,
   /// resolves the patch names (an unknown one is an `Input_error`), builds
   /// the distance queries of the gradings and wakes, and casts the gap rays.
-  /// Binding again to the same B-rep does nothing. `default_size` replaces a
-  /// `global_size` of 0; `viscous` are the gap walls when `gap_walls` is empty
-  /// (empty too: every patch).
+  /// Binding again to the same B-rep with the same values does nothing.
+  /// `default_size` replaces a `global_size` of 0; `viscous` are the gap
+  /// walls when `gap_walls` is empty, and the patches a grading naming none
+  /// grades from.
   void bind(const Brep<K>& brep, double default_size = 0, const std::vector<std::string>& viscous = {});
 
   /// True once bound.
@@ -282,9 +291,40 @@ public:
   double estimated_surface_triangles() const;
 
 private:
+  // what a state was made from: binding again with the same is a no-op (the
+  // user function is called as it is, it is not part of it)
+  struct Description
+  {
+    double global_size, curvature_tolerance, growth_rate, gap_cells, gap_floor, default_size;
+    std::map<std::string, double> patch_sizes;
+    std::vector<std::tuple<std::vector<std::string>, double, double>> gradings;
+    std::vector<std::vector<double>> regions;
+    std::vector<std::string> region_patches, gap_walls, viscous;
+    bool operator==(const Description& o) const
+    {
+      return std::tie(global_size, curvature_tolerance, growth_rate, gap_cells, gap_floor, default_size, patch_sizes,
+                      gradings, regions, region_patches, gap_walls, viscous) ==
+             std::tie(o.global_size, o.curvature_tolerance, o.growth_rate, o.gap_cells, o.gap_floor, o.default_size,
+                      o.patch_sizes, o.gradings, o.regions, o.region_patches, o.gap_walls, o.viscous);
+    }
+  };
+  Description description(double default_size, const std::vector<std::string>& viscous) const
+  {
+    Description d{global_size, curvature_tolerance, growth_rate, gap_cells, gap_floor, default_size,
+                  patch_sizes, {}, {}, {}, gap_walls, viscous};
+    for(const Sizing_grading& g : gradings)
+      d.gradings.emplace_back(g.patches, g.ratio, g.wall_size);
+    for(const Refinement_region& r : regions) {
+      d.regions.push_back({double(r.kind), r.from[0], r.from[1], r.from[2], r.to[0], r.to[1], r.to[2], r.radius,
+                           r.size, r.direction[0], r.direction[1], r.direction[2], r.length, r.rate});
+      d.region_patches.push_back(r.patch);
+    }
+    return d;
+  }
   struct State
   {
     const Brep<K>* brep = nullptr;
+    Description made_from;
     double global = 0;
     std::vector<double> surface_lengths;
     struct Grading_state
@@ -513,12 +553,14 @@ template <class K> double Sizing_field<K>::estimated_surface_triangles() const
 template <class K>
 void Sizing_field<K>::bind(const Brep<K>& brep, double default_size, const std::vector<std::string>& viscous)
 {
-  if(state_ && state_->brep == &brep)
+  const std::vector<std::string> walls = gap_walls.empty() ? viscous : gap_walls;
+  if(state_ && state_->brep == &brep && state_->made_from == description(default_size, viscous))
     return;
   check();
   using Vector3 = internal::Vector3;
   auto s = std::make_shared<State>();
   s->brep = &brep;
+  s->made_from = description(default_size, viscous);
   s->global = global_size > 0 ? global_size : (default_size > 0 ? default_size : brep.bbox_diagonal() / 20);
   const auto surface_of = [&](const std::string& name, const std::string& what) {
     for(std::size_t i = 0; i < brep.number_of_surfaces(); ++i)
@@ -604,9 +646,9 @@ void Sizing_field<K>::bind(const Brep<K>& brep, double default_size, const std::
   }
   state_ = s; // the gap rays below evaluate the other parts
   // the gap part: rays into the fluid from the reference faces
-  if(gap_cells > 0) {
-    const std::vector<std::string>& wall_names = gap_walls.empty() ? viscous : gap_walls;
-    std::vector<bool> is_wall(brep.number_of_surfaces(), wall_names.empty());
+  if(gap_cells > 0 && !walls.empty()) {
+    const std::vector<std::string>& wall_names = walls;
+    std::vector<bool> is_wall(brep.number_of_surfaces(), false);
     for(const std::string& name : wall_names)
       is_wall[surface_of(name, "gap_walls")] = true;
     using Face_primitive = CGAL::AABB_face_graph_triangle_primitive<typename Brep<K>::Reference_mesh>;
@@ -640,7 +682,6 @@ void Sizing_field<K>::bind(const Brep<K>& brep, double default_size, const std::
       return std::sqrt(CGAL::to_double(CGAL::squared_distance(*q, ray.source())));
     };
     const State& bound = *s;
-    const double floor_fraction = internal::Surface_sizing().smallest_curvature_fraction;
     // one ray per piece of a reference face the size of the local surface size
     // (or of the gap's), about 200000 at most away from gaps: a finer sizing
     // is sampled more coarsely (and one over the cell budget is refused fast)
@@ -655,8 +696,8 @@ void Sizing_field<K>::bind(const Brep<K>& brep, double default_size, const std::
           return std::numeric_limits<double>::infinity();
         --budget;
         const double g = gap_at(c, f);
-        // the gap asks for g / cells, never below the curvature's floor of the size
-        return (std::max)(floor_fraction * h0, (std::min)(h0, g / gap_cells));
+        // the gap asks for g / cells, never below gap_floor times the size
+        return (std::max)(gap_floor * h0, (std::min)(h0, g / gap_cells));
       },
       [&](const Vector3& c, double, typename Brep<K>::face_descriptor f, double h) {
         const Point_3 p(c.x, c.y, c.z);

@@ -63,7 +63,8 @@ namespace Semistructured_mesh_3 {
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{sizing_field}
 ///     \cgalParamDescription{a target edge length, which lowers the graded field where it is smaller}
-///     \cgalParamType{a callable `double(const GT::Point_3&)` returning a positive length}
+///     \cgalParamType{a callable `double(const GT::Point_3&)` returning a positive length, such as a
+///                    `Sizing_field<GT>` (bound to the B-rep if it has gradings, wakes or gaps)}
 ///     \cgalParamDefault{none: the graded field alone}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{max_retreat_rounds}

@@ -22,6 +22,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/gallery/lobed_mixer.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/parse_gallery_spec.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/pipe_bend.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/sphere_farfield.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/transition_duct.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/turbine_vane.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/wing_pylon_nacelle.h>
@@ -71,6 +72,7 @@ inline const std::vector<Gallery_case>& gallery_cases()
            {{"inlet", "farfield"}, {"outlet", "farfield"}, {"farfield", "farfield"}}),
     merged(internal::gallery::pipe_bend_case(), {{"inlet", "ends"}, {"outlet", "ends"}}),
     merged(internal::gallery::cylinder_wake_case(), {{"top", "farfield"}, {"bottom", "farfield"}}),
+    merged(internal::gallery::sphere_farfield_case(), {{"inlet", "farfield"}, {"outlet", "farfield"}}),
   };
   return cases;
 }
@@ -182,6 +184,8 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
     surface = G::make_pipe_bend<GeomTraits>(values);
   else if(name == "cylinder_wake")
     surface = G::make_cylinder_wake<GeomTraits>(values);
+  else if(name == "sphere_farfield")
+    surface = G::make_sphere_farfield<GeomTraits>(values);
   else
     throw Error("gallery case " + name + " has no builder (internal error)");
   if(values.integer("merged") == 1)

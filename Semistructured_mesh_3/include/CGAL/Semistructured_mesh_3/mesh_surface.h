@@ -169,6 +169,23 @@ void check_surface_mesh(const Brep<K>& brep, const Classified_surface_mesh<K>& o
 ///     \cgalParamType{`double`}
 ///     \cgalParamDefault{0: no curvature bound}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{sizing_field}
+///     \cgalParamDescription{the sizing field (see `Sizing_field` and the user manual, "Sizing"): its
+///                           gradings, regions, gaps and user function lower the per-patch lengths
+///                           pointwise; the three parameters above fill in what it leaves at 0 or empty.
+///                           Any other callable `double(const K::Point_3&)` is taken as its user function}
+///     \cgalParamType{`Sizing_field<K>` or a callable}
+///     \cgalParamDefault{a field of the parameters above, with its gap part between `viscous_patches`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{viscous_patches}
+///     \cgalParamDescription{the walls whose gaps the field's gap part refines (unless it names its own)}
+///     \cgalParamType{`std::vector<std::string>`} \cgalParamDefault{empty: no gap refinement}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_cells}
+///     \cgalParamDescription{a field estimated to make more surface triangles than this is refused
+///                           before meshing (`Input_error` with the estimate)}
+///     \cgalParamType{`double`} \cgalParamDefault{5e7}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{surface_mesher}
 ///     \cgalParamDescription{the mesher}
 ///     \cgalParamType{`Mesh_3_tag` or `Isotropic_remeshing_tag`}
@@ -183,7 +200,8 @@ void check_surface_mesh(const Brep<K>& brep, const Classified_surface_mesh<K>& o
 /// \cgalNamedParamsEnd
 ///
 /// \throws Input_error for a length or tolerance that is not positive and
-///         finite, or a patch name that does not exist.
+///         finite, a patch name that does not exist, a sizing field out of
+///         range, or sizes estimated over `max_cells`.
 /// \throws Meshing_error if the result is not closed and manifold, has
 ///         crossing faces, or a B-rep edge did not come out as one chain of
 ///         mesh edges, or a sheet of the B-rep (see `Brep`; a closed body

@@ -230,7 +230,10 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
     };
 
     Classified_surface_mesh<K> surface;
-    stage("surface", [&] { surface = mesh_surface(brep, parameters::sizing_field(field, np)); });
+    stage("surface", [&] {
+      surface =
+        mesh_surface(brep, parameters::sizing_field(field, parameters::viscous_patches(result.viscous_patches, np)));
+    });
     result.number_of_surface_triangles = surface.number_of_faces();
     result.number_of_surface_vertices = surface.number_of_vertices();
     // each patch with its area, which the finished mesh must have on its boundary too
