@@ -17,12 +17,14 @@
 #include <CGAL/Semistructured_mesh_3/internal/gallery/box_cylinder.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_near_floor.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_slab.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/cylinder_wake.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/flat_plate.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/half_nacelle.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/lobed_mixer.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/parse_gallery_spec.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/pipe_bend.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/slotted_wing.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/sphere_farfield.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/transition_duct.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/turbine_vane.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/two_spheres.h>
@@ -78,6 +80,8 @@ inline const std::vector<Gallery_case>& gallery_cases()
            {{"inlet", "farfield"}, {"outlet", "farfield"}, {"top", "farfield"}}),
     merged(internal::gallery::slotted_wing_case(),
            {{"inlet", "farfield"}, {"outlet", "farfield"}, {"farfield", "farfield"}}),
+    merged(internal::gallery::cylinder_wake_case(), {{"top", "farfield"}, {"bottom", "farfield"}}),
+    merged(internal::gallery::sphere_farfield_case(), {{"inlet", "farfield"}, {"outlet", "farfield"}}),
   };
   return cases;
 }
@@ -193,6 +197,10 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
     surface = G::make_cylinder_near_floor<GeomTraits>(values);
   else if(name == "slotted_wing")
     surface = G::make_slotted_wing<GeomTraits>(values);
+  else if(name == "cylinder_wake")
+    surface = G::make_cylinder_wake<GeomTraits>(values);
+  else if(name == "sphere_farfield")
+    surface = G::make_sphere_farfield<GeomTraits>(values);
   else
     throw Error("gallery case " + name + " has no builder (internal error)");
   if(values.integer("merged") == 1)
