@@ -123,6 +123,7 @@ def main():
         print(__doc__)
         sys.exit(2)
     work = sys.argv[2] if len(sys.argv) > 2 else tempfile.mkdtemp()
+    os.makedirs(work, exist_ok=True)
     ours(sys.argv[1], work)
     gmsh_mesh()
 

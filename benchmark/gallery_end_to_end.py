@@ -19,7 +19,8 @@ import time
 
 ALL_CASES = ["box_cylinder", "leaned_cylinder", "flat_plate", "cylinder_slab", "annular_cascade",
              "turbine_vane", "half_nacelle", "transition_duct", "lobed_mixer", "wing_pylon_nacelle",
-             "pipe_bend", "two_spheres", "cylinder_near_floor", "slotted_wing"]
+             "pipe_bend", "two_spheres", "cylinder_near_floor", "slotted_wing", "cylinder_wake",
+             "sphere_farfield"]
 
 
 def field(pattern, text, default="-"):
@@ -34,6 +35,9 @@ def run_case(ssmesh, work, case, variant, options):
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     wall = time.time() - start
     text = p.stdout
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "ssmesh.log"), "w") as log:  # the whole report, for what the table leaves out
+        log.write(text)
     row = {"case": case + (" tets-only" if variant else ""), "exit": p.returncode, "wall": wall}
     row["surface"] = field(r"^\s+surface\s+(\d+) triangles", text)
     cells = re.search(r"^\s+cells\s+(\d+) prisms, (\d+) pyramids, (\d+) tetrahedra", text, re.MULTILINE)

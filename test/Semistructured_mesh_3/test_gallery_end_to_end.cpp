@@ -1,5 +1,5 @@
 // Every gallery case meshed end to end by `ssmesh mesh` with its default
-// options, hybrid and --tets-only, in its own patch layout and with its
+// options: hybrid and --tets-only in its own patch layout, hybrid with its
 // patches merged by kind (merged=1: the side or periodic faces as one patch,
 // the far field as one, ...), written as an OpenFOAM case: ssmesh's own
 // exact check passes, every patch of the input is on the mesh's boundary,
@@ -99,7 +99,10 @@ INSTANTIATE_TEST_SUITE_P(Gallery, GalleryEndToEnd, testing::ValuesIn([] {
                                                    "cylinder_near_floor", "slotted_wing"})
                              for(bool merged : {false, true})
                                for(bool tets_only : {false, true})
-                                 runs.push_back({name, merged, tets_only});
+                                 // the merged layout changes the patches the layers meet, not the split of
+                                 // the prisms: its tetrahedra-only run is in benchmark/gallery_end_to_end.py
+                                 if(!(merged && tets_only))
+                                   runs.push_back({name, merged, tets_only});
                            return runs;
                          }()),
                          [](const testing::TestParamInfo<Gallery_run>& info) { return name_of(info); });

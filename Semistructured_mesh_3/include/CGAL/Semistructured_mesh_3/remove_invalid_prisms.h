@@ -15,6 +15,7 @@
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
 #include <CGAL/Semistructured_mesh_3/Prism_layer_report.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/Prism_layer_cleaner.h>
+#include <CGAL/Semistructured_mesh_3/internal/pipeline_named_parameters.h>
 #include <CGAL/Semistructured_mesh_3/internal/prism_check_named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -114,6 +115,11 @@ namespace Semistructured_mesh_3 {
 ///                            64 degrees) and where a patch continues the wall flat}
 ///     \cgalParamType{`double`} \cgalParamDefault{3.9}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{tetrahedra_only}
+///     \cgalParamDescription{the cells will be split into tetrahedra (`split_into_tetrahedra()`): a side face on
+///                            a patch is judged by the worst skewness its triangles can take in any split}
+///     \cgalParamType{`bool`} \cgalParamDefault{`false`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{neighbour_rings}
 ///     \cgalParamDescription{rings of columns removed around a failing cell, from its layer up (>= 0)}
 ///     \cgalParamType{`int`} \cgalParamDefault{0}
@@ -151,6 +157,7 @@ Prism_layer_report remove_invalid_prisms(Layer_stack<GT>& stack, const Brep<GT>&
   settings.max_layer_step = choose_parameter(get_parameter(np, internal_np::max_layer_step),
                                              (std::max)(1, (std::min)(stack.number_of_layers, 1000)));
   settings.max_face_skewness = choose_parameter(get_parameter(np, internal_np::max_face_skewness), 3.9);
+  settings.split_into_tetrahedra = choose_parameter(get_parameter(np, internal_np::tetrahedra_only), false);
   settings.parallel = choose_parameter(get_parameter(np, internal_np::parallel_prism_checks), true);
   const auto check_range = [](const char* name, double value, double low, double high) {
     if(!(value >= low && value <= high))

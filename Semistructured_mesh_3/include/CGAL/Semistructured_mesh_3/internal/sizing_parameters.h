@@ -60,8 +60,10 @@ Semistructured_mesh_3::Sizing_field<K> sizing_field_of(const Brep<K>& brep, cons
     throw Input_error(stage + ": target_edge_length must be positive, not " + std::to_string(target));
   if(field.global_size == 0)
     field.global_size = target > 0 ? target : brep.bbox_diagonal() / 20;
-  for(const auto& [name, length] :
-      choose_parameter(get_parameter(np, internal_np::patch_edge_lengths), std::map<std::string, double>()))
+  // a copy: choose_parameter() returns a reference to its default, a temporary a range-for would outlive
+  const std::map<std::string, double> patch_lengths =
+    choose_parameter(get_parameter(np, internal_np::patch_edge_lengths), std::map<std::string, double>());
+  for(const auto& [name, length] : patch_lengths)
     field.patch_sizes.emplace(name, length); // the field's own win
   if(field.curvature_tolerance == 0)
     field.curvature_tolerance = choose_parameter(get_parameter(np, internal_np::curvature_tolerance), 0.0);

@@ -44,6 +44,7 @@ struct Removal_settings
   int neighbour_rings = 0;
   int max_layer_step = 1;
   double max_face_skewness = 3.9; // OpenFOAM's measure; checkMesh fails a mesh with a face above 4
+  bool split_into_tetrahedra = false; // the faces on patches are judged as the split will leave them
   bool parallel = true;
 };
 
@@ -106,7 +107,8 @@ public:
       // the skewness of the faces of the cells that passed: a skew face tags its cells as a quality failure
       std::vector<int> skew_tag(columns_.size(), top + 1);
       const Skew_faces skew =
-        tag_skew_faces(cells, stack_.mesh.points(), n, sliding_, settings_.max_face_skewness, skew_tag);
+        tag_skew_faces(cells, stack_.mesh.points(), n, sliding_, settings_.max_face_skewness, skew_tag,
+                       settings_.split_into_tetrahedra);
       report.max_face_skewness = skew.worst;
       for(std::size_t c = 0; c < columns_.size(); ++c)
         if(skew_tag[c] < tag[c]) {

@@ -83,6 +83,35 @@ Cell_geometry geometry_of(const Layer_cell& cell, const std::vector<Point>& poin
   return g;
 }
 
+// The worst boundary skewness the face `f` of `g` (on a patch) can take once its cell is split into
+// tetrahedra, whichever admissible split is chosen: each triangle of the face (a quadrilateral's four, from
+// its two diagonals) against the tetrahedron it makes with any corner of the cell off the face (the
+// tetrahedron a split puts on that triangle is one of these). A tetrahedron's centre is its centroid.
+template <class Point>
+double worst_split_boundary_skewness(const Layer_cell& cell, int face, const std::vector<Point>& points)
+{
+  const int* corners = local_face(cell.size, face);
+  const int n = corners[3] < 0 ? 3 : 4;
+  std::array<Vector_3d, 6> at{};
+  for(int i = 0; i < cell.size; ++i)
+    at[std::size_t(i)] = Vector_3d::from_point(points[std::size_t(cell.vertices[std::size_t(i)])]);
+  static constexpr int quad_triangles[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}};
+  double worst = 0;
+  for(int t = 0; t < (n == 4 ? 4 : 1); ++t) {
+    std::array<Vector_3d, 3> triangle{};
+    for(int j = 0; j < 3; ++j)
+      triangle[std::size_t(j)] = at[std::size_t(corners[n == 4 ? quad_triangles[t][j] : j])];
+    const Face_centre_and_area f = face_centre_and_area(triangle.data(), 3);
+    for(int apex = 0; apex < cell.size; ++apex) {
+      if(std::find(corners, corners + n, apex) != corners + n)
+        continue;
+      const Vector_3d centre = (triangle[0] + triangle[1] + triangle[2] + at[std::size_t(apex)]) * 0.25;
+      worst = (std::max)(worst, boundary_face_skewness(centre, f, triangle.data(), 3));
+    }
+  }
+  return worst;
+}
+
 } // namespace face_skewness_detail
 
 /// Measures the skewness of the faces of `cells` (vertices numbered
@@ -90,10 +119,12 @@ Cell_geometry geometry_of(const Layer_cell& cell, const std::vector<Point>& poin
 /// `max_skewness`, lowers `tag[c]` to the layer of each cell on it (column
 /// `c`). `sliding[node]` gives the patches a node slides on (-1: none): an
 /// unshared side face whose two nodes slide on a common patch lies on it.
+/// With `split`, the cells will be split into tetrahedra: a face on a patch
+/// counts with the worst skewness its triangles can take in any split.
 template <class Point>
 Skew_faces tag_skew_faces(const std::vector<Layer_cell>& cells, const std::vector<Point>& points,
                           std::size_t number_of_nodes, const std::vector<std::array<Patch_id, 2>>& sliding,
-                          double max_skewness, std::vector<int>& tag)
+                          double max_skewness, std::vector<int>& tag, bool split = false)
 {
   namespace D = face_skewness_detail;
   using Key = std::array<Vertex_index, 4>;
@@ -157,8 +188,13 @@ Skew_faces tag_skew_faces(const std::vector<Layer_cell>& cells, const std::vecto
       if(distinct == 2)
         for(Patch_id p : sliding[nodes[0]])
           on_patch = on_patch || (p >= 0 && (sliding[nodes[1]][0] == p || sliding[nodes[1]][1] == p));
-      if(on_patch && fail(owner, boundary_face_skewness(g.centre, f, face_points, n)))
-        ++found.number_of_faces;
+      if(on_patch) {
+        double skewness = boundary_face_skewness(g.centre, f, face_points, n);
+        if(split)
+          skewness = (std::max)(skewness, D::worst_split_boundary_skewness(cells[owner], owner_face, points));
+        if(fail(owner, skewness))
+          ++found.number_of_faces;
+      }
     }
     k = end;
   }
