@@ -3,14 +3,17 @@
 cells, of which type, lie across a gap between two walls.
 
 usage: cells_across_gap.py MESH.vtu X0,Y0,Z0 X1,Y1,Z1 [SAMPLES]
+       cells_across_gap.py MESH.vtu --between PATCH_A PATCH_B [SAMPLES]
 
 The segment is sampled at SAMPLES points (2000 by default, the ends left out);
 each sample is located in the cell that holds it (a tetrahedron by its
 barycentric coordinates, a prism or a pyramid through the tetrahedra of one
 of its splits, which the cell holds whatever the split), and the distinct cells
 are counted, by type, in the order met. Take the ends on the two walls (the
-closest points of the gap). A sample in no cell (outside the mesh, or inside a
-body) is counted apart.
+closest points of the gap), or give two patches: the segment is then the
+shortest between their boundary vertices (a vertex of a wall's mesh, on its
+reference surface). A sample in no cell (outside the mesh, or inside a body)
+is counted apart.
 """
 import sys
 
@@ -24,12 +27,40 @@ SPLITS = {
 }
 
 
+def patch_vertices(mesh, name):
+    if name not in mesh.field_data:
+        sys.exit(f"no patch {name} in the mesh (its patches: {', '.join(mesh.field_data)})")
+    tag = mesh.field_data[name][0]
+    ids = []
+    for block, patch in zip(mesh.cells, mesh.cell_data["patch"]):
+        if block.type in ("triangle", "quad"):
+            ids.append(block.data[np.asarray(patch) == tag].ravel())
+    return mesh.points[np.unique(np.concatenate(ids))]
+
+
+def closest_vertices(mesh, first, second):
+    p, q = patch_vertices(mesh, first), patch_vertices(mesh, second)
+    best = (np.inf, None, None)
+    for start in range(0, len(p), 2000):
+        chunk = p[start:start + 2000]
+        d = np.linalg.norm(chunk[:, None, :] - q[None, :, :], axis=2)
+        i, j = np.unravel_index(np.argmin(d), d.shape)
+        if d[i, j] < best[0]:
+            best = (d[i, j], chunk[i], q[j])
+    return best[1], best[2]
+
+
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
     mesh = meshio.read(sys.argv[1])
-    a = np.array([float(v) for v in sys.argv[2].split(",")])
-    b = np.array([float(v) for v in sys.argv[3].split(",")])
+    if sys.argv[2] == "--between":
+        a, b = closest_vertices(mesh, sys.argv[3], sys.argv[4])
+        print(f"closest vertices of {sys.argv[3]} and {sys.argv[4]}: {a.tolist()} {b.tolist()}")
+        sys.argv = sys.argv[:2] + ["", ""] + sys.argv[5:]
+    else:
+        a = np.array([float(v) for v in sys.argv[2].split(",")])
+        b = np.array([float(v) for v in sys.argv[3].split(",")])
     samples = int(sys.argv[4]) if len(sys.argv) > 4 else 2000
     t = (np.arange(samples) + 0.5) / samples
     points = a[None, :] + t[:, None] * (b - a)[None, :]

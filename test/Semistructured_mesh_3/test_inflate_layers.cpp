@@ -477,3 +477,46 @@ TEST(InflateLayers, PerPatchTotalThicknessPicksEachPatchsCount)
   EXPECT_EQ(stack.node_layers, expected_node_layers(c, stack, {{"floor", 4}, {"cylinder", 6}}));
   EXPECT_TRUE(check(stack).valid());
 }
+
+// Close walls: a floor and a ceiling 0.1 apart, each asked for 5 layers from 0.01 (0.074 thick, more than the
+// gap allows both). With the automatic thickness each stack takes at most gap_fraction of the free distance in
+// front of it (0.4 by default): both walls keep every layer, thinned, and nothing crosses; the report gives the
+// thinnest column, and a smaller fraction thins more. A fraction out of (0, 1) is refused naming it.
+TEST(InflateLayers, CloseWallsBothKeepEveryLayerThinned)
+{
+  const auto& c =
+    layer_test::gallery_case("box_cylinder?angle=90&height=0.1&length=1.5&width=0.8&radius=0.1&resolution=24", 0.06);
+  const std::vector<std::string> walls{"floor", "ceiling"};
+  const auto run = [&](double fraction) {
+    auto stack = SSM::inflate_layers(*c.brep, c.surface, walls,
+                                     P::number_of_layers(5, P::first_layer_height(0.01, P::gap_fraction(fraction))));
+    const auto report = SSM::remove_invalid_prisms(stack, *c.brep, c.surface);
+    EXPECT_TRUE(SSM::check_mesh(stack.mesh).valid()) << fraction;
+    return report;
+  };
+  const auto by_default = run(0.4);
+  SSM::print_report(std::cout, by_default);
+  ASSERT_EQ(by_default.patches.size(), 2u);
+  for(const auto& p : by_default.patches) {
+    EXPECT_EQ(p.number_of_layers, 5) << p.name;
+    EXPECT_GT(p.full_coverage(), 95.0) << p.name; // every layer on (almost) every face of both walls
+    // thinned to fit: 0.4 of the gap of 0.1 is 0.04, 0.54 of the 0.074 asked
+    EXPECT_LT(p.thickness_of_requested.min, 0.6) << p.name;
+    EXPECT_GT(p.thickness_of_requested.min, 0.2) << p.name;
+    EXPECT_EQ(p.thinnest_column[2] < 0.05, p.name == "floor") << p.name; // where it stands: on its own wall
+  }
+  EXPECT_EQ(by_default.total().removed(SSM::Prism_removal_reason::crossing_cell), 0u);
+  const auto thinner = run(0.25);
+  EXPECT_LT(thinner.total().thickness_of_requested.min, by_default.total().thickness_of_requested.min);
+  for(double bad : {0.0, 1.0, -0.5, std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_THROW(
+      {
+        try {
+          SSM::inflate_layers(*c.brep, c.surface, walls, P::number_of_layers(5, P::gap_fraction(bad)));
+        } catch(const SSM::Input_error& e) {
+          EXPECT_NE(std::string(e.what()).find("gap_fraction"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      SSM::Input_error);
+}

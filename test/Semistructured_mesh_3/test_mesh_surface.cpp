@@ -15,6 +15,7 @@
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
 #include <CGAL/Semistructured_mesh_3/surface_mesh_quality.h>
 
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include "brep_test_shapes.h"
@@ -135,15 +136,31 @@ TEST_P(GalleryCase, MeshesConformingly)
 }
 
 // Left out: at this test's uniform size wing_pylon_nacelle's surface stage
-// runs for more than ten minutes. It meshes with the sizing its gallery case
-// carries, which test_gallery_end_to_end uses.
+// runs for more than ten minutes, and slotted_wing's flap and trailing edges
+// are coarser than Mesh_3 and remeshing can mesh (Mesh_3 stops on one of its
+// checks, remeshing folds faces: mesh_surface() refuses that, see below).
+// Both mesh with the sizing their gallery case carries, which
+// test_gallery_end_to_end uses.
 std::vector<std::string> gallery_case_names()
 {
   std::vector<std::string> names;
   for(const SSM::Gallery_case& c : SSM::gallery_cases())
-    if(c.name != "wing_pylon_nacelle")
+    if(c.name != "wing_pylon_nacelle" && c.name != "slotted_wing")
       names.push_back(c.name);
   return names;
+}
+
+// What mesh_surface() refuses after a Mesh_3 failure (the slotted wing at the
+// uniform size above: Mesh_3 stops on one of its checks, remeshing folds 61
+// faces, a run of minutes): faces turned against the
+// reference. None on a valid mesh; all of them once the faces are reversed.
+TEST(MeshSurface, FacesAgainstTheReferenceAreCounted)
+{
+  const Brep brep(brep_test::box_with_cavity(3));
+  Classified out = SSM::mesh_surface(brep, SSM::parameters::target_edge_length(0.3));
+  EXPECT_EQ(SSM::internal::faces_against_the_reference(brep, out), 0u);
+  CGAL::Polygon_mesh_processing::reverse_face_orientations(out.mesh());
+  EXPECT_EQ(SSM::internal::faces_against_the_reference(brep, out), out.mesh().number_of_faces());
 }
 
 INSTANTIATE_TEST_SUITE_P(MeshSurface, GalleryCase, ::testing::ValuesIn(gallery_case_names()),

@@ -306,7 +306,9 @@ TEST(SsmeshCli, SurfaceDoesNotWriteAnInvalidMesh)
   std::string sizes;
   for(const char* patch : {"wing", "pylon", "nacelle", "centerbody", "symmetry"})
     sizes += std::string(" --patch-size ") + patch + "=0.65";
-  const Cli_run run = ssmesh("surface gallery:wing_pylon_nacelle --mesher remesh --size 0.65" + sizes + " -o " + out);
+  // (no gap refinement: the sizes stay these everywhere)
+  const Cli_run run =
+    ssmesh("surface gallery:wing_pylon_nacelle --mesher remesh --gap-cells 0 --size 0.65" + sizes + " -o " + out);
   // mesh_surface() refuses it naming the defect (ssmesh surface would also refuse to write one it returned)
   EXPECT_EQ(run.exit_code, 1) << run.output;
   EXPECT_TRUE(contains(run.output, "faces cross each other")) << run.output;

@@ -23,11 +23,16 @@
 #include <CGAL/Semistructured_mesh_3/surface_mesh_quality.h>
 
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/exceptions.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
+#include <filesystem>
 #include <map>
 #include <string>
+#include <system_error>
 #include <type_traits>
 
 namespace CGAL {
@@ -133,6 +138,33 @@ void check_surface_mesh(const Brep<K>& brep, const Classified_surface_mesh<K>& o
   for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
     if(!edge_is_one_chain(brep, out, e))
       throw Meshing_error("surface meshing: " + describe_brep_edge(brep, e) + " is not one chain of mesh edges");
+}
+
+// The faces of `out` turned against the reference: along the smooth normal of their surface at each of their
+// vertices inside the surface (which lie on the reference, on their own side of a wall however thin), or at
+// the centroid for a face with no such vertex.
+template <class K>
+std::size_t faces_against_the_reference(const Brep<K>& brep, const Classified_surface_mesh<K>& out)
+{
+  const auto& mesh = out.mesh();
+  std::size_t against = 0;
+  for(auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    const auto &a = mesh.point(mesh.source(h)), &b = mesh.point(mesh.target(h)),
+               &c = mesh.point(mesh.target(mesh.next(h)));
+    const typename K::Vector_3 n = CGAL::cross_product(b - a, c - a);
+    const std::size_t surface = std::size_t(out.patch(f));
+    bool inner_vertex = false, agrees = true;
+    for(auto v : CGAL::vertices_around_face(h, mesh))
+      if(out.brep_dimension(v) == Brep_dimension::surface) {
+        inner_vertex = true;
+        agrees = agrees && n * brep.normal(surface, mesh.point(v)) > 0;
+      }
+    if(!inner_vertex)
+      agrees = n * brep.normal(surface, CGAL::centroid(a, b, c)) > 0;
+    against += agrees ? 0 : 1;
+  }
+  return against;
 }
 
 } // namespace internal
@@ -245,25 +277,48 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
   if constexpr(std::is_same_v<Mesher, Mesh_3_tag>) {
     // Mesh_3 can make non-manifold or crossing facets where the model is thinner
     // than the sizes; remeshing the reference keeps its topology, so it takes over.
+    // CGAL 5.5's Mesh_3 writes its triangulation to dump-bug.* in the working directory before it throws on a
+    // failed check: files of its own, not the user's, removed if they were not there before
+    const std::array<std::filesystem::path, 2> dumps{{"dump-bug.mesh", "dump-bug.binary.cgal"}};
+    std::array<bool, 2> dump_was_there{};
+    for(std::size_t i = 0; i < dumps.size(); ++i) {
+      std::error_code ignored;
+      dump_was_there[i] = std::filesystem::exists(dumps[i], ignored);
+    }
     try {
-      out = internal::Surface_mesher_engine<Mesh_3_tag, K>::run(brep, surface_lengths, sizing, field, iterations);
-      // Its facets can cross where two sides of a wall are closer than the sizes
-      // resolve; remeshing moves each vertex on its own side.
-      if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
-        throw Meshing_error("surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
-      // A sheet Mesh_3 met only through a facet of the initialisation that the
-      // refinement destroyed: once more with points of its own on it (see the
-      // user manual, "B-rep and surface meshing", section "Every sheet is meshed").
-      const std::vector<bool> short_of_area = internal::short_sheets(brep, out, sizing);
-      if(std::find(short_of_area.begin(), short_of_area.end(), true) != short_of_area.end()) {
-        out = internal::mesh_brep_surfaces_with_Mesh_3(brep, surface_lengths, sizing, short_of_area,
-                                                        internal::point_sizes(field));
+      try {
+        out = internal::Surface_mesher_engine<Mesh_3_tag, K>::run(brep, surface_lengths, sizing, field, iterations);
+        // Its facets can cross where two sides of a wall are closer than the sizes
+        // resolve; remeshing moves each vertex on its own side.
         if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
           throw Meshing_error(
             "surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
+        // A sheet Mesh_3 met only through a facet of the initialisation that the
+        // refinement destroyed: once more with points of its own on it (see the
+        // user manual, "B-rep and surface meshing", section "Every sheet is meshed").
+        const std::vector<bool> short_of_area = internal::short_sheets(brep, out, sizing);
+        if(std::find(short_of_area.begin(), short_of_area.end(), true) != short_of_area.end()) {
+          out = internal::mesh_brep_surfaces_with_Mesh_3(brep, surface_lengths, sizing, short_of_area,
+                                                          internal::point_sizes(field));
+          if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
+            throw Meshing_error(
+              "surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
+        }
+        // A sheet Mesh_3 did not mesh is still there for remeshing, which starts from the reference.
+        internal::check_surface_sheets(brep, out, sizing, "surface meshing with Mesh_3");
+      } catch(const CGAL::Failure_exception& e) {
+        // one of Mesh_3's own checks failed (CGAL 5.5 stops, for example, when the refinement point of a
+        // facet falls on a vertex already inserted): remeshing, which starts from the reference, takes over
+        for(std::size_t i = 0; i < dumps.size(); ++i)
+          if(!dump_was_there[i]) {
+            std::error_code ignored;
+            std::filesystem::remove(dumps[i], ignored);
+          }
+        std::string check = e.message();
+        while(!check.empty() && std::isspace(static_cast<unsigned char>(check.back())))
+          check.pop_back();
+        throw Meshing_error("surface meshing with Mesh_3: Mesh_3 stopped on one of its checks (" + check + ")");
       }
-      // A sheet Mesh_3 did not mesh is still there for remeshing, which starts from the reference.
-      internal::check_surface_sheets(brep, out, sizing, "surface meshing with Mesh_3");
     } catch(const Meshing_error& e) {
       mesh_3_failure = e.what();
       try {
@@ -280,6 +335,13 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
   try {
     internal::check_surface_mesh(brep, out);
     internal::check_surface_sheets(brep, out, sizing, "surface meshing");
+    // where Mesh_3 gave up the sizes are often too coarse for the model: remeshing can then fold faces over
+    // (closed, manifold, not crossing, yet turned against the reference)
+    if(!mesh_3_failure.empty())
+      if(const std::size_t folded = internal::faces_against_the_reference(brep, out))
+        throw Meshing_error("surface meshing by isotropic remeshing: " + std::to_string(folded) +
+                            " faces turned against the reference surface (the sizes are too coarse for the model "
+                            "there: give smaller sizes)");
   } catch(const Meshing_error& e) {
     if(mesh_3_failure.empty())
       throw;
