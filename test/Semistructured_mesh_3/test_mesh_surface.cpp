@@ -75,24 +75,7 @@ void expect_valid_surface_mesh(const Classified& out, const Brep& brep, const st
   // on the reference, on their own side of a wall however thin: the centroid
   // of a face next to a sharp trailing edge can be nearer the other side).
   // A face with no such vertex is compared at its centroid.
-  std::size_t against = 0;
-  for(auto f : mesh.faces()) {
-    const auto h = mesh.halfedge(f);
-    const Point &a = mesh.point(mesh.source(h)), &b = mesh.point(mesh.target(h)),
-                &c = mesh.point(mesh.target(mesh.next(h)));
-    const K::Vector_3 n = CGAL::cross_product(b - a, c - a);
-    const std::size_t surface = std::size_t(out.patch(f));
-    bool inner_vertex = false, agrees = true;
-    for(auto v : CGAL::vertices_around_face(h, mesh))
-      if(out.brep_dimension(v) == SSM::Brep_dimension::surface) {
-        inner_vertex = true;
-        agrees = agrees && n * brep.normal(surface, mesh.point(v)) > 0;
-      }
-    if(!inner_vertex)
-      agrees = n * brep.normal(surface, CGAL::centroid(a, b, c)) > 0;
-    if(!agrees)
-      ++against;
-  }
+  const std::size_t against = SSM::internal::faces_against_the_reference(brep, out);
   EXPECT_EQ(against, 0u) << what << ": faces against the reference orientation";
 }
 
