@@ -7,7 +7,7 @@ usage: cylinder_wake_vs_gmsh.py PATH/TO/ssmesh [WORK_DIR]
 
 The sizing is the case's own (see the user manual, "Sizing"): far field 0.4,
 0.04 on the cylinder graded at 1.1 from it (0.04 + 0.1 d, capped at 0.4), the
-wake of the cylinder (|y| < 0.5, from x = -0.5 to x = 5) at 0.07 growing at
+wake of the cylinder (|y| < 0.5, from x = -0.5 to x = 5) at 0.06 growing at
 1.2 outside. gmsh (OpenCASCADE box minus cylinder, a Distance field from the
 cylinder and a MathEval field for the wake, their Min as the background
 field, Delaunay 3D) makes tetrahedra only: gmsh's boundary layers do not
@@ -96,7 +96,7 @@ def gmsh_mesh():
     # distance to the swept shadow x in [-0.5, 5], |y| <= 0.5 (the slab is inside it in z)
     dx = "Max(Max(-0.5 - x, x - 5), 0)"
     dy = "Max(Abs(y) - 0.5, 0)"
-    f.setString(wake, "F", f"0.07 + 0.2 * Sqrt({dx} * {dx} + {dy} * {dy})")
+    f.setString(wake, "F", f"0.06 + 0.2 * Sqrt({dx} * {dx} + {dy} * {dy})")
     both = f.add("Min")
     f.setNumbers(both, "FieldsList", [graded, wake])
     f.setAsBackgroundMesh(both)

@@ -106,3 +106,29 @@ INSTANTIATE_TEST_SUITE_P(Gallery, GalleryEndToEnd, testing::ValuesIn([] {
                            return runs;
                          }()),
                          [](const testing::TestParamInfo<Gallery_run>& info) { return name_of(info); });
+
+// gallery:cylinder_wake with the sizing it carries (user manual, "Sizing"): at most 150k cells, the fill's
+// tetrahedra no worse than 10 degrees, valid by our check and by checkMesh, every layer kept.
+TEST(GallerySizing, CylinderWakeMeshesWithinItsBudgetAndAngles)
+{
+  const fs::path folder = fs::path(SSM3_TEST_OUTPUT_DIR) / "sizing_cylinder_wake";
+  fs::remove_all(folder);
+  const auto meshed =
+    ssm3_test::run_command(std::string(SSM3_SSMESH) + " mesh gallery:cylinder_wake -o " + folder.string() + "/");
+  ASSERT_EQ(meshed.exit_code, 0) << meshed.text;
+  EXPECT_NE(meshed.text.find("\n  check            valid (exact)"), std::string::npos) << meshed.text;
+  EXPECT_TRUE(std::regex_search(meshed.text, std::regex("\n  coverage +100\\.0% of \\d+ wall faces have all their layers")))
+    << meshed.text;
+  const long prisms = cells_of(meshed.text, "prisms"), tetrahedra = cells_of(meshed.text, "tetrahedra");
+  ASSERT_GT(prisms, 0) << meshed.text;
+  EXPECT_LE(prisms + tetrahedra, 150000) << meshed.text;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(meshed.text, m, std::regex("\n    tetrahedron +dihedral ([0-9.]+) - ")))
+    << meshed.text;
+  EXPECT_GE(std::strtod(m[1].str().c_str(), nullptr), 10.0) << meshed.text;
+  if(std::string(SSM3_CHECKMESH).empty())
+    GTEST_SKIP() << "OpenFOAM's checkMesh is not installed: scripts/install_dependencies.sh installs it";
+  const std::string judged = ssm3_test::run_and_capture(std::string(SSM3_TEST_DATA_DIR) +
+                                                        "/../scripts/openfoam_check_case.sh " + folder.string());
+  EXPECT_NE(judged.find("\nMesh OK."), std::string::npos) << judged;
+}

@@ -274,6 +274,46 @@ TEST(MeshSurface, GlobalAndPerPatchEdgeLengths)
   EXPECT_GT(graded.number_of_faces(), 3 * coarse.number_of_faces());
 }
 
+// Mesh_3 spaces a curve's protecting balls between the sizes at its two corners: a corner takes the finest
+// length of the B-rep edges at it, not the model's finest (which spaced every edge of a model at the length of
+// its finest patch: the slab of gallery:cylinder_wake had all its edges at the cylinder's length).
+TEST(MeshSurface, EdgesAwayFromAFinePatchKeepTheirLength)
+{
+  const auto surface = brep_test::box(2, Point(8, 1, 1));
+  const Brep brep(surface);
+  const std::map<std::string, double> fine_inlet{{"inlet", 0.05}};
+  const Classified out =
+    SSM::mesh_surface(brep, SSM::parameters::target_edge_length(0.5, SSM::parameters::patch_edge_lengths(fine_inlet)));
+  expect_valid_surface_mesh(out, brep, "box with a fine inlet", 15);
+  const SSM::Patch_id inlet = surface.find_patch("inlet"), outlet = surface.find_patch("outlet");
+  const auto& mesh = out.mesh();
+  double outlet_border = 0, inlet_border = 0;
+  std::size_t n_outlet = 0, n_inlet = 0, along_x = 0;
+  for(auto e : mesh.edges()) {
+    const auto h = mesh.halfedge(e);
+    const SSM::Patch_id p = out.patch(mesh.face(h)), q = out.patch(mesh.face(mesh.opposite(h)));
+    if(p == q)
+      continue; // not on a B-rep edge
+    const auto &a = mesh.point(mesh.source(h)), &b = mesh.point(mesh.target(h));
+    const double length = std::sqrt(CGAL::to_double(CGAL::squared_distance(a, b)));
+    if(p == outlet || q == outlet) {
+      outlet_border += length;
+      ++n_outlet;
+    } else if(p == inlet || q == inlet) {
+      inlet_border += length;
+      ++n_inlet;
+    } else
+      ++along_x;
+  }
+  ASSERT_GT(n_outlet, 0u);
+  ASSERT_GT(n_inlet, 0u);
+  EXPECT_GT(outlet_border / double(n_outlet), 0.6 * 0.5);
+  EXPECT_LT(inlet_border / double(n_inlet), 1.2 * 0.05);
+  // the four edges along x, 8 long, grade from 0.05 to 0.5: far fewer segments than 4 x 8 / 0.05
+  EXPECT_LT(along_x, 4u * 8u / 0.05 / 3);
+  EXPECT_GT(along_x, 4u * 8u / 0.5);
+}
+
 TEST(MeshSurface, CurvatureToleranceRefinesCurvedSurfaces)
 {
   const auto surface = brep_test::cylinder(128, 4, 1, 2);

@@ -32,6 +32,7 @@
 #include <CGAL/refine_mesh_3.h>
 
 #include <functional>
+#include <algorithm>
 #include <limits>
 #include <map>
 #include <vector>
@@ -133,12 +134,33 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
       length = (std::min)(length, field(p));
     return length / std::sqrt(3.0);
   };
+  // Mesh_3 asks the edge size at its corners too (dimension 0), and spaces the protecting balls of a curve
+  // between the sizes at its two ends: a corner takes the finest length of the B-rep edges at it, not the
+  // finest of the model, or every edge between two corners would be spaced at the model's finest length.
+  std::vector<std::pair<typename Domain::Corner_index, Point_3>> corner_points;
+  domain.get_corners(std::back_inserter(corner_points));
+  std::map<typename Domain::Corner_index, double> corner_length;
+  for(const auto& [index, point] : corner_points) {
+    double length = std::numeric_limits<double>::infinity();
+    for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
+      const auto& points = brep.edge(e).points;
+      if(points.front() == point || points.back() == point ||
+         (brep.edge(e).closed && std::find(points.begin(), points.end(), point) != points.end()))
+        length = (std::min)(length, edge_lengths[e]);
+    }
+    if(length < std::numeric_limits<double>::infinity())
+      corner_length[index] = length;
+  }
   auto edge_size = [&](const Point_3& p, const int dimension, const Index& index) {
     double length = smallest;
     if(dimension == 1) {
       const auto found = edge_of_curve.find(domain.curve_index(index));
       if(found != edge_of_curve.end())
         length = edge_lengths[std::size_t(found->second)];
+    } else if(dimension == 0) {
+      const auto found = corner_length.find(domain.corner_index(index));
+      if(found != corner_length.end())
+        length = found->second;
     }
     if(field)
       length = (std::min)(length, field(p));

@@ -119,10 +119,47 @@ private:
     for(Local_vertex u : v)
       middle = middle + Vector3::of(s_.points[u]) * 0.25;
 
-    const Vector3 candidates[3] = {ideal, centroid, middle};
+    Vector3 candidates[4] = {ideal, centroid, middle, middle};
+    // The fourth: a pattern search from the best of the three, by the least dihedral angle of the star (a
+    // cavity across a thin slab, its faces on both sides, rarely has its best point at a centroid).
+    {
+      int start = 0;
+      double value = -std::numeric_limits<double>::infinity();
+      for(int i = 0; i < 3; ++i) {
+        const double q = signed_worst_with(bases, candidates[i]);
+        if(q > value) {
+          value = q;
+          start = i;
+        }
+      }
+      Vector3 at = candidates[start];
+      double step = 0;
+      for(int i = 0; i < 4; ++i)
+        for(int j = i + 1; j < 4; ++j)
+          step += (Vector3::of(s_.points[v[std::size_t(i)]]) - Vector3::of(s_.points[v[std::size_t(j)]])).length();
+      step *= 0.25 / 6.0;
+      for(int round = 0; round < 40 && step > 0; ++round) {
+        bool moved = false;
+        for(int axis = 0; axis < 3 && !moved; ++axis)
+          for(double sign : {1.0, -1.0}) {
+            const Vector3 q = at + Vector3{axis == 0 ? sign * step : 0.0, axis == 1 ? sign * step : 0.0,
+                                           axis == 2 ? sign * step : 0.0};
+            const double w = signed_worst_with(bases, q);
+            if(w > value) {
+              value = w;
+              at = q;
+              moved = true;
+              break;
+            }
+          }
+        if(!moved)
+          step *= 0.5;
+      }
+      candidates[3] = at;
+    }
     double best = before;
     int chosen = -1;
-    for(int i = 0; i < 3; ++i) {
+    for(int i = 0; i < 4; ++i) {
       const double q = worst_with(bases, candidates[i]);
       if(q > best && valid_with(bases, candidates[i])) {
         best = q;
@@ -158,6 +195,25 @@ private:
       worst = (std::min)(worst, min_dihedral_angle(Vector3::of(s_.points[base[0]]), Vector3::of(s_.points[base[1]]),
                                                    Vector3::of(s_.points[base[2]]), p));
     return worst;
+  }
+
+  // The least dihedral angle of the star of `p` over `bases` if all its tetrahedra are positive, else (below
+  // any angle) the least signed distance of `p` from the planes of the bases, over their size: a search can
+  // climb out of the points that do not see every base (in floating point: the exact test is valid_with()).
+  double signed_worst_with(const std::vector<std::array<Local_vertex, 3>>& bases, const Vector3& p) const
+  {
+    double least = std::numeric_limits<double>::infinity();
+    for(const auto& base : bases) {
+      const Vector3 a = Vector3::of(s_.points[base[0]]), b = Vector3::of(s_.points[base[1]]),
+                    c = Vector3::of(s_.points[base[2]]);
+      const Vector3 n = (b - a).cross(c - a);
+      const double area2 = n.length();
+      if(!(area2 > 0))
+        return -std::numeric_limits<double>::infinity();
+      const double size = ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0;
+      least = (std::min)(least, n.dot(p - a) / area2 / size);
+    }
+    return least > 0 ? worst_with(bases, p) : least;
   }
 
   // Every new tetrahedron positive by the exact predicate, none flat to the precision of its coordinates.

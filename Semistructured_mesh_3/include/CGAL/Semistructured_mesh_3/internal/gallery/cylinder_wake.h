@@ -6,8 +6,9 @@
 // aerodynamics, D = 1 in a far field 30 D by 20 D, as a 2D case modelled in
 // 3D (a slab 0.2 D thick whose two faces are one patch `sides`). It carries
 // its own sizing: 0.04 D on the cylinder graded at 1.1 up to the far field's
-// size, and a wake region of 0.07 D behind the cylinder up to x = 5 D (see the
-// user manual, "Sizing").
+// size, and a wake region behind the cylinder up to x = 5 D asking 0.06 D, so
+// that the wake's tetrahedra come out at 0.07 D at most (their edges are about
+// 12% longer than the size asked; see the user manual, "Sizing").
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_GALLERY_CYLINDER_WAKE_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_GALLERY_CYLINDER_WAKE_H
@@ -32,8 +33,8 @@ inline Gallery_case cylinder_wake_case()
   c.description = "The laminar circular cylinder of external flow (D = 1): x in [-upstream, downstream], y in "
                   "[-half_height, half_height], a slab z in [0, thickness] whose two faces are the patch sides; "
                   "only the cylinder is viscous (10 layers from 0.005 D, ratio 1.15). It carries its own sizing: "
-                  "0.04 D on the cylinder graded at 1.1 from it, a wake of 0.07 D up to x = 5 D, the far field's "
-                  "size elsewhere.";
+                  "0.04 D on the cylinder graded at 1.1 from it, a wake up to x = 5 D asking 0.06 D (its "
+                  "tetrahedra come out at 0.07 D), the far field's size elsewhere.";
   c.parameters = {{"radius", 0.5, 0.01, 10, "cylinder radius (D = 1)"},
                   {"upstream", 10, 1, 1000, "distance from the inlet to the cylinder axis"},
                   {"downstream", 20, 1, 1000, "distance from the cylinder axis to the outlet"},
@@ -48,7 +49,7 @@ inline Gallery_case cylinder_wake_case()
   c.growth_ratio = 1.15;
   c.grading_ratio = 1.1;
   c.grading_from = {"cylinder"};
-  c.refinements = {"wake:cylinder:1,0,0,4.5:0.07"};
+  c.refinements = {"wake:cylinder:1,0,0,4.5:0.06"};
   return c;
 }
 
