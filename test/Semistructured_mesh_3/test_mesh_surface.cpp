@@ -309,9 +309,10 @@ TEST(MeshSurface, EdgesAwayFromAFinePatchKeepTheirLength)
   ASSERT_GT(n_inlet, 0u);
   EXPECT_GT(outlet_border / double(n_outlet), 0.6 * 0.5);
   EXPECT_LT(inlet_border / double(n_inlet), 1.2 * 0.05);
-  // the four edges along x, 8 long, grade from 0.05 to 0.5: far fewer segments than 4 x 8 / 0.05
-  EXPECT_LT(along_x, 4u * 8u / 0.05 / 3);
-  EXPECT_GT(along_x, 4u * 8u / 0.5);
+  // the four edges along x, 8 long, grade from 0.05 at the inlet (Mesh_3 grows its balls slowly along a
+  // curve): under half the 4 x 8 / 0.05 segments of edges spaced at the finest length all along
+  EXPECT_LT(double(along_x), 4 * 8 / 0.05 / 2);
+  EXPECT_GT(double(along_x), 4 * 8 / 0.5);
 }
 
 TEST(MeshSurface, CurvatureToleranceRefinesCurvedSurfaces)
