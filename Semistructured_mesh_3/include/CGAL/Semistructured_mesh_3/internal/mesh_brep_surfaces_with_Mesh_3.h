@@ -31,8 +31,8 @@
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/refine_mesh_3.h>
 
-#include <functional>
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <map>
 #include <vector>
@@ -134,20 +134,30 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
       length = (std::min)(length, field(p));
     return length / std::sqrt(3.0);
   };
+  // Corners of Mesh_3 -> B-rep vertices (the same points: the polyline ends).
+  std::vector<std::pair<typename Domain::Corner_index, Point_3>> corners;
+  domain.get_corners(std::back_inserter(corners));
+  std::map<typename Domain::Corner_index, int> vertex_of_corner;
+  for(const auto& [index, point] : corners)
+    for(std::size_t i = 0; i < brep.number_of_vertices(); ++i)
+      if(brep.vertex(i).point == point)
+        vertex_of_corner[index] = int(i);
   // Mesh_3 asks the edge size at its corners too (dimension 0), and spaces the protecting balls of a curve
   // between the sizes at its two ends: a corner takes the finest length of the B-rep edges at it, not the
   // finest of the model, or every edge between two corners would be spaced at the model's finest length.
-  std::vector<std::pair<typename Domain::Corner_index, Point_3>> corner_points;
-  domain.get_corners(std::back_inserter(corner_points));
   std::map<typename Domain::Corner_index, double> corner_length;
-  for(const auto& [index, point] : corner_points) {
+  for(const auto& [index, point] : corners) {
     double length = std::numeric_limits<double>::infinity();
-    for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
-      const auto& points = brep.edge(e).points;
-      if(points.front() == point || points.back() == point ||
-         (brep.edge(e).closed && std::find(points.begin(), points.end(), point) != points.end()))
+    const auto vertex = vertex_of_corner.find(index);
+    if(vertex != vertex_of_corner.end())
+      for(std::size_t e : brep.vertex(std::size_t(vertex->second)).edges)
         length = (std::min)(length, edge_lengths[e]);
-    }
+    else // a corner Mesh_3 put on a loop
+      for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
+        const auto& points = brep.edge(e).points;
+        if(brep.edge(e).closed && std::find(points.begin(), points.end(), point) != points.end())
+          length = (std::min)(length, edge_lengths[e]);
+      }
     if(length < std::numeric_limits<double>::infinity())
       corner_length[index] = length;
   }
@@ -198,14 +208,6 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
   // mesh_surface() then runs Mesh_3 again with such sheets in `seed_anyway`.
   // See the user manual, "B-rep and surface meshing", section "Every sheet
   // is meshed".
-  // Corners of Mesh_3 -> B-rep vertices (the same points: the polyline ends).
-  std::vector<std::pair<typename Domain::Corner_index, Point_3>> corners;
-  domain.get_corners(std::back_inserter(corners));
-  std::map<typename Domain::Corner_index, int> vertex_of_corner;
-  for(const auto& [index, point] : corners)
-    for(std::size_t i = 0; i < brep.number_of_vertices(); ++i)
-      if(brep.vertex(i).point == point)
-        vertex_of_corner[index] = int(i);
   // The B-rep edge nearest to `p` (a Mesh_3 corner that is no B-rep vertex lies on a loop).
   const auto nearest_edge = [&](const Point_3& p) {
     int nearest = -1;
