@@ -11,7 +11,7 @@ packages=(
   gmsh python3-gmsh python3-meshio python3-numpy openfoam tetgen
 )
 if [ "${1:-}" = "--minimal" ]; then
-  packages=(build-essential cmake ccache libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev)
+  packages=(build-essential cmake ccache pkg-config libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev)
 fi
 
 missing=()

@@ -5,6 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install_dependencies.sh
 scripts/build.sh Release
-(cd build/release && ctest --output-on-failure -j "$(nproc)" --timeout 900)
+(cd build/release && ctest --output-on-failure --no-tests=error -j "$(nproc)" --timeout 900)
 scripts/build.sh Sanitize
-(cd build/sanitize && ctest --output-on-failure -j "$(nproc)" --timeout 900)
+(cd build/sanitize && ctest --output-on-failure --no-tests=error -j "$(nproc)" --timeout 900)

@@ -1,6 +1,12 @@
 # Tests of Semistructured_mesh_3 (GoogleTest, run by ctest).
 # One executable per file; keep them few: CGAL templates compile slowly.
-find_package(GTest REQUIRED)
+# Without GoogleTest (scripts/run_demo.sh installs only what the mesher needs)
+# the tests are left out and said so; scripts/run_tests.sh installs it.
+find_package(GTest QUIET)
+if(NOT GTest_FOUND)
+  message(STATUS "GoogleTest not found (Debian: libgtest-dev): the tests are not built")
+  return()
+endif()
 include(GoogleTest)
 
 # Outside tools the tests use to read our files back (found, or the test skips).

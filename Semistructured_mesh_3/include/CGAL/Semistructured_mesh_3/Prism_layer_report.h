@@ -89,6 +89,14 @@ struct Patch_layer_report
   /// The centroid of the wall face whose column is the thinnest for what was
   /// asked (the least `thickness_of_requested`).
   std::array<double, 3> thinnest_column{{0, 0, 0}};
+  /// The worst place of the patch: the wall face whose column keeps the
+  /// fewest of its prisms (the thinnest for what was asked among those), its
+  /// centroid, the prisms it keeps and why it lost the first one it lost
+  /// (`Column_coverage::reason`; -1 when it keeps them all).
+  std::array<double, 3> worst_column{{0, 0, 0}};
+  int worst_column_prisms = -1; ///< the prisms kept by that column (-1: the patch has no wall face)
+  int worst_column_inflated = 0; ///< the prisms it was inflated with
+  int worst_column_reason = -1;  ///< a `Prism_removal_reason`, or -1
   /// The least dihedral angle (degrees) of the tetrahedra of the admissible splits of the kept cells.
   double min_split_dihedral_angle = 180;
   double max_prism_twist_angle = 0; ///< degrees, over the kept prisms
@@ -124,6 +132,27 @@ struct Patch_layer_report
 /// (`Layer_stack::surface_face_of_column`) are part of the interior front and
 /// of the final boundary, but not of `stack.mesh` (a face on no cell would be
 /// an orphan face there, and its vertices may be used by no cell).
+/// \ingroup PkgSemistructuredMesh3Layers
+/// The name of a `Column_coverage::reason`: "none" for -1, else `to_string()` of the reason.
+inline const char* column_loss_name(int reason)
+{
+  if(reason < 0 || std::size_t(reason) >= number_of_prism_removal_reasons)
+    return "none";
+  return to_string(Prism_removal_reason(reason));
+}
+
+/// \ingroup PkgSemistructuredMesh3Layers
+/// What one wall face (one column) kept.
+struct Column_coverage
+{
+  int prisms_inflated = 0; ///< the prisms the column was inflated with
+  int prisms_kept = 0;     ///< of those, the prisms left whole (the column's lowest layers)
+  /// Why the column lost the lowest prism it lost, as a `Prism_removal_reason`
+  /// (a collapsed cell above its prisms counts as `stepped_front`); -1 when
+  /// it keeps every cell it was inflated with.
+  int reason = -1;
+};
+
 struct Prism_layer_report
 {
   int number_of_layers = 0;
@@ -148,6 +177,8 @@ struct Prism_layer_report
   std::vector<std::int64_t> new_vertex_index;
   /// The columns (indices into `Layer_stack::surface_face_of_column`) left with no cell.
   std::vector<std::size_t> removed_columns;
+  /// Per column (indices into `Layer_stack::surface_face_of_column`): what its wall face kept.
+  std::vector<Column_coverage> columns;
 
   /// The sums over the patches (`patch == -1`, `name == "all"`).
   Patch_layer_report total() const
@@ -169,6 +200,13 @@ struct Prism_layer_report
       if(p.thickness_of_requested.count > 0 &&
          (t.thickness_of_requested.count == 0 || p.thickness_of_requested.min < t.thickness_of_requested.min))
         t.thinnest_column = p.thinnest_column;
+      if(p.worst_column_prisms >= 0 &&
+         (t.worst_column_prisms < 0 || p.worst_column_prisms < t.worst_column_prisms)) {
+        t.worst_column = p.worst_column;
+        t.worst_column_prisms = p.worst_column_prisms;
+        t.worst_column_inflated = p.worst_column_inflated;
+        t.worst_column_reason = p.worst_column_reason;
+      }
       t.thickness_of_requested.merge(p.thickness_of_requested);
       t.min_split_dihedral_angle = (std::min)(t.min_split_dihedral_angle, p.min_split_dihedral_angle);
       t.max_prism_twist_angle = (std::max)(t.max_prism_twist_angle, p.max_prism_twist_angle);
@@ -216,6 +254,18 @@ inline void print_report(std::ostream& out, const Prism_layer_report& report)
     thinnest.add({p.name, internal::format_min(p.thickness_of_requested), at.str()});
   }
   thinnest.print(out);
+  out << "Worst place (the wall face keeping the fewest of its prisms)\n";
+  internal::Text_table worst({"patch", "prisms kept", "at", "first loss"});
+  for(const Patch_layer_report& p : report.patches) {
+    if(p.worst_column_prisms < 0)
+      continue;
+    std::ostringstream at;
+    at << "(" << format_number(p.worst_column[0]) << ", " << format_number(p.worst_column[1]) << ", "
+       << format_number(p.worst_column[2]) << ")";
+    worst.add({p.name, std::to_string(p.worst_column_prisms) + " of " + std::to_string(p.worst_column_inflated),
+               at.str(), column_loss_name(p.worst_column_reason)});
+  }
+  worst.print(out);
   out << "Prisms removed, by reason\n";
   std::vector<std::string> header{"patch"};
   for(std::size_t r = 0; r < number_of_prism_removal_reasons; ++r)

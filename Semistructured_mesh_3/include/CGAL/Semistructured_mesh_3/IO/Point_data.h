@@ -2,8 +2,9 @@
 // This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Point_data: a named per-vertex array (scalars or vectors) that a writer
-// stores next to the mesh, e.g. the layer normals for viewing in ParaView.
+// Point_data and Cell_data: named per-vertex and per-cell arrays (scalars or
+// vectors) that a writer stores next to the mesh, e.g. the layer normals or
+// what each wall face kept, for viewing in ParaView.
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_IO_POINT_DATA_H
 #define CGAL_SEMISTRUCTURED_MESH_3_IO_POINT_DATA_H
@@ -24,6 +25,19 @@ struct Point_data
   std::string name;             ///< the array name shown by the viewer
   int number_of_components = 1; ///< 1 for a scalar, 3 for a vector, ...
   std::vector<double> values;   ///< vertex-major values
+};
+
+/// \ingroup PkgSemistructuredMesh3IO
+/// A per-cell data array: `values` holds `number_of_components` numbers per
+/// element, in the order the writers list the elements: `mesh.tetrahedra()`,
+/// `mesh.pyramids()`, `mesh.prisms()`, then the boundary faces
+/// `mesh.boundary_triangles()`, `mesh.boundary_quadrilaterals()`; so its size
+/// is `number_of_components * (mesh.number_of_cells() + mesh.number_of_boundary_faces())`.
+struct Cell_data
+{
+  std::string name;             ///< the array name shown by the viewer
+  int number_of_components = 1; ///< 1 for a scalar, 3 for a vector, ...
+  std::vector<double> values;   ///< element-major values
 };
 
 } // namespace IO

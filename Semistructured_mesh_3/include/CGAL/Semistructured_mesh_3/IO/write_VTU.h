@@ -30,17 +30,19 @@ namespace IO {
 /// `layer` (-1 on faces) and `dimension` (3 or 2). The patch names are stored
 /// as FieldData: one single-value integer array per patch, named after the
 /// patch and holding its id. Each entry of `point_data` becomes a PointData
-/// array. Prisms are reordered to VTK's wedge order (bottom triangle clockwise
+/// array, each entry of `cell_data` a CellData array after the four above. Prisms are reordered to VTK's wedge order (bottom triangle clockwise
 /// seen from the top); tetrahedra, pyramids and faces are copied unchanged.
 /// Coordinates are printed so that they read back exactly.
 ///
 /// \throws Input_error if an element uses a missing vertex or patch, a point
-/// is not finite, a point data array has the wrong size or a non-finite value,
+/// is not finite, a point or cell data array has the wrong size or a
+/// non-finite value, or a cell data array takes the name of one written always,
 /// or the stream fails.
 template <class GT>
-void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vector<Point_data>& point_data = {})
+void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vector<Point_data>& point_data = {},
+               const std::vector<Cell_data>& cell_data = {})
 {
-  internal::write_VTU(os, mesh, point_data);
+  internal::write_VTU(os, mesh, point_data, cell_data);
   internal::check_stream(os, "write_VTU", "the output stream");
 }
 
@@ -49,9 +51,10 @@ void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vecto
 /// \throws Input_error naming the file if it cannot be opened or written.
 template <class GT>
 void write_VTU(const std::string& filename, const Hybrid_mesh_3<GT>& mesh,
-               const std::vector<Point_data>& point_data = {})
+               const std::vector<Point_data>& point_data = {}, const std::vector<Cell_data>& cell_data = {})
 {
-  internal::write_to_file(filename, "write_VTU", [&](std::ostream& os) { internal::write_VTU(os, mesh, point_data); });
+  internal::write_to_file(filename, "write_VTU",
+                          [&](std::ostream& os) { internal::write_VTU(os, mesh, point_data, cell_data); });
 }
 
 } // namespace IO

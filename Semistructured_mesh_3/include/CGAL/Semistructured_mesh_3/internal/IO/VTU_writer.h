@@ -58,32 +58,62 @@ inline std::string xml_escaped(const std::string& text)
   return out;
 }
 
-inline void check_point_data(const std::vector<Point_data>& point_data, std::size_t number_of_vertices)
+/// Checks named arrays (Point_data or Cell_data) of `count` entries each: `what` is "point" or "cell",
+/// `entry` "vertex" or "cell".
+template <class Data>
+void check_data_arrays(const std::vector<Data>& arrays, std::size_t count, const char* what, const char* entry)
 {
-  for(const Point_data& data : point_data) {
+  for(const Data& data : arrays) {
     if(data.name.empty())
-      throw Input_error("write_VTU: a point data array has an empty name");
+      throw Input_error(std::string("write_VTU: a ") + what + " data array has an empty name");
     if(data.number_of_components < 1)
-      throw Input_error("write_VTU: point data '" + data.name + "' has " + std::to_string(data.number_of_components) +
-                        " components (at least 1 needed)");
-    if(data.values.size() != std::size_t(data.number_of_components) * number_of_vertices)
-      throw Input_error("write_VTU: point data '" + data.name + "' holds " + std::to_string(data.values.size()) +
-                        " values, expected " + std::to_string(data.number_of_components) + " per vertex x " +
-                        std::to_string(number_of_vertices) + " vertices");
+      throw Input_error(std::string("write_VTU: ") + what + " data '" + data.name + "' has " +
+                        std::to_string(data.number_of_components) + " components (at least 1 needed)");
+    if(data.values.size() != std::size_t(data.number_of_components) * count)
+      throw Input_error(std::string("write_VTU: ") + what + " data '" + data.name + "' holds " +
+                        std::to_string(data.values.size()) + " values, expected " +
+                        std::to_string(data.number_of_components) + " per " + entry + " x " + std::to_string(count) +
+                        " " + entry + (std::string(entry) == "vertex" ? "ices" : "s"));
     for(std::size_t i = 0; i < data.values.size(); ++i)
       if(!std::isfinite(data.values[i]))
-        throw Input_error("write_VTU: point data '" + data.name + "' has a non-finite value at vertex " +
-                          std::to_string(i / std::size_t(data.number_of_components)));
+        throw Input_error(std::string("write_VTU: ") + what + " data '" + data.name + "' has a non-finite value at " +
+                          entry + " " + std::to_string(i / std::size_t(data.number_of_components)));
   }
 }
 
+inline void check_point_data(const std::vector<Point_data>& point_data, std::size_t number_of_vertices)
+{
+  check_data_arrays(point_data, number_of_vertices, "point", "vertex");
+}
+
+/// One Float64 DataArray of `data.number_of_components` per entry, `count` entries.
+template <class Data>
+void write_data_array(Text_writer& out, const Data& data, std::size_t count)
+{
+  out << "        <DataArray type=\"Float64\" Name=\"" << xml_escaped(data.name) << "\" NumberOfComponents=\""
+      << data.number_of_components << "\" format=\"ascii\">\n";
+  for(std::size_t e = 0; e < count; ++e) {
+    out << "         ";
+    for(int c = 0; c < data.number_of_components; ++c)
+      out << ' ' << data.values[e * std::size_t(data.number_of_components) + std::size_t(c)];
+    out << '\n';
+  }
+  out << "        </DataArray>\n";
+}
+
 template <class GT>
-void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vector<Point_data>& point_data)
+void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vector<Point_data>& point_data,
+               const std::vector<Cell_data>& cell_data = {})
 {
   check_mesh_for_writing(mesh, "write_VTU");
   check_point_data(point_data, mesh.number_of_vertices());
-
   const std::size_t number_of_cells = mesh.number_of_cells() + mesh.number_of_boundary_faces();
+  check_data_arrays(cell_data, number_of_cells, "cell", "cell");
+  for(const Cell_data& data : cell_data)
+    for(const char* taken : {"patch", "region", "layer", "dimension"})
+      if(data.name == taken)
+        throw Input_error("write_VTU: cell data '" + data.name + "' takes the name of an array written always");
+
   Text_writer out(os);
   out << "<?xml version=\"1.0\"?>\n";
   // The patch names once more for a reader of the raw file.
@@ -109,17 +139,8 @@ void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vecto
 
   if(!point_data.empty()) {
     out << "      <PointData>\n";
-    for(const Point_data& data : point_data) {
-      out << "        <DataArray type=\"Float64\" Name=\"" << xml_escaped(data.name) << "\" NumberOfComponents=\""
-          << data.number_of_components << "\" format=\"ascii\">\n";
-      for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v) {
-        out << "         ";
-        for(int c = 0; c < data.number_of_components; ++c)
-          out << ' ' << data.values[v * std::size_t(data.number_of_components) + std::size_t(c)];
-        out << '\n';
-      }
-      out << "        </DataArray>\n";
-    }
+    for(const Point_data& data : point_data)
+      write_data_array(out, data, mesh.number_of_vertices());
     out << "      </PointData>\n";
   }
 
@@ -150,6 +171,8 @@ void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vecto
       "layer", [](const auto& c) { return std::int32_t(c.layer); }, [](const auto&) { return std::int32_t(-1); });
   write_cell_array(
       "dimension", [](const auto&) { return std::int32_t(3); }, [](const auto&) { return std::int32_t(2); });
+  for(const Cell_data& data : cell_data)
+    write_data_array(out, data, number_of_cells);
   out << "      </CellData>\n";
 
   out << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";

@@ -54,7 +54,10 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
   const int top = stack.number_of_layers;
   const std::vector<int>& height = *numbering.height;
   std::map<Patch_id, Patch_layer_report> by_patch;
+  report.columns.assign(columns.size(), Column_coverage());
+  std::map<Patch_id, double> worst_of_requested; // the thickness fraction of each patch's worst column
   for(std::size_t c = 0; c < columns.size(); ++c) {
+    Column_coverage& coverage = report.columns[c];
     Patch_layer_report& p = by_patch[column_patch[c]];
     p.patch = column_patch[c];
     p.name = surface.patch_names()[std::size_t(column_patch[c])];
@@ -67,14 +70,19 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
     // the column was inflated with prisms up to its lowest node, collapsed cells above (per-patch counts)
     const int inflated_prisms = (std::min)({inflated_height[node[0]], inflated_height[node[1]], inflated_height[node[2]]});
     p.prisms_inflated += std::size_t(inflated_prisms);
+    coverage.prisms_inflated = inflated_prisms;
+    bool whole = true; // the prisms below layer k are all kept
     for(int k = 1; k <= top; ++k) {
       int standing = 0;
       for(std::size_t v : node)
         standing += height[v] >= k ? 1 : 0;
       if(standing == 3) {
         ++p.prisms_kept;
+        if(whole && k <= inflated_prisms)
+          ++coverage.prisms_kept;
         continue;
       }
+      whole = false;
       if(standing == 2)
         ++p.pyramids;
       else if(standing == 1)
@@ -89,10 +97,15 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
       else if(history.ring_layer[c] <= k)
         reason = Prism_removal_reason::neighbour_rings;
       ++p.prisms_removed[std::size_t(reason)];
+      if(coverage.reason < 0)
+        coverage.reason = int(reason);
     }
     if(height[node[0]] == inflated_height[node[0]] && height[node[1]] == inflated_height[node[1]] &&
-       height[node[2]] == inflated_height[node[2]])
+       height[node[2]] == inflated_height[node[2]]) {
       ++p.faces_with_all_layers;
+      coverage.reason = -1;
+    } else if(coverage.reason < 0)
+      coverage.reason = int(Prism_removal_reason::stepped_front); // only collapsed cells above its prisms went
     if(region.column_has_cells[c])
       ++p.faces_with_some_layer;
     else
@@ -116,6 +129,15 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
     if(p.thickness_of_requested.count == 0 || of_requested < p.thickness_of_requested.min)
       p.thinnest_column = centroid;
     p.thickness_of_requested.add(of_requested);
+    // the worst place: the fewest prisms kept, the thinnest of those
+    if(p.worst_column_prisms < 0 || coverage.prisms_kept < p.worst_column_prisms ||
+       (coverage.prisms_kept == p.worst_column_prisms && of_requested < worst_of_requested[column_patch[c]])) {
+      p.worst_column = centroid;
+      p.worst_column_prisms = coverage.prisms_kept;
+      p.worst_column_inflated = coverage.prisms_inflated;
+      p.worst_column_reason = coverage.reason;
+      worst_of_requested[column_patch[c]] = of_requested;
+    }
   }
   for(const Layer_cell& cell : cells) {
     Patch_layer_report& p = by_patch[column_patch[cell.column]];
