@@ -427,6 +427,41 @@ TEST(Writers, RefuseBrokenMeshesAndUnstorableNames)
   EXPECT_NE(input_error_of([&] { SIO::write_VTU(os, mesh, {short_data}); }).find("'normal'"), std::string::npos);
   SIO::Point_data no_components{"height", 0, {}};
   EXPECT_NE(input_error_of([&] { SIO::write_VTU(os, mesh, {no_components}); }).find("'height'"), std::string::npos);
+  // cell data: one value per cell and boundary face, finite, not under a name the writer uses
+  const std::size_t elements = mesh.number_of_cells() + mesh.number_of_boundary_faces();
+  SIO::Cell_data short_cells{"coverage", 1, std::vector<double>(elements - 1, 1.0)};
+  EXPECT_NE(input_error_of([&] { SIO::write_VTU(os, mesh, {}, {short_cells}); }).find("'coverage'"),
+            std::string::npos);
+  SIO::Cell_data nan_cells{"coverage", 1, std::vector<double>(elements, 1.0)};
+  nan_cells.values[2] = std::nan("");
+  EXPECT_NE(input_error_of([&] { SIO::write_VTU(os, mesh, {}, {nan_cells}); }).find("cell 2"), std::string::npos);
+  SIO::Cell_data taken{"patch", 1, std::vector<double>(elements, 1.0)};
+  EXPECT_NE(input_error_of([&] { SIO::write_VTU(os, mesh, {}, {taken}); }).find("'patch'"), std::string::npos);
+}
+
+TEST(Writers, VtuCellDataFollowsTheCellOrder)
+{
+  const Mesh mesh = make_mixed_mesh();
+  // each element's value: its rank in the writer's order (cells by type, then the faces)
+  const std::size_t elements = mesh.number_of_cells() + mesh.number_of_boundary_faces();
+  SIO::Cell_data rank{"rank", 1, {}};
+  for(std::size_t e = 0; e < elements; ++e)
+    rank.values.push_back(double(e));
+  std::ostringstream os;
+  SIO::write_VTU(os, mesh, {}, {rank});
+  const std::string text = os.str();
+  const std::size_t at = text.find("Name=\"rank\"");
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_LT(at, text.find("</CellData>"));
+  std::istringstream values(text.substr(text.find('>', at) + 1));
+  for(std::size_t e = 0; e < elements; ++e) {
+    double v = -1;
+    values >> v;
+    EXPECT_EQ(v, double(e));
+  }
+  std::string end;
+  values >> end;
+  EXPECT_EQ(end.substr(0, 12), "</DataArray>");
 }
 
 TEST(Writers, StreamFailureIsAnInputError)

@@ -166,6 +166,27 @@ void expect_report_adds_up(const Result& r, const std::string& label)
   EXPECT_GE(total.thickness_fraction.min, 0) << label;
   EXPECT_LE(total.thickness_fraction.max, 1 + 1e-12) << label;
   EXPECT_GE(r.report.number_of_rounds, 1) << label;
+  // per wall face: the prisms kept add up to the total, a reason exactly where one was lost, and the worst
+  // place keeps the fewest
+  ASSERT_EQ(r.report.columns.size(), total.wall_faces) << label;
+  std::size_t whole = 0, complete = 0;
+  int fewest = layers + 1;
+  for(const SSM::Column_coverage& c : r.report.columns) {
+    EXPECT_LE(c.prisms_kept, c.prisms_inflated) << label;
+    EXPECT_EQ(c.prisms_inflated, layers) << label;
+    EXPECT_GE(c.reason, -1) << label;
+    EXPECT_LT(c.reason, int(SSM::number_of_prism_removal_reasons)) << label;
+    if(c.prisms_kept < c.prisms_inflated) {
+      EXPECT_GE(c.reason, 0) << label << ": a column lost a prism for no reason";
+    }
+    whole += std::size_t(c.prisms_kept);
+    complete += c.reason < 0;
+    fewest = (std::min)(fewest, c.prisms_kept);
+  }
+  EXPECT_EQ(whole, total.prisms_kept) << label;
+  EXPECT_EQ(complete, total.faces_with_all_layers) << label;
+  EXPECT_EQ(total.worst_column_prisms, fewest) << label;
+  EXPECT_EQ(total.worst_column_reason < 0, fewest == layers) << label;
 }
 
 void print(const Result& r, const std::string& label)
@@ -211,8 +232,9 @@ TEST(RemoveInvalidPrisms, ValidLayersAreKeptWhole)
   EXPECT_EQ(total.removed(SSM::Prism_removal_reason::invalid_volume), 0u);
   EXPECT_EQ(total.removed(SSM::Prism_removal_reason::crossing_cell), 0u);
   EXPECT_EQ(total.removed(SSM::Prism_removal_reason::crossing_boundary), 0u);
-  if(total.total_removed() > 0)
+  if(total.total_removed() > 0) {
     EXPECT_GT(total.removed(SSM::Prism_removal_reason::quality), 0u);
+  }
   EXPECT_GT(total.full_coverage(), 95.0);
 }
 

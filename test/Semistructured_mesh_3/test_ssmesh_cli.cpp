@@ -6,11 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 namespace SSM = CGAL::Semistructured_mesh_3;
 
@@ -39,6 +44,33 @@ Cli_run ssmesh(const std::string& arguments)
 std::string output_file(const std::string& name) { return std::string(SSM3_TEST_OUTPUT_DIR) + "/cli_" + name; }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+/// The numbers of the DataArray named `name` in a VTU file's text (empty if there is none).
+std::vector<double> vtu_array(const std::string& text, const std::string& name)
+{
+  std::vector<double> values;
+  const std::size_t at = text.find("Name=\"" + name + "\"");
+  if(at == std::string::npos)
+    return values;
+  const std::size_t begin = text.find('>', at) + 1, end = text.find("</DataArray>", begin);
+  std::istringstream numbers(text.substr(begin, end - begin));
+  for(double v; numbers >> v;)
+    values.push_back(v);
+  return values;
+}
+
+/// The whitespace-separated words of the line of `text` that starts with `start`.
+std::vector<std::string> line_words(const std::string& text, const std::string& start)
+{
+  std::vector<std::string> words;
+  const std::size_t at = text.find("\n" + start);
+  if(at == std::string::npos)
+    return words;
+  std::istringstream line(text.substr(at + 1, text.find('\n', at + 1) - at - 1));
+  for(std::string w; line >> w;)
+    words.push_back(w);
+  return words;
+}
 
 } // namespace
 
@@ -165,6 +197,78 @@ TEST(SsmeshCli, MeshRunsTheWholePipelineOnAGalleryCase)
   ASSERT_EQ(tets.exit_code, 0) << tets.output;
   EXPECT_TRUE(SSM::IO::read_gmsh(output_file("tets.msh")).prisms().empty());
   EXPECT_FALSE(contains(tets.output, "Prisms removed")) << "a mesh with no layers has no layer report";
+}
+
+TEST(SsmeshCli, StopAfterLayersWritesWhatEachWallFaceKept)
+{
+  // the vane's sharp trailing edge costs layers: faces with all, some and none of their prisms
+  const std::string file = output_file("vane_layers.vtu");
+  std::remove(file.c_str());
+  const Cli_run run = ssmesh("mesh gallery:turbine_vane --stop-after layers -o " + file);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream in(file);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<double> kept = vtu_array(text, "wall_prisms_kept"), coverage = vtu_array(text, "wall_coverage"),
+                            loss = vtu_array(text, "first_loss"), patch = vtu_array(text, "patch"),
+                            dimension = vtu_array(text, "dimension");
+  ASSERT_FALSE(kept.empty()) << "no cell data wall_prisms_kept in " << file;
+  ASSERT_EQ(kept.size(), dimension.size());
+  ASSERT_EQ(coverage.size(), dimension.size());
+  ASSERT_EQ(loss.size(), dimension.size());
+  ASSERT_EQ(patch.size(), dimension.size());
+  // the patch ids of the viscous patches, from the FieldData
+  std::map<int, std::string> viscous;
+  for(const std::string name : {"vane", "hub", "shroud"}) {
+    const std::vector<double> id = vtu_array(text, name);
+    ASSERT_EQ(id.size(), 1u) << name;
+    viscous[int(id[0])] = name;
+  }
+  std::size_t walls = 0, full = 0;
+  std::map<std::string, double> fewest;
+  for(std::size_t i = 0; i < dimension.size(); ++i) {
+    if(dimension[i] != 2)
+      continue;
+    const auto it = viscous.find(int(patch[i]));
+    if(it == viscous.end()) {
+      // a face of a patch the layers slide on, or a top face: no wall data
+      EXPECT_EQ(coverage[i], -1) << "face " << i << " on patch " << patch[i];
+      continue;
+    }
+    ++walls;
+    EXPECT_GE(coverage[i], 0) << "wall face " << i;
+    EXPECT_LE(coverage[i], 1) << "wall face " << i;
+    EXPECT_EQ(loss[i] == -1, coverage[i] == 1) << "wall face " << i << ": a reason exactly where a prism was lost";
+    EXPECT_GE(loss[i], -1);
+    EXPECT_LE(loss[i], 6);
+    full += coverage[i] == 1;
+    fewest[it->second] = fewest.count(it->second) ? std::min(fewest[it->second], kept[i]) : kept[i];
+  }
+  // the file has every wall face, the bare ones too, and the report's coverage
+  const std::vector<std::string> all = line_words(run.output, "  all ");
+  ASSERT_GE(all.size(), 8u) << run.output;
+  EXPECT_EQ(std::to_string(walls), all[2]) << run.output;
+  EXPECT_NEAR(100.0 * double(full) / double(walls), std::stod(all[7]), 0.051) << run.output;
+  EXPECT_LT(full, walls) << "turbine_vane is expected to lose layers at its trailing edge";
+  // the worst place of each patch keeps the fewest prisms of its wall faces
+  ASSERT_TRUE(contains(run.output, "Worst place")) << run.output;
+  const std::string worst = run.output.substr(run.output.find("Worst place"));
+  for(const auto& entry : fewest) {
+    const std::vector<std::string> row = line_words(worst, "  " + entry.first + " ");
+    ASSERT_GE(row.size(), 4u) << worst;
+    EXPECT_EQ(row[1], std::to_string(int(entry.second))) << worst;
+  }
+  // the whole job: the summary names the worst place and the coverage of each patch
+  const Cli_run mesh = ssmesh("mesh gallery:turbine_vane -o " + output_file("vane.vtu"));
+  ASSERT_EQ(mesh.exit_code, 0) << mesh.output;
+  const std::vector<std::string> place = line_words(mesh.output, "  worst place ");
+  ASSERT_FALSE(place.empty()) << mesh.output;
+  EXPECT_TRUE(contains(mesh.output, "prisms kept, first lost to ")) << mesh.output;
+  const std::size_t walls_row = mesh.output.find("\n  wall faces ");
+  ASSERT_NE(walls_row, std::string::npos) << mesh.output;
+  EXPECT_TRUE(contains(mesh.output.substr(walls_row, mesh.output.find('\n', walls_row + 1) - walls_row),
+                       " vane ")) << mesh.output;
+  EXPECT_TRUE(contains(mesh.output.substr(walls_row, mesh.output.find('\n', walls_row + 1) - walls_row),
+                       "% all layers, ")) << mesh.output;
 }
 
 TEST(SsmeshCli, MeshNamesBadOptionsWithExitCodeTwo)

@@ -24,6 +24,7 @@
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -306,8 +307,20 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
     std::string walls;
     for(const auto& p : result.layers.patches)
       walls += (walls.empty() ? "" : ", ") + p.name + " " + std::to_string(p.wall_faces) + " (" +
+               fixed(p.full_coverage(), 1) + "% all layers, " +
                std::to_string(p.wall_faces - p.faces_with_some_layer) + " bare)";
     row("wall faces", walls);
+    // the worst place: the wall face keeping the fewest of its prisms, and why it lost the first
+    if(cells.worst_column_prisms >= 0 && cells.worst_column_prisms < cells.worst_column_inflated) {
+      std::string patch;
+      for(const auto& p : result.layers.patches)
+        if(p.worst_column == cells.worst_column && p.worst_column_prisms == cells.worst_column_prisms)
+          patch = p.name;
+      row("worst place", patch + " at (" + fixed(cells.worst_column[0], 4) + ", " + fixed(cells.worst_column[1], 4) +
+                           ", " + fixed(cells.worst_column[2], 4) + "): " + std::to_string(cells.worst_column_prisms) +
+                           " of " + std::to_string(cells.worst_column_inflated) + " prisms kept, first lost to " +
+                           SSM::column_loss_name(cells.worst_column_reason));
+    }
     row("prism checks", std::to_string(cells.prisms_kept) + " of " + std::to_string(cells.prisms_inflated) +
                           " prisms kept, " + std::to_string(cells.pyramids) + " pyramids and " +
                           std::to_string(cells.tetrahedra) + " tetrahedra from collapses, " +
@@ -395,8 +408,82 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
     normals.values.insert(normals.values.end(), {normal.x(), normal.y(), normal.z()});
     thickness.values.push_back(stack.thickness[node]);
   }
-  SSM::IO::write_VTU(output, stack.mesh, {normals, thickness});
-  std::cout << "wrote " << output << "\n";
+  // cell data: what each wall face kept (its face and the cells of its column), bare wall faces included
+  CGAL::Hybrid_mesh_3<K> mesh = stack.mesh;
+  const auto& surface = surface_mesh.mesh();
+  std::vector<std::int64_t> vertex_of_node(n, -1);
+  for(std::size_t node = 0; node < n; ++node)
+    vertex_of_node[node] = layer_report.new_vertex_index[node];
+  std::map<std::array<std::int64_t, 3>, std::size_t> column_of_wall; // sorted vertices of a wall face
+  std::vector<bool> bare(stack.surface_face_of_column.size(), false);
+  for(std::size_t c : layer_report.removed_columns)
+    bare[c] = true;
+  for(std::size_t c = 0; c < stack.surface_face_of_column.size(); ++c) {
+    const auto f = SSM::Classified_surface_mesh<K>::face_descriptor(
+      SSM::Classified_surface_mesh<K>::Mesh::size_type(stack.surface_face_of_column[c]));
+    std::array<std::int64_t, 3> wall;
+    std::size_t i = 0;
+    for(auto v : CGAL::vertices_around_face(surface.halfedge(f), surface)) {
+      const std::size_t node = std::size_t(stack.node_of_surface_vertex[std::size_t(v)]);
+      if(vertex_of_node[node] < 0) { // a node of bare columns only: put back for its wall faces
+        vertex_of_node[node] = std::int64_t(mesh.add_vertex(surface.point(v)));
+        normals.values.insert(normals.values.end(), {0., 0., 0.});
+        thickness.values.push_back(0);
+      }
+      wall[i++] = vertex_of_node[node];
+    }
+    if(bare[c])
+      mesh.add_boundary_triangle(SSM::Vertex_index(wall[0]), SSM::Vertex_index(wall[1]), SSM::Vertex_index(wall[2]),
+                                 surface_mesh.patch(f));
+    std::sort(wall.begin(), wall.end());
+    column_of_wall[wall] = c;
+  }
+  // a layer cell's column: the wall face of its nodes (the vertices at layer 0 of the nodes of its vertices)
+  std::vector<std::int64_t> wall_vertex(mesh.number_of_vertices(), -1);
+  for(std::size_t v = 0; v < layer_report.new_vertex_index.size(); ++v)
+    if(layer_report.new_vertex_index[v] >= 0)
+      wall_vertex[std::size_t(layer_report.new_vertex_index[v])] = vertex_of_node[v % n];
+  for(std::size_t node = 0; node < n; ++node)
+    wall_vertex[std::size_t(vertex_of_node[node])] = vertex_of_node[node];
+  SSM::IO::Cell_data kept{"wall_prisms_kept", 1, {}}, fraction{"wall_coverage", 1, {}}, loss{"first_loss", 1, {}};
+  auto add = [&](const auto& vertices) {
+    std::array<std::int64_t, 3> wall{{-1, -1, -1}};
+    std::size_t count = 0;
+    for(SSM::Vertex_index v : vertices) {
+      const std::int64_t w = wall_vertex[std::size_t(v)];
+      if(count < 3 && std::find(wall.begin(), wall.begin() + std::ptrdiff_t(count), w) == wall.begin() + std::ptrdiff_t(count))
+        wall[count++] = w;
+    }
+    std::sort(wall.begin(), wall.end());
+    const auto it = column_of_wall.find(wall);
+    if(count != 3 || it == column_of_wall.end() || layer_report.columns.empty()) {
+      kept.values.push_back(-1), fraction.values.push_back(-1), loss.values.push_back(-1);
+      return;
+    }
+    const SSM::Column_coverage& column = layer_report.columns[it->second];
+    kept.values.push_back(column.prisms_kept);
+    fraction.values.push_back(column.prisms_inflated > 0 ? double(column.prisms_kept) / column.prisms_inflated : 1.0);
+    loss.values.push_back(column.reason);
+  };
+  for(const auto& t : mesh.tetrahedra())
+    add(t.vertices);
+  for(const auto& t : mesh.pyramids())
+    add(t.vertices);
+  for(const auto& t : mesh.prisms())
+    add(t.vertices);
+  for(const auto& t : mesh.boundary_triangles())
+    if(t.patch == stack.top_patch) // a top face has the nodes of its wall face too
+      kept.values.push_back(-1), fraction.values.push_back(-1), loss.values.push_back(-1);
+    else
+      add(t.vertices);
+  for(std::size_t q = 0; q < mesh.boundary_quadrilaterals().size(); ++q)
+    kept.values.push_back(-1), fraction.values.push_back(-1), loss.values.push_back(-1);
+  SSM::IO::write_VTU(output, mesh, {normals, thickness}, {kept, fraction, loss});
+  std::cout << "wrote " << output << " (cell data wall_prisms_kept, wall_coverage and first_loss on the wall faces "
+            << "and their cells; first_loss:";
+  for(std::size_t r = 0; r < SSM::number_of_prism_removal_reasons; ++r)
+    std::cout << ' ' << r << ' ' << SSM::to_string(SSM::Prism_removal_reason(r));
+  std::cout << ", -1 none)\n";
   return 0;
 }
 
