@@ -679,7 +679,9 @@ std::pair<double, std::size_t> largest_step_tilt(const Result& r)
       const std::size_t node = std::size_t(p[i]) % n;
       height[i] = r.report.node_height[node];
       wall[i] = SSM::internal::Vector_3d::from_point(mesh.point(SSM::Vertex_index(node)));
-      top[i] = SSM::internal::Vector_3d::from_point(mesh.point(SSM::Vertex_index(std::size_t(height[i]) * n + node)));
+      // the top where the checks left it (they may have thinned the column): the final mesh's vertex
+      const std::int64_t now = r.report.new_vertex_index[std::size_t(height[i]) * n + node];
+      top[i] = now >= 0 ? SSM::internal::Vector_3d::from_point(r.stack.mesh.point(SSM::Vertex_index(now))) : wall[i];
     }
     if(height[0] == height[1] && height[1] == height[2])
       continue;
@@ -727,4 +729,65 @@ TEST(RemoveInvalidPrisms, TheFrontStepsOnlyWhereItMust)
             << " degrees at most\n";
   EXPECT_GT(tight_stepped, 0u);
   EXPECT_LE(tight_tilt, 8.0);
+}
+
+TEST(RemoveInvalidPrisms, TiltedTopsAreThinnedBeforeTheyLoseLayers)
+{
+  // The turbine vane's trailing edge loses columns; around them the tops would
+  // tilt past the twist bound. By default the nodes there are thinned (every
+  // layer kept) before they lose a layer; with min_thinning_fraction 1 they
+  // lose layers at once.
+  const auto& c = layer_test::gallery_case("turbine_vane?resolution=24&upstream=0.2&downstream=0.3", 0.1);
+  const std::vector<std::string> viscous{"vane", "hub", "shroud"};
+  const Result never = layers_and_removal(c, viscous, 5, 0.006, P::min_thinning_fraction(1.0));
+  const Result thinned = layers_and_removal(c, viscous, 5, 0.006, CGAL::parameters::default_values());
+  expect_contract(thinned, c, "turbine vane, thinned");
+  expect_report_adds_up(thinned, "turbine vane, thinned");
+  expect_contract(never, c, "turbine vane, never thinned");
+  const auto a = never.report.total(), b = thinned.report.total();
+  std::cout << "never thinned: " << a.full_coverage() << " % all layers, " << a.prisms_kept
+            << " prisms; thinned: " << b.full_coverage() << " %, " << b.prisms_kept << " prisms, "
+            << thinned.report.number_of_thinned_nodes << " nodes down to " << thinned.report.min_node_thinning << "\n";
+  EXPECT_EQ(never.report.number_of_thinned_nodes, 0u);
+  EXPECT_GT(thinned.report.number_of_thinned_nodes, 0u);
+  EXPECT_GT(b.full_coverage(), a.full_coverage());
+  EXPECT_GT(b.prisms_kept, a.prisms_kept);
+  EXPECT_LT(b.removed(SSM::Prism_removal_reason::stepped_front), a.removed(SSM::Prism_removal_reason::stepped_front));
+  EXPECT_GE(thinned.report.min_node_thinning, 0.1);
+  // a node thinned above the least fraction kept all its layers, and its top moved towards its wall by its
+  // fraction (a node that slides on nothing: along a straight column)
+  const std::size_t n = thinned.inflated.number_of_nodes();
+  const int layers = thinned.inflated.number_of_layers;
+  std::size_t measured = 0;
+  for(std::size_t v = 0; v < n; ++v) {
+    const double s = thinned.report.node_thinning[v];
+    if(s >= 1 || s <= 0.1)
+      continue;
+    EXPECT_EQ(thinned.report.node_height[v], layers) << "node " << v;
+    if(thinned.inflated.junctions[v].kind != SSM::Junction_kind::none || thinned.report.node_height[v] != layers)
+      continue;
+    const auto& wall = thinned.inflated.mesh.point(SSM::Vertex_index(v));
+    const auto& top = thinned.inflated.mesh.point(SSM::Vertex_index(std::size_t(layers) * n + v));
+    const std::int64_t now = thinned.report.new_vertex_index[std::size_t(layers) * n + v];
+    ASSERT_GE(now, 0);
+    const double inflated = std::sqrt(CGAL::to_double(CGAL::squared_distance(wall, top)));
+    const double kept = std::sqrt(CGAL::to_double(CGAL::squared_distance(wall, thinned.stack.mesh.point(SSM::Vertex_index(now)))));
+    EXPECT_NEAR(kept, s * inflated, 1e-9 * inflated) << "node " << v;
+    ++measured;
+  }
+  EXPECT_GT(measured, 0u);
+  // the thinned tops keep within the twist bound
+  const auto [tilt, stepped] = largest_step_tilt(thinned);
+  EXPECT_GT(stepped, 0u);
+  EXPECT_LE(tilt, 60.0);
+  // the fraction is checked
+  for(double bad : {0.0, -0.5, 1.5, std::nan("")}) {
+    SSM::Layer_stack<K> stack = never.inflated;
+    try {
+      SSM::remove_invalid_prisms(stack, *c.brep, c.surface, P::min_thinning_fraction(bad));
+      ADD_FAILURE() << "min_thinning_fraction " << bad << " was taken";
+    } catch(const SSM::Input_error& e) {
+      EXPECT_NE(std::string(e.what()).find("min_thinning_fraction"), std::string::npos) << e.what();
+    }
+  }
 }

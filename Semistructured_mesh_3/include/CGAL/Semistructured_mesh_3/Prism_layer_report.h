@@ -173,6 +173,12 @@ struct Prism_layer_report
   double max_face_skewness = 0;
   /// Per node: the layer its column of vertices reaches (0 = the wall).
   std::vector<int> node_height;
+  /// Per node: the fraction of its inflated thickness it keeps (below 1 where
+  /// the checks thinned it to level a tilted column top, every layer kept).
+  std::vector<double> node_thinning;
+  /// Nodes the checks thinned (`node_thinning` below 1), and the least fraction among them.
+  std::size_t number_of_thinned_nodes = 0;
+  double min_node_thinning = 1;
   /// Per vertex of the inflated stack: its index in the final `stack.mesh`, or -1 if it was dropped.
   std::vector<std::int64_t> new_vertex_index;
   /// The columns (indices into `Layer_stack::surface_face_of_column`) left with no cell.
@@ -284,6 +290,9 @@ inline void print_report(std::ostream& out, const Prism_layer_report& report)
     quality.add({p.name, format_number(p.min_split_dihedral_angle), format_number(p.max_prism_twist_angle),
                  format_number(p.max_prism_skew_angle)});
   quality.print(out);
+  if(report.number_of_thinned_nodes > 0)
+    out << "Thinned to level the front (every layer kept): " << report.number_of_thinned_nodes
+        << " nodes, down to " << format_number(report.min_node_thinning) << " of their thickness\n";
   out << "Faces of the layers: worst skewness " << format_number(report.max_face_skewness)
       << " (OpenFOAM's measure, of the cells kept)\n";
   out << "Front: worst triangle aspect ratio " << format_number(report.max_front_aspect_ratio) << ", "

@@ -129,6 +129,13 @@ namespace Semistructured_mesh_3 {
 ///                            everywhere, as the paper does)}
 ///     \cgalParamType{`int`} \cgalParamDefault{the number of layers (no limit but the tilt of the tops)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{min_thinning_fraction}
+///     \cgalParamDescription{where the top of a column turns more than `max_prism_twist_angle` from its wall
+///                            face (next to a column that lost layers), its highest nodes are first thinned (the
+///                            whole column pulled towards the wall, every layer kept) down to this fraction of
+///                            their thickness, and only then lose a layer; 1 never thins, in (0, 1]}
+///     \cgalParamType{`double`} \cgalParamDefault{0.1}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{parallel_prism_checks}
 ///     \cgalParamDescription{check the cells of a layer on all cores (with TBB; the result is the same)}
 ///     \cgalParamType{`bool`} \cgalParamDefault{`true`}
@@ -159,6 +166,7 @@ Prism_layer_report remove_invalid_prisms(Layer_stack<GT>& stack, const Brep<GT>&
   settings.max_face_skewness = choose_parameter(get_parameter(np, internal_np::max_face_skewness), 3.9);
   settings.split_into_tetrahedra = choose_parameter(get_parameter(np, internal_np::tetrahedra_only), false);
   settings.parallel = choose_parameter(get_parameter(np, internal_np::parallel_prism_checks), true);
+  settings.min_thinning = choose_parameter(get_parameter(np, internal_np::min_thinning_fraction), 0.1);
   const auto check_range = [](const char* name, double value, double low, double high) {
     if(!(value >= low && value <= high))
       throw Input_error(std::string("remove_invalid_prisms: ") + name + " must lie in [" + std::to_string(low) + ", " +
@@ -171,6 +179,9 @@ Prism_layer_report remove_invalid_prisms(Layer_stack<GT>& stack, const Brep<GT>&
   check_range("neighbour_rings", settings.neighbour_rings, 0, 1000);
   check_range("max_layer_step", settings.max_layer_step, 1, 1000);
   check_range("max_face_skewness", settings.max_face_skewness, 0.1, std::numeric_limits<double>::max());
+  if(!(settings.min_thinning > 0 && settings.min_thinning <= 1))
+    throw Input_error("remove_invalid_prisms: min_thinning_fraction must lie in (0, 1], not " +
+                      std::to_string(settings.min_thinning));
   if(stack.surface_face_of_column.empty()) {
     Prism_layer_report empty;
     empty.number_of_layers = stack.number_of_layers;

@@ -44,6 +44,9 @@ struct Removal_settings
   int neighbour_rings = 0;
   int max_layer_step = 1;
   double max_face_skewness = 3.9; // OpenFOAM's measure; checkMesh fails a mesh with a face above 4
+  // the least fraction of its inflated thickness a node is thinned to (to level a tilted column top) before
+  // it loses a layer instead; 1 never thins
+  double min_thinning = 0.1;
   bool split_into_tetrahedra = false; // the faces on patches are judged as the split will leave them
   bool parallel = true;
 };
@@ -69,6 +72,8 @@ public:
     // each node starts at its own number of layers (per-patch counts)
     height_ = stack_.node_layers.empty() ? std::vector<int>(n, top) : stack_.node_layers;
     const std::vector<int> inflated_height = height_;
+    scale_.assign(n, 1.0);
+    inflated_thickness_ = stack_.thickness;
     const Stack_numbering numbering{n, &height_};
     Column_history history;
     history.tag_layer.assign(columns_.size(), top + 1);
@@ -127,9 +132,11 @@ public:
         if(grown[c] < tag[c])
           history.ring_layer[c] = (std::min)(history.ring_layer[c], grown[c]);
       const std::vector<int> before = height_;
+      const std::size_t thinned_before = number_of_thinnings_;
       lower_node_heights(columns_, inner_edges_, grown, neighbors_, settings_.max_layer_step, top,
-                         stack_.mesh.points(), settings_.bounds.max_twist_angle, height_);
-      if(height_ == before)
+                         stack_.mesh.points(), settings_.bounds.max_twist_angle, height_,
+                         [this](std::size_t v) { return thin_node(v); });
+      if(height_ == before && number_of_thinnings_ == thinned_before)
         throw Meshing_error("remove_invalid_prisms: cells at the wall were rejected and could not be removed "
                             "(internal error)");
     }
@@ -140,10 +147,45 @@ public:
     const Region_numbering region = write_layer_region(stack_, columns_, column_patch_, cells, numbering);
     fill_layer_report(stack_, surface_, columns_, column_patch_, cells, stack_points, numbering, inflated_height,
                       history, region, report);
+    report.node_thinning = scale_;
+    for(double s : scale_)
+      if(s < 1) {
+        ++report.number_of_thinned_nodes;
+        report.min_node_thinning = (std::min)(report.min_node_thinning, s);
+      }
     return report;
   }
 
 private:
+  // Pulls the column of node `v` towards its wall point, every layer kept: its points become the wall point
+  // plus a fraction of their inflated offsets (a sliding node's snapped back onto what it slides on). Returns
+  // false when the node is already at the least fraction.
+  bool thin_node(std::size_t v)
+  {
+    const double step = 0.7;
+    if(settings_.min_thinning >= 1 || scale_[v] <= settings_.min_thinning)
+      return false;
+    if(inflated_points_.empty())
+      inflated_points_ = stack_.mesh.points();
+    scale_[v] = (std::max)(settings_.min_thinning, scale_[v] * step);
+    const std::size_t n = stack_.number_of_nodes();
+    const Point_3& wall = inflated_points_[v];
+    const Junction_constraint& j = stack_.junctions[v];
+    for(int k = 1; k <= stack_.number_of_layers; ++k) {
+      const std::size_t i = std::size_t(k) * n + v;
+      Point_3 p = wall + scale_[v] * (inflated_points_[i] - wall);
+      if(j.kind == Junction_kind::surface)
+        p = brep_.closest_point_on_surface(std::size_t(j.entity), p);
+      else if(j.kind == Junction_kind::edge)
+        p = brep_.closest_point_on_edge(std::size_t(j.entity), p);
+      stack_.mesh.point(Vertex_index(i)) = p;
+    }
+    if(v < stack_.thickness.size())
+      stack_.thickness[v] = scale_[v] * inflated_thickness_[v];
+    ++number_of_thinnings_;
+    return true;
+  }
+
   static Prism_removal_reason reason_of(Cell_verdict v)
   {
     switch(v) {
@@ -278,6 +320,10 @@ private:
   std::vector<Inner_edge> inner_edges_;
   std::vector<std::array<Patch_id, 2>> sliding_;
   std::vector<int> height_;
+  std::vector<double> scale_;               // per node: the fraction of its inflated thickness it keeps
+  std::vector<Point_3> inflated_points_;    // the points before any thinning (copied at the first)
+  std::vector<double> inflated_thickness_;  // stack_.thickness before any thinning
+  std::size_t number_of_thinnings_ = 0;
 };
 
 } // namespace Prism_checks

@@ -18,7 +18,13 @@
 // are limited where a top turns from its wall face by more than the twist
 // bound of the prisms (measured in doubles, like the other quality bounds),
 // not by a count of layers everywhere; a count of layers remains an option.
-// Heights only ever decrease, so the rounds of check and removal end.
+// A tilted top is first made level enough by thinning its highest nodes
+// (their whole column pulled towards the wall, every layer kept), down to a
+// least fraction of their thickness; only then do they lose a layer. So a
+// column removed next to full ones leaves a ramp of thinner columns around
+// it, not a ramp of columns with fewer layers.
+// Heights and thicknesses only ever decrease, so the rounds of check and
+// removal end.
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_STEPPED_FRONT_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_STEPPED_FRONT_H
 
@@ -102,12 +108,14 @@ inline bool remove_wall_pinches(const std::vector<Inner_edge>& edges, std::vecto
 
 /// Where the top of a column (the triangle of its nodes at their heights, in
 /// `points`, numbered `layer * number_of_nodes + node`) is not level and turns
-/// by more than `max_tilt` degrees from the column's wall face, lowers its
-/// highest nodes by one layer. A level top is the top of an inflated layer,
-/// which the checks judge. Returns true if it changed a height.
-template <class Point>
+/// by more than `max_tilt` degrees from the column's wall face, thins its
+/// highest nodes (`thin(node)`: pulls the node's column towards the wall and
+/// returns true, or returns false when the node may not be thinner) or else
+/// lowers them by one layer. A level top is the top of an inflated layer,
+/// which the checks judge. Returns true if it changed a height or a point.
+template <class Point, class Thin>
 bool limit_top_tilt(const std::vector<Column>& columns, const std::vector<Point>& points, std::size_t number_of_nodes,
-                    double max_tilt, std::vector<int>& height)
+                    double max_tilt, std::vector<int>& height, const Thin& thin)
 {
   bool changed = false;
   for(const Column& c : columns) {
@@ -123,7 +131,7 @@ bool limit_top_tilt(const std::vector<Column>& columns, const std::vector<Point>
        max_tilt)
       continue;
     for(std::size_t v : c.node)
-      if(height[v] == highest)
+      if(height[v] == highest && !thin(v))
         --height[v];
     changed = true;
   }
@@ -132,12 +140,13 @@ bool limit_top_tilt(const std::vector<Column>& columns, const std::vector<Point>
 
 /// Lowers the node heights for the column tags (`tag[c]`: the lowest layer
 /// to remove, above `top` for none), then limits the steps to `step` layers
-/// and the tilt of the column tops to `max_tilt` degrees, and removes the
-/// wall pinches, until all three hold.
-template <class Point>
+/// and the tilt of the column tops to `max_tilt` degrees (thinning first, see
+/// limit_top_tilt()), and removes the wall pinches, until all three hold.
+template <class Point, class Thin>
 void lower_node_heights(const std::vector<Column>& columns, const std::vector<Inner_edge>& edges,
                         const std::vector<int>& tag, const std::vector<std::vector<std::size_t>>& neighbors, int step,
-                        int top, const std::vector<Point>& points, double max_tilt, std::vector<int>& height)
+                        int top, const std::vector<Point>& points, double max_tilt, std::vector<int>& height,
+                        const Thin& thin)
 {
   for(std::size_t c = 0; c < columns.size(); ++c)
     if(tag[c] <= top)
@@ -146,7 +155,7 @@ void lower_node_heights(const std::vector<Column>& columns, const std::vector<In
   bool changed = true;
   while(changed) {
     limit_steps(neighbors, step, top, height);
-    changed = limit_top_tilt(columns, points, neighbors.size(), max_tilt, height);
+    changed = limit_top_tilt(columns, points, neighbors.size(), max_tilt, height, thin);
     changed = remove_wall_pinches(edges, height) || changed;
   }
 }
