@@ -9,6 +9,8 @@ packages=(
   libgtest-dev libbenchmark-dev doxygen
   # outside judges and peers used by the tests
   gmsh python3-gmsh python3-meshio python3-numpy openfoam tetgen
+  # CGNS output and its checker (cgnscheck)
+  libcgns-dev cgns-convert
 )
 if [ "${1:-}" = "--minimal" ]; then
   packages=(build-essential cmake ccache pkg-config libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev)

@@ -14,6 +14,7 @@ find_program(SSM3_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(SSM3_GMSH gmsh)
 find_program(SSM3_GMSHTOFOAM gmshToFoam)
 find_program(SSM3_CHECKMESH checkMesh)
+find_program(SSM3_CGNSCHECK cgnscheck)
 
 # ssm3_add_test(NAME [SANITIZE] [LABELS l...]): test/Semistructured_mesh_3/NAME.cpp.
 # SANITIZE marks the focused subset that also runs under AddressSanitizer + UBSan.
@@ -31,7 +32,8 @@ function(ssm3_add_test name)
     SSM3_PYTHON="${SSM3_PYTHON}"
     SSM3_GMSH="${SSM3_GMSH}"
     SSM3_GMSHTOFOAM="${SSM3_GMSHTOFOAM}"
-    SSM3_CHECKMESH="${SSM3_CHECKMESH}")
+    SSM3_CHECKMESH="${SSM3_CHECKMESH}"
+    SSM3_CGNSCHECK="${SSM3_CGNSCHECK}")
   if(TARGET ssmesh)
     target_compile_definitions(${name} PRIVATE SSM3_SSMESH="$<TARGET_FILE:ssmesh>")
     add_dependencies(${name} ssmesh)

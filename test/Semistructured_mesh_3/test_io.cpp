@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -514,16 +516,23 @@ class MeshioReadsOurFiles : public ::testing::TestWithParam<Format_pair>
 TEST_P(MeshioReadsOurFiles, CountsAndPositiveVolumes)
 {
   SKIP_WITHOUT_PYTHON();
-  const auto [extension, format] = GetParam();
+  const auto [extension, format_asked] = GetParam();
   const Mesh mesh = make_mixed_mesh();
-  const std::string file = output_dir + "/io_for_meshio." + extension;
+  const std::string file = output_dir + "/io_for_meshio_" + format_asked + "." + extension;
   SIO::Write_options options;
+  // "vtu_binary": the arrays as raw bytes in an AppendedData block, read by meshio's vtu reader
+  const std::string format = std::string(format_asked) == "vtu_binary" ? "vtu" : format_asked;
+  if(std::string(format_asked) == "vtu_binary")
+    options.vtu_encoding = SIO::VTU_encoding::binary;
   std::vector<double> heights;
   for(const auto& p : mesh.points())
     heights.push_back(p.z());
   options.point_data.push_back({"height", 1, heights});
   SIO::write_mesh(file, mesh, options);
-  RUN_OR_SKIP(out, "read_with_meshio.py", "\"" + file + "\" " + format, std::string("meshio_reads_") + extension);
+  if(std::string(format_asked) == "vtu_binary")
+    ASSERT_NE(file_contents(file).find("format=\"appended\""), std::string::npos);
+  RUN_OR_SKIP(out, "read_with_meshio.py", "\"" + file + "\" " + format,
+              std::string("meshio_reads_") + format_asked);
   const auto counts = facts(out, "count");
   EXPECT_EQ(count_of(counts, "tetra"), std::to_string(mesh.tetrahedra().size()));
   EXPECT_EQ(count_of(counts, "pyramid"), std::to_string(mesh.pyramids().size()));
@@ -552,7 +561,8 @@ TEST_P(MeshioReadsOurFiles, CountsAndPositiveVolumes)
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, MeshioReadsOurFiles,
-                         ::testing::Values(Format_pair{"vtu", "vtu"}, Format_pair{"su2", "su2"},
+                         ::testing::Values(Format_pair{"vtu", "vtu"}, Format_pair{"vtu", "vtu_binary"},
+                                           Format_pair{"su2", "su2"},
                                            Format_pair{"mesh", "medit"}, Format_pair{"msh", "gmsh"}),
                          name_of_pair);
 
@@ -819,3 +829,242 @@ TEST(GmshReader, CorruptedBytesNeverCrash)
   EXPECT_GT(refused, 0);
   EXPECT_EQ(refused + read, 900);
 }
+
+TEST(Writers, VtuTurnsBinaryAboveTheSizeAsked)
+{
+  const Mesh mesh = make_mixed_mesh();
+  const std::size_t elements = mesh.number_of_cells() + mesh.number_of_boundary_faces();
+  const std::string file = output_dir + "/io_threshold.vtu";
+  SIO::Write_options options;
+  SIO::write_mesh(file, mesh, options); // far below the default threshold: text
+  EXPECT_NE(file_contents(file).find("format=\"ascii\""), std::string::npos);
+  EXPECT_EQ(file_contents(file).find("AppendedData"), std::string::npos);
+  options.vtu_binary_above = elements - 1;
+  SIO::write_mesh(file, mesh, options);
+  const std::string binary = file_contents(file);
+  EXPECT_NE(binary.find("header_type=\"UInt64\""), std::string::npos);
+  EXPECT_NE(binary.find("<AppendedData encoding=\"raw\">"), std::string::npos);
+  EXPECT_EQ(binary.find("format=\"ascii\">\n"), std::string::npos) << "only the field data stays text";
+  options.vtu_encoding = SIO::VTU_encoding::ascii; // asked: text whatever the size
+  SIO::write_mesh(file, mesh, options);
+  EXPECT_EQ(file_contents(file).find("AppendedData"), std::string::npos);
+  // the appended block holds each array's size then its bytes: the points come back exactly
+  std::ostringstream os;
+  SIO::write_VTU(os, mesh, {}, {}, SIO::VTU_encoding::binary);
+  const std::string text = os.str();
+  const std::size_t points = text.find("<Points>");
+  ASSERT_NE(points, std::string::npos);
+  const std::size_t offset_at = text.find("offset=\"", points) + 8;
+  const std::size_t offset = std::stoul(text.substr(offset_at));
+  const std::size_t data = text.find("_", text.find("<AppendedData")) + 1 + offset;
+  std::uint64_t bytes = 0;
+  std::memcpy(&bytes, text.data() + data, sizeof bytes);
+  ASSERT_EQ(bytes, 3 * sizeof(double) * mesh.number_of_vertices());
+  for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v) {
+    double xyz[3];
+    std::memcpy(xyz, text.data() + data + sizeof bytes + 3 * sizeof(double) * v, sizeof xyz);
+    EXPECT_EQ(Point(xyz[0], xyz[1], xyz[2]), mesh.point(SSM::Vertex_index(v))) << "vertex " << v;
+  }
+}
+
+// ---- CGNS ---------------------------------------------------------------------
+#ifdef CGAL_SSM3_USE_CGNS
+namespace {
+
+/// Signed volume of the tetrahedron (a, b, c, d): positive when (a, b, c) is counterclockwise seen from d.
+double signed_volume(const Point& a, const Point& b, const Point& c, const Point& d)
+{
+  return CGAL::to_double(CGAL::determinant(b - a, c - a, d - a)) / 6;
+}
+
+/// The volume of a cell read back from CGNS, in the CGNS (SIDS) vertex order, split into tetrahedra that are
+/// all positive for a valid cell in that order; `all_positive` is cleared if one is not.
+double cgns_cell_volume(CGNS_ENUMT(ElementType_t) type, const std::vector<Point>& p, bool& all_positive)
+{
+  std::vector<std::array<int, 4>> tets;
+  if(type == CGNS_ENUMV(TETRA_4))
+    tets = {{{0, 1, 2, 3}}};
+  else if(type == CGNS_ENUMV(PYRA_5))
+    tets = {{{0, 1, 2, 4}}, {{0, 2, 3, 4}}};
+  else
+    tets = {{{0, 1, 2, 3}}, {{1, 2, 3, 4}}, {{2, 3, 4, 5}}}; // PENTA_6: bottom (0,1,2) counterclockwise seen from the top
+  double volume = 0;
+  for(const auto& t : tets) {
+    const double v = signed_volume(p[std::size_t(t[0])], p[std::size_t(t[1])], p[std::size_t(t[2])], p[std::size_t(t[3])]);
+    all_positive = all_positive && v > 0;
+    volume += v;
+  }
+  return volume;
+}
+
+} // namespace
+
+TEST(Cgns, ACgnsReaderFindsTheCellsThePatchesAndTheVolume)
+{
+  const Mesh mesh = make_mixed_mesh();
+  const std::string file = output_dir + "/io_mixed.cgns";
+  std::remove(file.c_str());
+  SIO::write_mesh(file, mesh);
+  // read back with the CGNS library
+  int fn = -1;
+  ASSERT_EQ(cg_open(file.c_str(), CG_MODE_READ, &fn), CG_OK) << cg_get_error();
+  int bases = 0, zones = 0, sections = 0, bocos = 0;
+  ASSERT_EQ(cg_nbases(fn, &bases), CG_OK);
+  ASSERT_EQ(bases, 1);
+  ASSERT_EQ(cg_nzones(fn, 1, &zones), CG_OK);
+  ASSERT_EQ(zones, 1);
+  char name[33];
+  cgsize_t size[3];
+  ASSERT_EQ(cg_zone_read(fn, 1, 1, name, size), CG_OK);
+  EXPECT_EQ(std::size_t(size[0]), mesh.number_of_vertices());
+  EXPECT_EQ(std::size_t(size[1]), mesh.number_of_cells());
+  // the coordinates, exactly
+  std::vector<double> xyz[3];
+  const char* axes[3] = {"CoordinateX", "CoordinateY", "CoordinateZ"};
+  for(int a = 0; a < 3; ++a) {
+    xyz[a].resize(mesh.number_of_vertices());
+    cgsize_t first = 1, last = size[0];
+    ASSERT_EQ(cg_coord_read(fn, 1, 1, axes[a], CGNS_ENUMV(RealDouble), &first, &last, xyz[a].data()), CG_OK);
+  }
+  for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v)
+    EXPECT_EQ(Point(xyz[0][v], xyz[1][v], xyz[2][v]), mesh.point(SSM::Vertex_index(v))) << "vertex " << v;
+  // the sections: the cells by type, every one positive in CGNS's order, the domain's volume; the faces by patch
+  ASSERT_EQ(cg_nsections(fn, 1, 1, &sections), CG_OK);
+  std::map<int, std::size_t> cells_of_type;
+  std::map<std::string, std::size_t> faces_of_section;
+  std::map<std::string, std::pair<cgsize_t, cgsize_t>> range_of_section;
+  double volume = 0;
+  bool all_positive = true;
+  std::size_t mixed_sections = 0;
+  std::multiset<std::pair<std::vector<SSM::Vertex_index>, std::string>> faces_read;
+  for(int s = 1; s <= sections; ++s) {
+    CGNS_ENUMT(ElementType_t) type;
+    cgsize_t start = 0, end = 0, data_size = 0;
+    int boundary = 0, parent = 0;
+    ASSERT_EQ(cg_section_read(fn, 1, 1, s, name, &type, &start, &end, &boundary, &parent), CG_OK);
+    const std::size_t count = std::size_t(end - start + 1);
+    ASSERT_EQ(cg_ElementDataSize(fn, 1, 1, s, &data_size), CG_OK);
+    std::vector<cgsize_t> connectivity(static_cast<std::size_t>(data_size)), offsets(count + 1);
+    if(type == CGNS_ENUMV(MIXED))
+      ASSERT_EQ(cg_poly_elements_read(fn, 1, 1, s, connectivity.data(), offsets.data(), nullptr), CG_OK);
+    else
+      ASSERT_EQ(cg_elements_read(fn, 1, 1, s, connectivity.data(), nullptr), CG_OK);
+    if(type == CGNS_ENUMV(TETRA_4) || type == CGNS_ENUMV(PYRA_5) || type == CGNS_ENUMV(PENTA_6)) {
+      cells_of_type[int(type)] += count;
+      const std::size_t nodes = type == CGNS_ENUMV(TETRA_4) ? 4 : type == CGNS_ENUMV(PYRA_5) ? 5 : 6;
+      ASSERT_EQ(connectivity.size(), count * nodes);
+      for(std::size_t c = 0; c < count; ++c) {
+        std::vector<Point> p;
+        for(std::size_t i = 0; i < nodes; ++i) {
+          const std::size_t v = std::size_t(connectivity[c * nodes + i] - 1);
+          p.push_back(Point(xyz[0][v], xyz[1][v], xyz[2][v]));
+        }
+        volume += cgns_cell_volume(type, p, all_positive);
+      }
+    } else {
+      faces_of_section[name] += count;
+      range_of_section[name] = {start, end};
+      mixed_sections += type == CGNS_ENUMV(MIXED);
+      // the faces themselves, vertex after vertex (a MIXED section gives each element's type first)
+      for(std::size_t f = 0; f < count; ++f) {
+        std::size_t begin = 0, end_of_face = 0;
+        if(type == CGNS_ENUMV(MIXED))
+          begin = std::size_t(offsets[f]) + 1, end_of_face = std::size_t(offsets[f + 1]);
+        else {
+          const std::size_t nodes = type == CGNS_ENUMV(TRI_3) ? 3 : 4;
+          begin = f * nodes, end_of_face = begin + nodes;
+        }
+        std::vector<SSM::Vertex_index> face;
+        for(std::size_t i = begin; i < end_of_face; ++i)
+          face.push_back(SSM::Vertex_index(connectivity[i] - 1));
+        faces_read.insert({face, std::string(name)});
+      }
+    }
+  }
+  EXPECT_TRUE(all_positive) << "a cell is not positive in CGNS's vertex order";
+  EXPECT_NEAR(volume, domain_volume(), 1e-12);
+  EXPECT_EQ(cells_of_type[int(CGNS_ENUMV(TETRA_4))], mesh.tetrahedra().size());
+  EXPECT_EQ(cells_of_type[int(CGNS_ENUMV(PYRA_5))], mesh.pyramids().size());
+  EXPECT_EQ(cells_of_type[int(CGNS_ENUMV(PENTA_6))], mesh.prisms().size());
+  std::map<std::string, std::size_t> faces_of_patch;
+  for(const auto& f : mesh.boundary_triangles())
+    ++faces_of_patch[mesh.patch_names()[std::size_t(f.patch)]];
+  for(const auto& f : mesh.boundary_quadrilaterals())
+    ++faces_of_patch[mesh.patch_names()[std::size_t(f.patch)]];
+  EXPECT_EQ(faces_of_section, faces_of_patch);
+  auto faces_written = face_set(mesh, mesh.boundary_triangles());
+  for(const auto& f : face_set(mesh, mesh.boundary_quadrilaterals()))
+    faces_written.insert(f);
+  EXPECT_EQ(faces_read, faces_written);
+  EXPECT_GT(mixed_sections, 0u) << "the mixed mesh has a patch with triangles and quadrilaterals";
+  // one boundary condition per patch, over its section's elements, in a family of its name
+  ASSERT_EQ(cg_nbocos(fn, 1, 1, &bocos), CG_OK);
+  EXPECT_EQ(std::size_t(bocos), faces_of_patch.size());
+  for(int b = 1; b <= bocos; ++b) {
+    CGNS_ENUMT(BCType_t) type;
+    CGNS_ENUMT(PointSetType_t) set;
+    CGNS_ENUMT(DataType_t) normal_type;
+    cgsize_t points = 0, normals = 0;
+    int normal_index[3], datasets = 0;
+    ASSERT_EQ(cg_boco_info(fn, 1, 1, b, name, &type, &set, &points, normal_index, &normals, &normal_type, &datasets),
+              CG_OK);
+    EXPECT_EQ(type, CGNS_ENUMV(FamilySpecified)) << name;
+    ASSERT_EQ(set, CGNS_ENUMV(PointRange)) << name;
+    cgsize_t range[2];
+    ASSERT_EQ(cg_boco_read(fn, 1, 1, b, range, nullptr), CG_OK);
+    ASSERT_TRUE(range_of_section.count(name)) << name;
+    EXPECT_EQ(range[0], range_of_section[name].first) << name;
+    EXPECT_EQ(range[1], range_of_section[name].second) << name;
+    char family[33];
+    ASSERT_EQ(cg_goto(fn, 1, "Zone_t", 1, "ZoneBC_t", 1, "BC_t", b, "end"), CG_OK);
+    ASSERT_EQ(cg_famname_read(family), CG_OK);
+    EXPECT_EQ(std::string(family), std::string(name));
+  }
+  cg_close(fn);
+  // and the CGNS checker passes it
+  if(std::string(SSM3_CGNSCHECK).empty())
+    GTEST_SKIP() << "cgnscheck not found (Debian: cgns-convert)";
+  const std::string log = output_dir + "/io_cgnscheck.log";
+  const int status = std::system(("\"" + std::string(SSM3_CGNSCHECK) + "\" \"" + file + "\" > \"" + log + "\" 2>&1").c_str());
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
+  // no error and no warning, but the one cgnscheck before CGNS 4.2 gives on every boundary condition over a
+  // MIXED section (CGNS issue 629: it counts one element of such a section as no boundary element; the
+  // elements read back above are the mesh's faces)
+  std::istringstream lines(text);
+  std::size_t known = 0;
+  for(std::string line; std::getline(lines, line);) {
+    std::string lower = line;
+    for(char& c : lower)
+      c = char(std::tolower(static_cast<unsigned char>(c)));
+    if(lower.find("1 elements are not boundary elements") != std::string::npos) {
+      ++known;
+      continue;
+    }
+    EXPECT_EQ(lower.find("error"), std::string::npos) << line;
+    if(lower.find("warnings (") == std::string::npos)
+      EXPECT_EQ(lower.find("warning"), std::string::npos) << line;
+  }
+  EXPECT_LE(known, mixed_sections) << text;
+}
+
+TEST(Cgns, NamesThatCgnsCannotHoldAreRefused)
+{
+  const std::string file = output_dir + "/io_refused.cgns";
+  Mesh long_name = make_mixed_mesh();
+  long_name.patch_names()[0] = std::string(33, 'w');
+  EXPECT_NE(input_error_of([&] { SIO::write_CGNS(file, long_name); }).find("at most 32"), std::string::npos);
+  Mesh twice = make_mixed_mesh();
+  twice.patch_names()[1] = twice.patch_names()[0];
+  EXPECT_NE(input_error_of([&] { SIO::write_CGNS(file, twice); }).find("both named"), std::string::npos);
+  Mesh slash = make_mixed_mesh();
+  slash.patch_names()[0] = "a/b";
+  EXPECT_NE(input_error_of([&] { SIO::write_CGNS(file, slash); }).find("patch 0"), std::string::npos);
+  Mesh section = make_mixed_mesh();
+  section.patch_names()[0] = "Prisms";
+  EXPECT_NE(input_error_of([&] { SIO::write_CGNS(file, section); }).find("'Prisms'"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { SIO::write_CGNS("/nonexistent/folder/x.cgns", make_mixed_mesh()); }).find("x.cgns"),
+            std::string::npos);
+}
+#endif // CGAL_SSM3_USE_CGNS

@@ -89,7 +89,11 @@ TEST(SsmeshCli, HelpAndUsageErrors)
 
 TEST(SsmeshCli, DemoWritesEveryFormatAndTheCheckAcceptsIt)
 {
-  for(const std::string extension : {".vtu", ".msh", ".su2", ".mesh"}) {
+  std::vector<std::string> extensions{".vtu", ".msh", ".su2", ".mesh"};
+#ifdef CGAL_SSM3_USE_CGNS
+  extensions.push_back(".cgns");
+#endif
+  for(const std::string& extension : extensions) {
     const std::string file = output_file("demo" + extension);
     std::remove(file.c_str());
     const Cli_run demo = ssmesh("demo --layers 6 --first-height 0.002 --growth 1.3 -o " + file);
@@ -271,6 +275,31 @@ TEST(SsmeshCli, StopAfterLayersWritesWhatEachWallFaceKept)
                        "% all layers, ")) << mesh.output;
 }
 
+#ifdef CGAL_SSM3_USE_CGNS
+TEST(SsmeshCli, MeshWritesACgnsFileTheCheckerPasses)
+{
+  const std::string file = output_file("box_cylinder.cgns");
+  std::remove(file.c_str());
+  const Cli_run mesh = ssmesh("mesh gallery:box_cylinder -o " + file);
+  ASSERT_EQ(mesh.exit_code, 0) << mesh.output;
+  ASSERT_TRUE(std::ifstream(file).good()) << file;
+  if(std::string(SSM3_CGNSCHECK).empty())
+    GTEST_SKIP() << "cgnscheck not found (Debian: cgns-convert)";
+  FILE* pipe = popen(("\"" + std::string(SSM3_CGNSCHECK) + "\" \"" + file + "\" 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string text;
+  char buffer[4096];
+  while(std::fgets(buffer, sizeof buffer, pipe))
+    text += buffer;
+  const int status = pclose(pipe);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << text;
+  EXPECT_FALSE(contains(text, "ERROR")) << text;
+  // every patch of the case is a boundary condition the checker went through
+  for(const std::string patch : {"floor", "cylinder", "inlet", "outlet"})
+    EXPECT_TRUE(contains(text, "checking BC \"" + patch + "\"")) << patch << "\n" << text;
+}
+#endif
+
 TEST(SsmeshCli, MeshNamesBadOptionsWithExitCodeTwo)
 {
   const std::string config = output_file("bad_config.json");
@@ -292,6 +321,7 @@ TEST(SsmeshCli, MeshNamesBadOptionsWithExitCodeTwo)
   expect_refused("{\"patch_sizes\": {\"floor\": -1}}", with_config, "patch_sizes.floor");
   expect_refused("", "--viscous floor,wing", "wing");
   expect_refused("", "--growth 7", "--growth");
+  expect_refused("", "--vtu hex", "--vtu");
   expect_refused("", "--patch-size floor", "NAME=SIZE");
   expect_refused("", "--patch-size wing=0.1", "wing");
   // the sizing options

@@ -68,7 +68,7 @@ int run_demo(const Arguments& args)
 
 const Registration registration("demo", {"demo [-o OUT] [--layers N] [--first-height H] [--growth R]",
                                          "build a box with prism layers on its floor and tetrahedra above, "
-                                         "check it exactly and write it (.vtu .msh .su2 .mesh, or a folder: OpenFOAM)",
+                                         "check it exactly and write it (.vtu .msh .su2 .mesh .cgns, or a folder: OpenFOAM)",
                                          &run_demo});
 
 } // namespace

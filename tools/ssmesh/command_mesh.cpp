@@ -298,7 +298,8 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
       counts += ")";
     row("layers", std::to_string(result.number_of_layers) + " on " + names + counts + "; " +
                     std::to_string(result.number_of_layer_nodes) + " nodes (" +
-                    std::to_string(result.number_of_thinned_nodes) + " thinned)");
+                    std::to_string(result.number_of_thinned_nodes) + " thinned by the thickness field, " +
+                    std::to_string(result.layers.number_of_thinned_nodes) + " by the checks)");
     const auto cells = result.layers.total();
     row("coverage", fixed(100 * result.coverage(), 1) + "% of " + std::to_string(result.number_of_wall_faces) +
                       " wall faces have all their layers, " + fixed(cells.partial_coverage(), 1) + "% some; " +
@@ -490,6 +491,7 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
 int run_mesh(const Arguments& args)
 {
   std::string input, output, stop_after, config;
+  SSM::IO::Write_options write_options; // --vtu ascii|binary
   // the command-line options, applied over the config
   std::vector<std::function<void(Settings&)>> overrides;
   auto value_of = [&](std::size_t& i) -> const std::string& {
@@ -501,7 +503,12 @@ int run_mesh(const Arguments& args)
     const std::string& a = args[i];
     if(a == "-o" || a == "--output")
       output = value_of(i);
-    else if(a == "--viscous") {
+    else if(a == "--vtu") {
+      const std::string encoding = value_of(i);
+      if(encoding != "ascii" && encoding != "binary")
+        throw SSM::Input_error("option --vtu needs ascii or binary, not '" + encoding + "'");
+      write_options.vtu_encoding = encoding == "ascii" ? SSM::IO::VTU_encoding::ascii : SSM::IO::VTU_encoding::binary;
+    } else if(a == "--viscous") {
       const auto names = split_names(value_of(i));
       overrides.push_back([names](Settings& s) { s.viscous = names; });
     } else if(a == "--layers") {
@@ -653,7 +660,7 @@ int run_mesh(const Arguments& args)
   if(!result.viscous_patches.empty())
     SSM::print_report(std::cout, result.layers);
   print_summary(result);
-  SSM::IO::write_mesh(output, result.mesh);
+  SSM::IO::write_mesh(output, result.mesh, write_options);
   std::cout << "wrote " << output << "\n";
   return 0;
 }
@@ -662,18 +669,19 @@ const Registration registration(
   "mesh", {"mesh INPUT -o OUT [--viscous P1,P2] [--layers N] [--first-height H] [--growth R] [--size S]\n"
            "          [--patch-size NAME=S ...] [--grading R] [--grading-from P1,P2] [--refine REGION ...]\n"
            "          [--gap-cells N] [--gap-fraction F] [--max-cells N] [--transition-ratio Q] [--tets-only] [--config FILE.json]\n"
-           "          [--stop-after surface|layers]\n"
+           "          [--stop-after surface|layers] [--vtu ascii|binary]\n"
            "          REGION: box:X0,Y0,Z0,X1,Y1,Z1:SIZE | sphere:X,Y,Z,R:SIZE | cylinder:X0,Y0,Z0,X1,Y1,Z1,R:SIZE |\n"
            "                  wake:PATCH:DX,DY,DZ,LENGTH:SIZE[:RATE]",
            "mesh a tagged surface file or gallery:NAME end to end: prism layers on the viscous patches (a gallery "
-           "case's by default, with its sizing if it has one), tetrahedra elsewhere, checked exactly before it is written (.vtu .msh .su2 .mesh); "
+           "case's by default, with its sizing if it has one), tetrahedra elsewhere, checked exactly before it is written (.vtu .msh .su2 .mesh .cgns); "
            "no viscous patch or --layers 0: tetrahedra alone; --tets-only splits the prisms; the JSON config gives "
            "viscous, layers, first_height, growth, size, patch_sizes {NAME: S}, refinements [REGION, ...], "
            "grading {ratio, from}, gap_cells, max_cells, transition_ratio, tets_only and per-patch "
            "{first_height, growth, layers or thickness}; --grading R grades the size from the viscous patches "
            "(or --grading-from), --refine adds a region, --gap-cells N gives gaps between walls N cells across "
            "(3 by default, 0: off), --transition-ratio Q makes the last layer Q times the tetrahedra's size; "
-           "sizes estimated to make more than --max-cells cells (5e7) are refused before meshing; "
+           "sizes estimated to make more than --max-cells cells (5e7) are refused before meshing; a .vtu is "
+           "binary above 200,000 cells and faces, text below, unless --vtu says; "
            "exit 1 if no valid mesh could be made",
            &run_mesh});
 

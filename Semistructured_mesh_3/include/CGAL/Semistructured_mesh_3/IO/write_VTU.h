@@ -21,7 +21,11 @@ namespace Semistructured_mesh_3 {
 namespace IO {
 
 /// \ingroup PkgSemistructuredMesh3IO
-/// Writes `mesh` to `os` as an ASCII VTK XML UnstructuredGrid.
+/// Writes `mesh` to `os` as a VTK XML UnstructuredGrid, its arrays as text
+/// (`VTU_encoding::ascii`, the default) or as raw little-endian bytes in an
+/// AppendedData block (`VTU_encoding::binary`, `header_type="UInt64"`: about
+/// a third of the size, written and read several times faster; ParaView,
+/// VTK and meshio read both).
 ///
 /// The grid holds the volume cells (VTK types 10 tetrahedron, 14 pyramid,
 /// 13 wedge) followed by the boundary faces as 2D cells (5 triangle, 9 quad),
@@ -40,9 +44,9 @@ namespace IO {
 /// or the stream fails.
 template <class GT>
 void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vector<Point_data>& point_data = {},
-               const std::vector<Cell_data>& cell_data = {})
+               const std::vector<Cell_data>& cell_data = {}, VTU_encoding encoding = VTU_encoding::ascii)
 {
-  internal::write_VTU(os, mesh, point_data, cell_data);
+  internal::write_VTU(os, mesh, point_data, cell_data, encoding);
   internal::check_stream(os, "write_VTU", "the output stream");
 }
 
@@ -51,10 +55,11 @@ void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vecto
 /// \throws Input_error naming the file if it cannot be opened or written.
 template <class GT>
 void write_VTU(const std::string& filename, const Hybrid_mesh_3<GT>& mesh,
-               const std::vector<Point_data>& point_data = {}, const std::vector<Cell_data>& cell_data = {})
+               const std::vector<Point_data>& point_data = {}, const std::vector<Cell_data>& cell_data = {},
+               VTU_encoding encoding = VTU_encoding::ascii)
 {
   internal::write_to_file(filename, "write_VTU",
-                          [&](std::ostream& os) { internal::write_VTU(os, mesh, point_data, cell_data); });
+                          [&](std::ostream& os) { internal::write_VTU(os, mesh, point_data, cell_data, encoding); });
 }
 
 } // namespace IO

@@ -15,8 +15,12 @@
 #include <CGAL/Semistructured_mesh_3/IO/write_VTU.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_gmsh.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_medit.h>
+#ifdef CGAL_SSM3_USE_CGNS
+#include <CGAL/Semistructured_mesh_3/IO/write_CGNS.h>
+#endif
 
 #include <cctype>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,20 +38,31 @@ struct Write_options
   std::vector<Point_data> point_data;
   /// Patches written as walls in an OpenFOAM polyMesh (see `OpenFOAM_options`).
   std::vector<std::string> openfoam_wall_patches;
+  /// How a `.vtu` file stores its arrays; unset: binary for a mesh of more than
+  /// `vtu_binary_above` cells and boundary faces, ASCII (readable) for smaller ones.
+  std::optional<VTU_encoding> vtu_encoding;
+  std::size_t vtu_binary_above = 200000;
 };
 
 /// \ingroup PkgSemistructuredMesh3IO
-/// The extensions `write_mesh()` knows, for messages: `".vtu .msh .su2 .mesh"`.
+/// The extensions `write_mesh()` knows, for messages: `".vtu .msh .su2 .mesh .cgns"` (`.cgns` where the
+/// program is built with the CGNS library: `CGAL_SSM3_USE_CGNS` defined).
 inline const char* supported_mesh_extensions()
 {
+#ifdef CGAL_SSM3_USE_CGNS
+  return ".vtu .msh .su2 .mesh .cgns";
+#else
   return ".vtu .msh .su2 .mesh";
+#endif
 }
 
 /// \ingroup PkgSemistructuredMesh3IO
 /// Writes `mesh` to `filename` in the format its extension names (case
-/// ignored): `.vtu` `write_VTU()`, `.msh` `write_gmsh()` (version
+/// ignored): `.vtu` `write_VTU()` (binary above `options.vtu_binary_above`
+/// elements unless `options.vtu_encoding` says), `.msh` `write_gmsh()` (version
 /// `options.gmsh_version`, 4.1 by default), `.su2` `write_SU2()`, `.mesh`
-/// `write_medit()`. A name with no extension, ending in `/` or naming a
+/// `write_medit()`, `.cgns` `write_CGNS()` (where built with the CGNS
+/// library, `CGAL_SSM3_USE_CGNS`; else an Input_error says so). A name with no extension, ending in `/` or naming a
 /// `polyMesh` folder is a folder: `write_OpenFOAM()` (walls
 /// `options.openfoam_wall_patches`).
 ///
@@ -69,14 +84,27 @@ void write_mesh(const std::string& filename, const Hybrid_mesh_3<GT>& mesh,
                       (slash == std::string::npos ? filename : filename.substr(slash + 1)) == "polyMesh";
   if(folder)
     write_OpenFOAM(filename, mesh, OpenFOAM_options{options.openfoam_wall_patches});
-  else if(lower == ".vtu")
-    write_VTU(filename, mesh, options.point_data);
+  else if(lower == ".vtu") {
+    const std::size_t elements = mesh.number_of_cells() + mesh.number_of_boundary_faces();
+    const VTU_encoding encoding =
+      options.vtu_encoding ? *options.vtu_encoding
+                           : (elements > options.vtu_binary_above ? VTU_encoding::binary : VTU_encoding::ascii);
+    write_VTU(filename, mesh, options.point_data, {}, encoding);
+  }
   else if(lower == ".msh")
     write_gmsh(filename, mesh, options.gmsh_version);
   else if(lower == ".su2")
     write_SU2(filename, mesh);
   else if(lower == ".mesh")
     write_medit(filename, mesh);
+  else if(lower == ".cgns")
+#ifdef CGAL_SSM3_USE_CGNS
+    write_CGNS(filename, mesh);
+#else
+    throw Input_error("write_mesh: '" + filename + "': this program was built without the CGNS library "
+                      "(Debian: libcgns-dev), so it cannot write .cgns; supported: " +
+                      std::string(supported_mesh_extensions()));
+#endif
   else
     throw Input_error("write_mesh: '" + filename + "': unknown extension '" + extension +
                       "'; supported: " + supported_mesh_extensions() + ", or a folder for OpenFOAM");

@@ -2,7 +2,8 @@
 // This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The engine of write_VTU(): one VTK XML UnstructuredGrid (ASCII) holding the
+// The engine of write_VTU(): one VTK XML UnstructuredGrid (ASCII, or raw
+// binary in an AppendedData block) holding the
 // volume cells and, in the same grid, the boundary faces as 2D cells, so one
 // file shows both the cells and the patches (threshold on "dimension").
 
@@ -18,6 +19,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -25,6 +28,14 @@
 namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace IO {
+
+/// \ingroup PkgSemistructuredMesh3IO
+/// How write_VTU() stores the arrays.
+enum class VTU_encoding {
+  ascii, ///< numbers as text inside each DataArray (readable, about 3x larger and slower)
+  binary ///< raw little-endian bytes in one AppendedData block (header_type UInt64), as ParaView writes them
+};
+
 namespace internal {
 
 /// `text` made safe inside an XML attribute value or comment.
@@ -86,24 +97,69 @@ inline void check_point_data(const std::vector<Point_data>& point_data, std::siz
   check_data_arrays(point_data, number_of_vertices, "point", "vertex");
 }
 
-/// One Float64 DataArray of `data.number_of_components` per entry, `count` entries.
-template <class Data>
-void write_data_array(Text_writer& out, const Data& data, std::size_t count)
+/// The DataArrays of one VTU file, written as text in place or gathered as
+/// raw bytes for the AppendedData block at the end.
+class VTU_arrays
 {
-  out << "        <DataArray type=\"Float64\" Name=\"" << xml_escaped(data.name) << "\" NumberOfComponents=\""
-      << data.number_of_components << "\" format=\"ascii\">\n";
-  for(std::size_t e = 0; e < count; ++e) {
-    out << "         ";
-    for(int c = 0; c < data.number_of_components; ++c)
-      out << ' ' << data.values[e * std::size_t(data.number_of_components) + std::size_t(c)];
-    out << '\n';
+public:
+  VTU_arrays(Text_writer& out, VTU_encoding encoding) : out_(out), binary_(encoding == VTU_encoding::binary) {}
+
+  /// One DataArray of `count` tuples of `components` values; `value(i)` gives value `i` (tuple-major) as `T`.
+  template <class T, class Value>
+  void write(const char* indent, const char* vtk_type, const std::string& name, int components, std::size_t count,
+             const Value& value)
+  {
+    out_ << indent << "<DataArray type=\"" << vtk_type << "\"";
+    if(!name.empty())
+      out_ << " Name=\"" << xml_escaped(name) << "\"";
+    if(components != 1)
+      out_ << " NumberOfComponents=\"" << components << "\"";
+    const std::size_t n = count * std::size_t(components);
+    if(binary_) {
+      // the bytes go to the AppendedData block at the end, in the order of the arrays
+      out_ << " format=\"appended\" offset=\"" << offset_ << "\"/>\n";
+      offset_ += sizeof(std::uint64_t) + n * sizeof(T);
+      emitters_.push_back([this, n, value] {
+        out_.write_raw(std::uint64_t(n * sizeof(T)));
+        for(std::size_t i = 0; i < n; ++i)
+          out_.write_raw(T(value(i)));
+      });
+      return;
+    }
+    out_ << " format=\"ascii\">\n";
+    // a tuple per line; single values twelve to a line
+    const std::size_t per_line = components == 1 ? 12 : std::size_t(components);
+    for(std::size_t i = 0; i < n; ++i) {
+      if(i % per_line == 0)
+        out_ << (i == 0 ? "" : "\n") << indent << ' ';
+      out_ << ' ' << T(value(i));
+    }
+    out_ << (n > 0 ? "\n" : "") << indent << "</DataArray>\n";
   }
-  out << "        </DataArray>\n";
-}
+
+  bool binary() const { return binary_; }
+
+  /// The AppendedData block (binary only), after the grid: each array's byte count (UInt64), then its bytes.
+  void finish()
+  {
+    if(!binary_)
+      return;
+    out_ << "  <AppendedData encoding=\"raw\">\n   _";
+    for(const auto& emit : emitters_)
+      emit();
+    out_ << "\n  </AppendedData>\n";
+  }
+
+private:
+  Text_writer& out_;
+  bool binary_;
+  std::uint64_t offset_ = 0;
+  std::vector<std::function<void()>> emitters_;
+};
 
 template <class GT>
 void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vector<Point_data>& point_data,
-               const std::vector<Cell_data>& cell_data = {})
+               const std::vector<Cell_data>& cell_data = {}, VTU_encoding encoding = VTU_encoding::ascii)
 {
   check_mesh_for_writing(mesh, "write_VTU");
   check_point_data(point_data, mesh.number_of_vertices());
@@ -115,6 +171,7 @@ void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vecto
         throw Input_error("write_VTU: cell data '" + data.name + "' takes the name of an array written always");
 
   Text_writer out(os);
+  VTU_arrays arrays(out, encoding);
   out << "<?xml version=\"1.0\"?>\n";
   // The patch names once more for a reader of the raw file.
   out << "<!-- Semistructured_mesh_3 hybrid mesh. Cell data: patch (boundary faces; -1 on volume cells), "
@@ -123,8 +180,8 @@ void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vecto
   for(std::size_t p = 0; p < mesh.number_of_patches(); ++p)
     out << ' ' << p << "=&quot;" << xml_escaped(mesh.patch_names()[p]) << "&quot;";
   out << " -->\n";
-  out << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-         "  <UnstructuredGrid>\n";
+  out << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\""
+      << (arrays.binary() ? " header_type=\"UInt64\"" : "") << ">\n  <UnstructuredGrid>\n";
   // Patch names as FieldData: one single-value Int32 array per patch, named after
   // it and holding its id (the "patch" cell data value), readable by ParaView and meshio.
   if(mesh.number_of_patches() > 0) {
@@ -136,89 +193,83 @@ void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vecto
   }
   out << "    <Piece NumberOfPoints=\"" << mesh.number_of_vertices() << "\" NumberOfCells=\"" << number_of_cells
       << "\">\n";
+  const char* indent = "        ";
 
   if(!point_data.empty()) {
     out << "      <PointData>\n";
     for(const Point_data& data : point_data)
-      write_data_array(out, data, mesh.number_of_vertices());
+      arrays.write<double>(indent, "Float64", data.name, data.number_of_components, mesh.number_of_vertices(),
+                           [&](std::size_t i) { return data.values[i]; });
     out << "      </PointData>\n";
   }
 
   // Cell data, in the order the cells are written: tetrahedra, pyramids, prisms, triangles, quadrilaterals.
-  auto write_cell_array = [&](const char* name, auto volume_value, auto face_value) {
-    out << "        <DataArray type=\"Int32\" Name=\"" << name << "\" format=\"ascii\">\n";
-    auto volume = [&](const auto& cells) {
-      for(const auto& cell : cells)
-        out << ' ' << volume_value(cell);
-    };
-    auto faces = [&](const auto& faces) {
-      for(const auto& face : faces)
-        out << ' ' << face_value(face);
-    };
-    volume(mesh.tetrahedra());
-    volume(mesh.pyramids());
-    volume(mesh.prisms());
-    faces(mesh.boundary_triangles());
-    faces(mesh.boundary_quadrilaterals());
-    out << "\n        </DataArray>\n";
+  const std::size_t t = mesh.tetrahedra().size(), y = mesh.pyramids().size(), w = mesh.prisms().size(),
+                    f3 = mesh.boundary_triangles().size();
+  const std::size_t volume_cells = t + y + w;
+  // the volume cell i: its region and layer
+  auto volume_field = [&](std::size_t i, auto field) -> std::int32_t {
+    if(i < t)
+      return field(mesh.tetrahedra()[i]);
+    if(i < t + y)
+      return field(mesh.pyramids()[i - t]);
+    return field(mesh.prisms()[i - t - y]);
+  };
+  auto face_patch = [&](std::size_t i) -> std::int32_t {
+    return i < f3 ? std::int32_t(mesh.boundary_triangles()[i].patch)
+                  : std::int32_t(mesh.boundary_quadrilaterals()[i - f3].patch);
   };
   out << "      <CellData Scalars=\"patch\">\n";
-  write_cell_array(
-      "patch", [](const auto&) { return std::int32_t(-1); }, [](const auto& f) { return std::int32_t(f.patch); });
-  write_cell_array(
-      "region", [](const auto& c) { return std::int32_t(c.region); }, [](const auto&) { return std::int32_t(-1); });
-  write_cell_array(
-      "layer", [](const auto& c) { return std::int32_t(c.layer); }, [](const auto&) { return std::int32_t(-1); });
-  write_cell_array(
-      "dimension", [](const auto&) { return std::int32_t(3); }, [](const auto&) { return std::int32_t(2); });
+  arrays.write<std::int32_t>(indent, "Int32", "patch", 1, number_of_cells, [&](std::size_t i) {
+    return i < volume_cells ? std::int32_t(-1) : face_patch(i - volume_cells);
+  });
+  arrays.write<std::int32_t>(indent, "Int32", "region", 1, number_of_cells, [&](std::size_t i) {
+    return i < volume_cells ? volume_field(i, [](const auto& c) { return std::int32_t(c.region); }) : std::int32_t(-1);
+  });
+  arrays.write<std::int32_t>(indent, "Int32", "layer", 1, number_of_cells, [&](std::size_t i) {
+    return i < volume_cells ? volume_field(i, [](const auto& c) { return std::int32_t(c.layer); }) : std::int32_t(-1);
+  });
+  arrays.write<std::int32_t>(indent, "Int32", "dimension", 1, number_of_cells,
+                             [&](std::size_t i) { return std::int32_t(i < volume_cells ? 3 : 2); });
   for(const Cell_data& data : cell_data)
-    write_data_array(out, data, number_of_cells);
+    arrays.write<double>(indent, "Float64", data.name, data.number_of_components, number_of_cells,
+                         [&](std::size_t i) { return data.values[i]; });
   out << "      </CellData>\n";
 
-  out << "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for(const auto& p : mesh.points())
-    out << "          " << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z())
-        << '\n';
-  out << "        </DataArray>\n      </Points>\n";
+  out << "      <Points>\n";
+  arrays.write<double>(indent, "Float64", "", 3, mesh.number_of_vertices(), [&](std::size_t i) {
+    const auto& p = mesh.point(Vertex_index(i / 3));
+    return CGAL::to_double(i % 3 == 0 ? p.x() : i % 3 == 1 ? p.y() : p.z());
+  });
+  out << "      </Points>\n";
 
-  out << "      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  auto connectivity = [&](const auto& elements, const int* order) {
+  // connectivity, element after element in the order above (prisms in VTK's wedge order)
+  std::vector<std::int64_t> connectivity, offsets;
+  std::vector<std::uint8_t> types;
+  connectivity.reserve(4 * t + 5 * y + 6 * w + 3 * f3 + 4 * mesh.boundary_quadrilaterals().size());
+  offsets.reserve(number_of_cells);
+  types.reserve(number_of_cells);
+  auto add = [&](const auto& elements, const int* order, std::uint8_t vtk_type) {
     for(const auto& e : elements) {
-      out << "         ";
       for(std::size_t i = 0; i < e.vertices.size(); ++i)
-        out << ' ' << e.vertices[order ? std::size_t(order[i]) : i];
-      out << '\n';
+        connectivity.push_back(std::int64_t(e.vertices[order ? std::size_t(order[i]) : i]));
+      offsets.push_back(std::int64_t(connectivity.size()));
+      types.push_back(vtk_type);
     }
   };
-  connectivity(mesh.tetrahedra(), nullptr);
-  connectivity(mesh.pyramids(), nullptr);
-  connectivity(mesh.prisms(), vtk_prism_vertex_order);
-  connectivity(mesh.boundary_triangles(), nullptr);
-  connectivity(mesh.boundary_quadrilaterals(), nullptr);
-  out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  std::int64_t offset = 0;
-  auto offsets = [&](std::size_t count, int size) {
-    for(std::size_t i = 0; i < count; ++i) {
-      offset += size;
-      out << ' ' << offset;
-    }
-  };
-  offsets(mesh.tetrahedra().size(), 4);
-  offsets(mesh.pyramids().size(), 5);
-  offsets(mesh.prisms().size(), 6);
-  offsets(mesh.boundary_triangles().size(), 3);
-  offsets(mesh.boundary_quadrilaterals().size(), 4);
-  out << "\n        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  auto types = [&](std::size_t count, int vtk_type) {
-    for(std::size_t i = 0; i < count; ++i)
-      out << ' ' << vtk_type;
-  };
-  types(mesh.tetrahedra().size(), 10);
-  types(mesh.pyramids().size(), 14);
-  types(mesh.prisms().size(), 13);
-  types(mesh.boundary_triangles().size(), 5);
-  types(mesh.boundary_quadrilaterals().size(), 9);
-  out << "\n        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  add(mesh.tetrahedra(), nullptr, 10);
+  add(mesh.pyramids(), nullptr, 14);
+  add(mesh.prisms(), vtk_prism_vertex_order, 13);
+  add(mesh.boundary_triangles(), nullptr, 5);
+  add(mesh.boundary_quadrilaterals(), nullptr, 9);
+  out << "      <Cells>\n";
+  arrays.write<std::int64_t>(indent, "Int64", "connectivity", 1, connectivity.size(),
+                             [&](std::size_t i) { return connectivity[i]; });
+  arrays.write<std::int64_t>(indent, "Int64", "offsets", 1, offsets.size(), [&](std::size_t i) { return offsets[i]; });
+  arrays.write<std::uint8_t>(indent, "UInt8", "types", 1, types.size(), [&](std::size_t i) { return types[i]; });
+  out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
+  arrays.finish();
+  out << "</VTKFile>\n";
 }
 
 } // namespace internal
