@@ -78,7 +78,7 @@ int main(int argc, char** argv)
     std::string read = "-";
     if(format.file.size() > 4 && format.file.substr(format.file.size() - 4) == ".vtu") {
       const std::string command = "/usr/bin/python3 -c \"import meshio,time; t=time.time(); meshio.read('" +
-                                  format.file + "'); print(time.time()-t)\"";
+                                  format.file + "'); print('%.2f' % (time.time()-t))\"";
       if(FILE* pipe = popen(command.c_str(), "r")) {
         char buffer[256] = {0};
         if(std::fgets(buffer, sizeof buffer, pipe))

@@ -843,12 +843,12 @@ TEST(Writers, VtuTurnsBinaryAboveTheSizeAsked)
   SIO::write_mesh(file, mesh, options);
   const std::string binary = file_contents(file);
   EXPECT_NE(binary.find("header_type=\"UInt64\""), std::string::npos);
-  EXPECT_NE(binary.find("<AppendedData encoding=\"raw\">"), std::string::npos);
+  EXPECT_NE(binary.find("<AppendedData encoding=\"base64\">"), std::string::npos);
   EXPECT_EQ(binary.find("format=\"ascii\">\n"), std::string::npos) << "only the field data stays text";
   options.vtu_encoding = SIO::VTU_encoding::ascii; // asked: text whatever the size
   SIO::write_mesh(file, mesh, options);
   EXPECT_EQ(file_contents(file).find("AppendedData"), std::string::npos);
-  // the appended block holds each array's size then its bytes: the points come back exactly
+  // the appended block holds per array, in base64, its byte count then its bytes: the points come back exactly
   std::ostringstream os;
   SIO::write_VTU(os, mesh, {}, {}, SIO::VTU_encoding::binary);
   const std::string text = os.str();
@@ -856,13 +856,29 @@ TEST(Writers, VtuTurnsBinaryAboveTheSizeAsked)
   ASSERT_NE(points, std::string::npos);
   const std::size_t offset_at = text.find("offset=\"", points) + 8;
   const std::size_t offset = std::stoul(text.substr(offset_at));
-  const std::size_t data = text.find("_", text.find("<AppendedData")) + 1 + offset;
-  std::uint64_t bytes = 0;
-  std::memcpy(&bytes, text.data() + data, sizeof bytes);
-  ASSERT_EQ(bytes, 3 * sizeof(double) * mesh.number_of_vertices());
+  const std::size_t start = text.find("_", text.find("<AppendedData")) + 1 + offset;
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string bytes; // decoded up to the first padding or the end of the block
+  unsigned group = 0;
+  int bits = 0;
+  for(std::size_t i = start; i < text.size() && alphabet.find(text[i]) != std::string::npos; ++i) {
+    group = (group << 6) | unsigned(alphabet.find(text[i]));
+    bits += 6;
+    if(bits >= 8) {
+      bits -= 8;
+      bytes.push_back(char((group >> bits) & 0xFF));
+    }
+    if(bytes.size() >= sizeof(std::uint64_t) + 3 * sizeof(double) * mesh.number_of_vertices())
+      break;
+  }
+  std::uint64_t count = 0;
+  ASSERT_GE(bytes.size(), sizeof count);
+  std::memcpy(&count, bytes.data(), sizeof count);
+  ASSERT_EQ(count, 3 * sizeof(double) * mesh.number_of_vertices());
+  ASSERT_EQ(bytes.size(), sizeof count + count);
   for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v) {
     double xyz[3];
-    std::memcpy(xyz, text.data() + data + sizeof bytes + 3 * sizeof(double) * v, sizeof xyz);
+    std::memcpy(xyz, bytes.data() + sizeof count + 3 * sizeof(double) * v, sizeof xyz);
     EXPECT_EQ(Point(xyz[0], xyz[1], xyz[2]), mesh.point(SSM::Vertex_index(v))) << "vertex " << v;
   }
 }

@@ -753,7 +753,8 @@ TEST(RemoveInvalidPrisms, TiltedTopsAreThinnedBeforeTheyLoseLayers)
   EXPECT_GT(b.full_coverage(), a.full_coverage());
   EXPECT_GT(b.prisms_kept, a.prisms_kept);
   EXPECT_LT(b.removed(SSM::Prism_removal_reason::stepped_front), a.removed(SSM::Prism_removal_reason::stepped_front));
-  EXPECT_GE(thinned.report.min_node_thinning, 0.1);
+  const double least = 0.3; // the default min_thinning_fraction
+  EXPECT_GE(thinned.report.min_node_thinning, least - 1e-12);
   // a node thinned above the least fraction kept all its layers, and its top moved towards its wall by its
   // fraction (a node that slides on nothing: along a straight column)
   const std::size_t n = thinned.inflated.number_of_nodes();
@@ -761,7 +762,7 @@ TEST(RemoveInvalidPrisms, TiltedTopsAreThinnedBeforeTheyLoseLayers)
   std::size_t measured = 0;
   for(std::size_t v = 0; v < n; ++v) {
     const double s = thinned.report.node_thinning[v];
-    if(s >= 1 || s <= 0.1)
+    if(s >= 1 || s <= least + 1e-12)
       continue;
     EXPECT_EQ(thinned.report.node_height[v], layers) << "node " << v;
     if(thinned.inflated.junctions[v].kind != SSM::Junction_kind::none || thinned.report.node_height[v] != layers)

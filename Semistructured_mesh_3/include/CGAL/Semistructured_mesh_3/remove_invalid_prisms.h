@@ -134,7 +134,7 @@ namespace Semistructured_mesh_3 {
 ///                            face (next to a column that lost layers), its highest nodes are first thinned (the
 ///                            whole column pulled towards the wall, every layer kept) down to this fraction of
 ///                            their thickness, and only then lose a layer; 1 never thins, in (0, 1]}
-///     \cgalParamType{`double`} \cgalParamDefault{0.1}
+///     \cgalParamType{`double`} \cgalParamDefault{0.3}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{parallel_prism_checks}
 ///     \cgalParamDescription{check the cells of a layer on all cores (with TBB; the result is the same)}
@@ -166,7 +166,7 @@ Prism_layer_report remove_invalid_prisms(Layer_stack<GT>& stack, const Brep<GT>&
   settings.max_face_skewness = choose_parameter(get_parameter(np, internal_np::max_face_skewness), 3.9);
   settings.split_into_tetrahedra = choose_parameter(get_parameter(np, internal_np::tetrahedra_only), false);
   settings.parallel = choose_parameter(get_parameter(np, internal_np::parallel_prism_checks), true);
-  settings.min_thinning = choose_parameter(get_parameter(np, internal_np::min_thinning_fraction), 0.1);
+  settings.min_thinning = choose_parameter(get_parameter(np, internal_np::min_thinning_fraction), 0.3);
   const auto check_range = [](const char* name, double value, double low, double high) {
     if(!(value >= low && value <= high))
       throw Input_error(std::string("remove_invalid_prisms: ") + name + " must lie in [" + std::to_string(low) + ", " +

@@ -22,10 +22,10 @@ namespace IO {
 
 /// \ingroup PkgSemistructuredMesh3IO
 /// Writes `mesh` to `os` as a VTK XML UnstructuredGrid, its arrays as text
-/// (`VTU_encoding::ascii`, the default) or as raw little-endian bytes in an
-/// AppendedData block (`VTU_encoding::binary`, `header_type="UInt64"`: about
-/// a third of the size, written and read several times faster; ParaView,
-/// VTK and meshio read both).
+/// (`VTU_encoding::ascii`, the default) or as little-endian bytes, base64, in
+/// an AppendedData block (`VTU_encoding::binary`, `header_type="UInt64"`:
+/// smaller for large meshes, and written and read several times faster;
+/// ParaView, VTK and meshio read both).
 ///
 /// The grid holds the volume cells (VTK types 10 tetrahedron, 14 pyramid,
 /// 13 wedge) followed by the boundary faces as 2D cells (5 triangle, 9 quad),

@@ -2,8 +2,8 @@
 // This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The engine of write_VTU(): one VTK XML UnstructuredGrid (ASCII, or raw
-// binary in an AppendedData block) holding the
+// The engine of write_VTU(): one VTK XML UnstructuredGrid (ASCII, or binary
+// in a base64 AppendedData block) holding the
 // volume cells and, in the same grid, the boundary faces as 2D cells, so one
 // file shows both the cells and the patches (threshold on "dimension").
 
@@ -20,7 +20,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <string_view>
 #include <functional>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -33,7 +35,7 @@ namespace IO {
 /// How write_VTU() stores the arrays.
 enum class VTU_encoding {
   ascii, ///< numbers as text inside each DataArray (readable, about 3x larger and slower)
-  binary ///< raw little-endian bytes in one AppendedData block (header_type UInt64), as ParaView writes them
+  binary ///< little-endian bytes, base64, in one AppendedData block (header_type UInt64)
 };
 
 namespace internal {
@@ -97,8 +99,51 @@ inline void check_point_data(const std::vector<Point_data>& point_data, std::siz
   check_data_arrays(point_data, number_of_vertices, "point", "vertex");
 }
 
-/// The DataArrays of one VTU file, written as text in place or gathered as
-/// raw bytes for the AppendedData block at the end.
+/// Base64 of a byte stream, written to `out` as it comes (RFC 4648, '=' padding at the end).
+class Base64_writer
+{
+public:
+  explicit Base64_writer(Text_writer& out) : out_(out) {}
+  void put(const void* data, std::size_t size)
+  {
+    const unsigned char* bytes = static_cast<const unsigned char*>(data);
+    for(std::size_t i = 0; i < size; ++i) {
+      group_[held_++] = bytes[i];
+      if(held_ == 3)
+        emit(3);
+    }
+  }
+  void finish()
+  {
+    if(held_ > 0)
+      emit(held_);
+  }
+
+private:
+  void emit(int count)
+  {
+    static const char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    for(int i = count; i < 3; ++i)
+      group_[i] = 0;
+    const unsigned v = (unsigned(group_[0]) << 16) | (unsigned(group_[1]) << 8) | unsigned(group_[2]);
+    char text[4] = {alphabet[(v >> 18) & 63], alphabet[(v >> 12) & 63], alphabet[(v >> 6) & 63], alphabet[v & 63]};
+    if(count < 3)
+      text[3] = '=';
+    if(count < 2)
+      text[2] = '=';
+    out_ << std::string_view(text, 4);
+    held_ = 0;
+  }
+  Text_writer& out_;
+  unsigned char group_[3] = {0, 0, 0};
+  int held_ = 0;
+};
+
+/// The DataArrays of one VTU file, written as text in place or gathered for
+/// the AppendedData block at the end: per array its byte count (UInt64) and
+/// its bytes, the two in one base64 block (VTK's encoding; raw bytes would be
+/// smaller, but meshio's reader of raw blocks mistakes arrays whose offsets
+/// collide once it has re-encoded them).
 class VTU_arrays
 {
 public:
@@ -118,11 +163,16 @@ public:
     if(binary_) {
       // the bytes go to the AppendedData block at the end, in the order of the arrays
       out_ << " format=\"appended\" offset=\"" << offset_ << "\"/>\n";
-      offset_ += sizeof(std::uint64_t) + n * sizeof(T);
+      offset_ += 4 * ((sizeof(std::uint64_t) + n * sizeof(T) + 2) / 3);
       emitters_.push_back([this, n, value] {
-        out_.write_raw(std::uint64_t(n * sizeof(T)));
-        for(std::size_t i = 0; i < n; ++i)
-          out_.write_raw(T(value(i)));
+        Base64_writer base64(out_);
+        const std::uint64_t bytes = std::uint64_t(n * sizeof(T));
+        base64.put(&bytes, sizeof bytes);
+        for(std::size_t i = 0; i < n; ++i) {
+          const T v = T(value(i));
+          base64.put(&v, sizeof v);
+        }
+        base64.finish();
       });
       return;
     }
@@ -144,7 +194,7 @@ public:
   {
     if(!binary_)
       return;
-    out_ << "  <AppendedData encoding=\"raw\">\n   _";
+    out_ << "  <AppendedData encoding=\"base64\">\n   _";
     for(const auto& emit : emitters_)
       emit();
     out_ << "\n  </AppendedData>\n";
@@ -263,9 +313,17 @@ void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vecto
   add(mesh.boundary_triangles(), nullptr, 5);
   add(mesh.boundary_quadrilaterals(), nullptr, 9);
   out << "      <Cells>\n";
-  arrays.write<std::int64_t>(indent, "Int64", "connectivity", 1, connectivity.size(),
-                             [&](std::size_t i) { return connectivity[i]; });
-  arrays.write<std::int64_t>(indent, "Int64", "offsets", 1, offsets.size(), [&](std::size_t i) { return offsets[i]; });
+  // 32-bit indices where they fit (half the bytes), 64-bit otherwise
+  if(connectivity.size() < std::size_t(std::numeric_limits<std::int32_t>::max())) {
+    arrays.write<std::int32_t>(indent, "Int32", "connectivity", 1, connectivity.size(),
+                               [&](std::size_t i) { return connectivity[i]; });
+    arrays.write<std::int32_t>(indent, "Int32", "offsets", 1, offsets.size(), [&](std::size_t i) { return offsets[i]; });
+  } else {
+    arrays.write<std::int64_t>(indent, "Int64", "connectivity", 1, connectivity.size(),
+                               [&](std::size_t i) { return connectivity[i]; });
+    arrays.write<std::int64_t>(indent, "Int64", "offsets", 1, offsets.size(),
+                               [&](std::size_t i) { return offsets[i]; });
+  }
   arrays.write<std::uint8_t>(indent, "UInt8", "types", 1, types.size(), [&](std::size_t i) { return types[i]; });
   out << "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
   arrays.finish();

@@ -46,7 +46,7 @@ struct Removal_settings
   double max_face_skewness = 3.9; // OpenFOAM's measure; checkMesh fails a mesh with a face above 4
   // the least fraction of its inflated thickness a node is thinned to (to level a tilted column top) before
   // it loses a layer instead; 1 never thins
-  double min_thinning = 0.1;
+  double min_thinning = 0.3;
   bool split_into_tetrahedra = false; // the faces on patches are judged as the split will leave them
   bool parallel = true;
 };
