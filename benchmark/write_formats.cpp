@@ -7,6 +7,7 @@
 #include <CGAL/Semistructured_mesh_3/make_layered_box_mesh.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -50,7 +51,12 @@ int main(int argc, char** argv)
   SSM::Layered_box_options o;
   o.cells_x = o.cells_y = o.cells_z = n;
   o.layers = 10;
-  const auto mesh = SSM::make_layered_box_mesh(o);
+  auto mesh = SSM::make_layered_box_mesh(o);
+  // turned about z by 0.3 rad: coordinates with all their digits, as in a real mesh (a grid's round values
+  // would flatter the text formats)
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  for(auto& p : mesh.points())
+    p = decltype(mesh)::Point_3(c * p.x() - s * p.y(), s * p.x() + c * p.y(), p.z());
   std::cout << "mesh: " << mesh.number_of_cells() << " cells (" << mesh.prisms().size() << " prisms, "
             << mesh.tetrahedra().size() << " tetrahedra), " << mesh.number_of_boundary_faces() << " boundary faces, "
             << mesh.number_of_vertices() << " vertices\n";
