@@ -447,6 +447,9 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
   for(std::size_t node = 0; node < n; ++node)
     wall_vertex[std::size_t(vertex_of_node[node])] = vertex_of_node[node];
   SSM::IO::Cell_data kept{"wall_prisms_kept", 1, {}}, fraction{"wall_coverage", 1, {}}, loss{"first_loss", 1, {}};
+  auto none = [&] { // an element of no wall face's column
+    kept.values.push_back(-1), fraction.values.push_back(-1), loss.values.push_back(-1);
+  };
   auto add = [&](const auto& vertices) {
     std::array<std::int64_t, 3> wall{{-1, -1, -1}};
     std::size_t count = 0;
@@ -457,10 +460,8 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
     }
     std::sort(wall.begin(), wall.end());
     const auto it = column_of_wall.find(wall);
-    if(count != 3 || it == column_of_wall.end() || layer_report.columns.empty()) {
-      kept.values.push_back(-1), fraction.values.push_back(-1), loss.values.push_back(-1);
-      return;
-    }
+    if(count != 3 || it == column_of_wall.end() || layer_report.columns.empty())
+      return none();
     const SSM::Column_coverage& column = layer_report.columns[it->second];
     kept.values.push_back(column.prisms_kept);
     fraction.values.push_back(column.prisms_inflated > 0 ? double(column.prisms_kept) / column.prisms_inflated : 1.0);
@@ -474,11 +475,11 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
     add(t.vertices);
   for(const auto& t : mesh.boundary_triangles())
     if(t.patch == stack.top_patch) // a top face has the nodes of its wall face too
-      kept.values.push_back(-1), fraction.values.push_back(-1), loss.values.push_back(-1);
+      none();
     else
       add(t.vertices);
   for(std::size_t q = 0; q < mesh.boundary_quadrilaterals().size(); ++q)
-    kept.values.push_back(-1), fraction.values.push_back(-1), loss.values.push_back(-1);
+    none();
   SSM::IO::write_VTU(output, mesh, {normals, thickness}, {kept, fraction, loss});
   std::cout << "wrote " << output << " (cell data wall_prisms_kept, wall_coverage and first_loss on the wall faces "
             << "and their cells; first_loss:";
