@@ -39,6 +39,35 @@ target_include_directories(Semistructured_mesh_3 INTERFACE
 target_link_libraries(Semistructured_mesh_3 INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 target_compile_features(Semistructured_mesh_3 INTERFACE cxx_std_17)
 
+# ---- CAD input (optional): a compiled component, Semistructured_mesh_3_CAD ----
+# OpenCASCADE reads STEP, IGES and BREP files (Debian: libocct-data-exchange-dev,
+# libocct-modeling-algorithms-dev, libocct-ocaf-dev). Its headers cannot share a
+# translation unit with CGAL's, so it is a library of its own; built without
+# OpenCASCADE, it says so by name when asked for a CAD file.
+find_package(OpenCASCADE CONFIG QUIET)
+add_library(Semistructured_mesh_3_CAD STATIC Semistructured_mesh_3/src/CAD/read_CAD.cpp)
+add_library(CGAL::Semistructured_mesh_3_CAD ALIAS Semistructured_mesh_3_CAD)
+target_include_directories(Semistructured_mesh_3_CAD PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Semistructured_mesh_3/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(Semistructured_mesh_3_CAD PUBLIC cxx_std_17)
+target_link_libraries(Semistructured_mesh_3_CAD PRIVATE $<BUILD_INTERFACE:ssm3_build_settings>)
+set_target_properties(Semistructured_mesh_3_CAD PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(OpenCASCADE_FOUND)
+  message(STATUS "OpenCASCADE ${OpenCASCADE_VERSION} found: STEP, IGES and BREP input")
+  target_compile_definitions(Semistructured_mesh_3_CAD PRIVATE CGAL_SSM3_USE_OPENCASCADE)
+  target_include_directories(Semistructured_mesh_3_CAD SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(Semistructured_mesh_3_CAD PRIVATE TKXDESTEP TKXDEIGES TKXCAF TKLCAF TKCAF TKSTEP TKIGES
+                        TKXSBase TKMesh TKBO TKPrim TKTopAlgo TKShHealing TKBRep TKGeomAlgo TKGeomBase TKG3d TKG2d
+                        TKMath TKernel)
+  set(SSM3_HAS_OPENCASCADE ON)
+else()
+  message(STATUS "OpenCASCADE not found (Debian: libocct-data-exchange-dev libocct-modeling-algorithms-dev "
+                 "libocct-ocaf-dev): no CAD input")
+  set(SSM3_HAS_OPENCASCADE OFF)
+endif()
+install(TARGETS Semistructured_mesh_3_CAD EXPORT Semistructured_mesh_3Targets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
 install(DIRECTORY Semistructured_mesh_3/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS Semistructured_mesh_3 EXPORT Semistructured_mesh_3Targets)
 set(SSM3_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Semistructured_mesh_3)
@@ -46,7 +75,7 @@ install(EXPORT Semistructured_mesh_3Targets NAMESPACE CGAL:: DESTINATION ${SSM3_
 configure_package_config_file(cmake/Semistructured_mesh_3Config.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/Semistructured_mesh_3Config.cmake INSTALL_DESTINATION ${SSM3_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Semistructured_mesh_3ConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Semistructured_mesh_3Config.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/Semistructured_mesh_3ConfigVersion.cmake
         DESTINATION ${SSM3_CMAKE_DIR})
@@ -79,7 +108,17 @@ else()
   message(STATUS "CGNS not found (Debian: libcgns-dev): no .cgns output")
   set(SSM3_HAS_CGNS OFF)
 endif()
+# zlib (optional): compressed VTU (IO::VTU_encoding::compressed, the default for large meshes)
+find_package(ZLIB QUIET)
+if(ZLIB_FOUND)
+  message(STATUS "zlib found: compressed VTU output")
+  target_compile_definitions(ssm3_build_settings INTERFACE CGAL_SSM3_USE_ZLIB)
+  target_link_libraries(ssm3_build_settings INTERFACE ZLIB::ZLIB)
+else()
+  message(STATUS "zlib not found (Debian: zlib1g-dev): binary VTU is not compressed")
+endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
 
 if(SSM3_BUILD_TESTING)
   enable_testing()

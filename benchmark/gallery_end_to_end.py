@@ -28,10 +28,11 @@ def field(pattern, text, default="-"):
     return m.group(1) if m else default
 
 
-def run_case(ssmesh, work, case, variant, options):
-    out = os.path.join(work, re.sub(r"[?=&]", "_", case) + ("_tets" if variant else "")) + "/"
+def run_case(ssmesh, work, case, variant, options, source=None):
+    """Meshes gallery:CASE (or the file SOURCE, named CASE in the table) into an OpenFOAM case, judged by checkMesh."""
+    out = os.path.join(work, re.sub(r"[?=&./]", "_", case) + ("_tets" if variant else "")) + "/"
     start = time.time()
-    p = subprocess.run([ssmesh, "mesh", "gallery:" + case, "-o", out] + variant + options,
+    p = subprocess.run([ssmesh, "mesh", source or "gallery:" + case, "-o", out] + variant + options,
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     wall = time.time() - start
     text = p.stdout

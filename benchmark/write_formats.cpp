@@ -70,6 +70,10 @@ int main(int argc, char** argv)
      [&](const std::string& f) { SIO::write_VTU(f, mesh, {}, {}, SIO::VTU_encoding::ascii); }},
     {"VTU binary", dir + "/formats_binary.vtu",
      [&](const std::string& f) { SIO::write_VTU(f, mesh, {}, {}, SIO::VTU_encoding::binary); }},
+#ifdef CGAL_SSM3_USE_ZLIB
+    {"VTU compressed", dir + "/formats_compressed.vtu",
+     [&](const std::string& f) { SIO::write_VTU(f, mesh, {}, {}, SIO::VTU_encoding::compressed); }},
+#endif
     {"MSH 4.1", dir + "/formats.msh", [&](const std::string& f) { SIO::write_gmsh(f, mesh); }},
     {"SU2", dir + "/formats.su2", [&](const std::string& f) { SIO::write_SU2(f, mesh); }},
     {"OpenFOAM", dir + "/formats_foam", [&](const std::string& f) { SIO::write_OpenFOAM(f, mesh); }},

@@ -5,15 +5,18 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ccache pkg-config
-  libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev
+  libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev zlib1g-dev
   libgtest-dev libbenchmark-dev doxygen
   # outside judges and peers used by the tests
   gmsh python3-gmsh python3-meshio python3-numpy openfoam tetgen
-  # CGNS output and its checker (cgnscheck)
-  libcgns-dev cgns-convert
+  # CGNS output, its checker (cgnscheck) and an independent reader of its HDF5 tree (h5py)
+  libcgns-dev cgns-convert python3-h5py
+  # CAD input (STEP, IGES, BREP) through OpenCASCADE
+  libocct-data-exchange-dev libocct-modeling-algorithms-dev libocct-ocaf-dev
 )
 if [ "${1:-}" = "--minimal" ]; then
-  packages=(build-essential cmake ccache pkg-config libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev)
+  packages=(build-essential cmake ccache pkg-config libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev
+            zlib1g-dev)
 fi
 
 missing=()

@@ -34,6 +34,15 @@ function(ssm3_add_test name)
     SSM3_GMSHTOFOAM="${SSM3_GMSHTOFOAM}"
     SSM3_CHECKMESH="${SSM3_CHECKMESH}"
     SSM3_CGNSCHECK="${SSM3_CGNSCHECK}")
+  # whether the CAD component reads CAD (built with OpenCASCADE); test_cad links it
+  if(SSM3_HAS_OPENCASCADE)
+    target_compile_definitions(${name} PRIVATE SSM3_TEST_HAS_OPENCASCADE=1)
+  else()
+    target_compile_definitions(${name} PRIVATE SSM3_TEST_HAS_OPENCASCADE=0)
+  endif()
+  if(name STREQUAL "test_cad")
+    target_link_libraries(${name} PRIVATE CGAL::Semistructured_mesh_3_CAD)
+  endif()
   if(TARGET ssmesh)
     target_compile_definitions(${name} PRIVATE SSM3_SSMESH="$<TARGET_FILE:ssmesh>")
     add_dependencies(${name} ssmesh)

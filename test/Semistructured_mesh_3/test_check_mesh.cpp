@@ -211,6 +211,49 @@ double signed_volume(const Point& a, const Point& b, const Point& c, const Point
 
 // ---- the split tables and the crossing predicate ---------------------------
 
+TEST(IsValidCell, JudgesACellAsTheCheckDoes)
+{
+  // a right prism, bottom (0,1,2) counterclockwise seen from the top (3,4,5): valid
+  std::array<Point, 6> prism{{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1), Point(1, 0, 1),
+                              Point(0, 1, 1)}};
+  const auto pointers = [](const std::array<Point, 6>& q) {
+    std::array<const Point*, 6> p;
+    for(std::size_t i = 0; i < 6; ++i)
+      p[i] = &q[i];
+    return p;
+  };
+  EXPECT_TRUE((SSM::is_valid_cell<6, K>(pointers(prism))));
+  // its top turned by 120 degrees about the axis: some split has a negative tetrahedron
+  std::array<Point, 6> twisted = prism;
+  twisted[3] = Point(1, 0, 1);
+  twisted[4] = Point(0, 1, 1);
+  twisted[5] = Point(0, 0, 1);
+  EXPECT_FALSE((SSM::is_valid_cell<6, K>(pointers(twisted))));
+  // upside down: inverted
+  std::array<Point, 6> inverted{{prism[3], prism[4], prism[5], prism[0], prism[1], prism[2]}};
+  EXPECT_FALSE((SSM::is_valid_cell<6, K>(pointers(inverted))));
+  // a flat prism (top on the bottom's plane)
+  std::array<Point, 6> flat = prism;
+  for(std::size_t i = 3; i < 6; ++i)
+    flat[i] = Point(flat[i].x(), flat[i].y(), 0);
+  EXPECT_FALSE((SSM::is_valid_cell<6, K>(pointers(flat))));
+  // tetrahedra: positive and negative
+  const Point a(0, 0, 0), b(1, 0, 0), c(0, 1, 0), d(0, 0, 1);
+  EXPECT_TRUE((SSM::is_valid_cell<4, K>({{&a, &b, &c, &d}})));
+  EXPECT_FALSE((SSM::is_valid_cell<4, K>({{&a, &c, &b, &d}})));
+  // the check agrees on every cell of a mesh, valid or broken
+  Mesh mesh = SSM::make_layered_box_mesh();
+  std::size_t judged_invalid = 0;
+  for(const auto& cell : mesh.prisms()) {
+    std::array<const Point*, 6> p;
+    for(std::size_t i = 0; i < 6; ++i)
+      p[i] = &mesh.point(cell.vertices[i]);
+    judged_invalid += !SSM::is_valid_cell<6, K>(p);
+  }
+  EXPECT_EQ(judged_invalid, 0u);
+  EXPECT_TRUE(SSM::check_mesh(mesh).valid());
+}
+
 TEST(CellSplits, PrismSplitsTileARightPrismAndAreTheSixAdmissibleDiagonalChoices)
 {
   using Splits = SSM::internal::Cell_splits<6>;

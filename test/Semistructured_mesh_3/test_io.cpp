@@ -9,6 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#ifdef CGAL_SSM3_USE_ZLIB
+#include <zlib.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -520,17 +524,25 @@ TEST_P(MeshioReadsOurFiles, CountsAndPositiveVolumes)
   const Mesh mesh = make_mixed_mesh();
   const std::string file = output_dir + "/io_for_meshio_" + format_asked + "." + extension;
   SIO::Write_options options;
-  // "vtu_binary": the arrays as raw bytes in an AppendedData block, read by meshio's vtu reader
-  const std::string format = std::string(format_asked) == "vtu_binary" ? "vtu" : format_asked;
-  if(std::string(format_asked) == "vtu_binary")
+  // "vtu_binary": the arrays as bytes in an AppendedData block, read by meshio's vtu reader; "vtu_compressed":
+  // the same compressed with zlib
+  const bool binary = std::string(format_asked) == "vtu_binary", compressed = std::string(format_asked) == "vtu_compressed";
+  const std::string format = binary || compressed ? "vtu" : format_asked;
+  if(compressed && !SIO::vtu_compression_support())
+    GTEST_SKIP() << "built without zlib: no compressed VTU";
+  if(binary)
     options.vtu_encoding = SIO::VTU_encoding::binary;
+  if(compressed)
+    options.vtu_encoding = SIO::VTU_encoding::compressed;
   std::vector<double> heights;
   for(const auto& p : mesh.points())
     heights.push_back(p.z());
   options.point_data.push_back({"height", 1, heights});
   SIO::write_mesh(file, mesh, options);
-  if(std::string(format_asked) == "vtu_binary")
+  if(binary || compressed) {
     ASSERT_NE(file_contents(file).find("format=\"appended\""), std::string::npos);
+  }
+  ASSERT_EQ(file_contents(file).find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos, compressed);
   RUN_OR_SKIP(out, "read_with_meshio.py", "\"" + file + "\" " + format,
               std::string("meshio_reads_") + format_asked);
   const auto counts = facts(out, "count");
@@ -562,6 +574,7 @@ TEST_P(MeshioReadsOurFiles, CountsAndPositiveVolumes)
 
 INSTANTIATE_TEST_SUITE_P(Formats, MeshioReadsOurFiles,
                          ::testing::Values(Format_pair{"vtu", "vtu"}, Format_pair{"vtu", "vtu_binary"},
+                                           Format_pair{"vtu", "vtu_compressed"},
                                            Format_pair{"su2", "su2"},
                                            Format_pair{"mesh", "medit"}, Format_pair{"msh", "gmsh"}),
                          name_of_pair);
@@ -845,6 +858,8 @@ TEST(Writers, VtuTurnsBinaryAboveTheSizeAsked)
   EXPECT_NE(binary.find("header_type=\"UInt64\""), std::string::npos);
   EXPECT_NE(binary.find("<AppendedData encoding=\"base64\">"), std::string::npos);
   EXPECT_EQ(binary.find("format=\"ascii\">\n"), std::string::npos) << "only the field data stays text";
+  EXPECT_EQ(binary.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos, SIO::vtu_compression_support())
+    << "compressed where the build has zlib";
   options.vtu_encoding = SIO::VTU_encoding::ascii; // asked: text whatever the size
   SIO::write_mesh(file, mesh, options);
   EXPECT_EQ(file_contents(file).find("AppendedData"), std::string::npos);
@@ -882,6 +897,81 @@ TEST(Writers, VtuTurnsBinaryAboveTheSizeAsked)
     EXPECT_EQ(Point(xyz[0], xyz[1], xyz[2]), mesh.point(SSM::Vertex_index(v))) << "vertex " << v;
   }
 }
+
+#ifdef CGAL_SSM3_USE_ZLIB
+TEST(Writers, CompressedVtuHoldsThePointsExactlyInVtkBlocks)
+{
+  // a mesh big enough for several blocks of 64 KiB in its points
+  SSM::Layered_box_options box;
+  box.cells_x = 40;
+  box.cells_y = 20;
+  box.cells_z = 10;
+  const Mesh mesh = SSM::make_layered_box_mesh(box);
+  std::ostringstream os;
+  SIO::write_VTU(os, mesh, {}, {}, SIO::VTU_encoding::compressed);
+  const std::string text = os.str();
+  ASSERT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+  const std::size_t points = text.find("<Points>");
+  ASSERT_NE(points, std::string::npos);
+  const std::size_t offset = std::stoul(text.substr(text.find("offset=\"", points) + 8));
+  const std::size_t start = text.find("_", text.find("<AppendedData")) + 1 + offset;
+  const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  // `length` characters of base64 from `at` (their padding included), decoded
+  const auto decode = [&](std::size_t at, std::size_t length) {
+    std::string bytes;
+    unsigned group = 0;
+    int bits = 0;
+    for(std::size_t i = at; i < at + length && text[i] != '='; ++i) {
+      group = (group << 6) | unsigned(alphabet.find(text[i]));
+      bits += 6;
+      if(bits >= 8) {
+        bits -= 8;
+        bytes.push_back(char((group >> bits) & 0xFF));
+      }
+    }
+    return bytes;
+  };
+  const auto chars = [](std::size_t bytes) { return 4 * ((bytes + 2) / 3); };
+  // the header: number of blocks, block size, last block's size, then each block's compressed size
+  std::uint64_t first[3];
+  const std::string first_bytes = decode(start, 32);
+  ASSERT_EQ(first_bytes.size(), sizeof first);
+  std::memcpy(first, first_bytes.data(), sizeof first);
+  const std::size_t blocks = std::size_t(first[0]);
+  const std::size_t raw_size = 3 * sizeof(double) * mesh.number_of_vertices();
+  ASSERT_GT(blocks, 1u) << "the points fill several blocks";
+  ASSERT_EQ(first[1], 65536u);
+  EXPECT_EQ((blocks - 1) * first[1] + first[2], raw_size);
+  const std::size_t header_chars = chars((3 + blocks) * sizeof(std::uint64_t));
+  std::vector<std::uint64_t> header(3 + blocks);
+  const std::string header_bytes = decode(start, header_chars);
+  ASSERT_EQ(header_bytes.size(), header.size() * sizeof(std::uint64_t));
+  std::memcpy(header.data(), header_bytes.data(), header_bytes.size());
+  std::size_t compressed_size = 0;
+  for(std::size_t b = 0; b < blocks; ++b)
+    compressed_size += std::size_t(header[3 + b]);
+  const std::string data = decode(start + header_chars, chars(compressed_size));
+  ASSERT_EQ(data.size(), compressed_size);
+  EXPECT_LT(compressed_size, raw_size) << "compression makes the points smaller";
+  std::string raw;
+  std::size_t at = 0;
+  for(std::size_t b = 0; b < blocks; ++b) {
+    std::vector<unsigned char> block(std::size_t(b + 1 == blocks ? first[2] : first[1]));
+    uLongf length = uLongf(block.size());
+    ASSERT_EQ(uncompress(block.data(), &length, reinterpret_cast<const Bytef*>(data.data() + at), uLong(header[3 + b])),
+              Z_OK);
+    ASSERT_EQ(std::size_t(length), block.size());
+    raw.append(reinterpret_cast<const char*>(block.data()), block.size());
+    at += std::size_t(header[3 + b]);
+  }
+  ASSERT_EQ(raw.size(), raw_size);
+  for(std::size_t v = 0; v < mesh.number_of_vertices(); ++v) {
+    double xyz[3];
+    std::memcpy(xyz, raw.data() + 3 * sizeof(double) * v, sizeof xyz);
+    EXPECT_EQ(Point(xyz[0], xyz[1], xyz[2]), mesh.point(SSM::Vertex_index(v))) << "vertex " << v;
+  }
+}
+#endif
 
 // ---- CGNS ---------------------------------------------------------------------
 #ifdef CGAL_SSM3_USE_CGNS
@@ -1059,10 +1149,60 @@ TEST(Cgns, ACgnsReaderFindsTheCellsThePatchesAndTheVolume)
       continue;
     }
     EXPECT_EQ(lower.find("error"), std::string::npos) << line;
-    if(lower.find("warnings (") == std::string::npos)
+    if(lower.find("warnings (") == std::string::npos) {
       EXPECT_EQ(lower.find("warning"), std::string::npos) << line;
+    }
   }
   EXPECT_LE(known, mixed_sections) << text;
+}
+
+TEST(Cgns, AReaderOfItsHdf5TreeAloneFindsTheSameMesh)
+{
+  // h5py reads the file as HDF5, without the CGNS library: a reader that shares no code with the writer
+  SKIP_WITHOUT_PYTHON();
+  const Mesh mesh = make_mixed_mesh();
+  const std::string file = output_dir + "/io_h5py.cgns";
+  std::remove(file.c_str());
+  SIO::write_mesh(file, mesh);
+  RUN_OR_SKIP(read, "read_cgns_with_h5py.py", "\"" + file + "\"", "cgns_h5py");
+  const auto zone = facts(read, "zone");
+  ASSERT_EQ(zone.size(), 1u) << read.text;
+  EXPECT_EQ(zone.begin()->first, std::to_string(mesh.number_of_vertices())) << read.text;
+  EXPECT_EQ(zone.begin()->second, std::to_string(mesh.number_of_cells())) << read.text;
+  const auto cells = facts(read, "cells");
+  EXPECT_EQ(count_of(cells, "TETRA_4"), std::to_string(mesh.tetrahedra().size()));
+  EXPECT_EQ(count_of(cells, "PYRA_5"), std::to_string(mesh.pyramids().size()));
+  EXPECT_EQ(count_of(cells, "PENTA_6"), std::to_string(mesh.prisms().size()));
+  for(const auto& [type, volume] : facts(read, "min_volume"))
+    EXPECT_GT(std::stod(volume), 0) << type << " is not positive in CGNS's vertex order";
+  const auto total = facts(read, "total_volume");
+  ASSERT_EQ(total.size(), 1u);
+  EXPECT_NEAR(std::stod(total.begin()->second), domain_volume(), 1e-12);
+  // a face section, a boundary condition and a family per patch, each of the patch's name and size
+  std::map<std::string, std::size_t> faces_of_patch;
+  for(const auto& f : mesh.boundary_triangles())
+    ++faces_of_patch[mesh.patch_names()[std::size_t(f.patch)]];
+  for(const auto& f : mesh.boundary_quadrilaterals())
+    ++faces_of_patch[mesh.patch_names()[std::size_t(f.patch)]];
+  std::map<std::string, std::size_t> sections, conditions;
+  for(const auto& [name, count] : facts(read, "faces"))
+    sections[name] = std::stoul(count);
+  EXPECT_EQ(sections, faces_of_patch);
+  std::set<std::string> families;
+  for(const auto& w : read.lines) {
+    if(w.size() == 6 && w[0] == "bc") {
+      EXPECT_EQ(w[2], "FamilySpecified") << w[1];
+      EXPECT_EQ(w[3], w[1]) << "the family of a boundary condition is named after its patch";
+      conditions[w[1]] = std::stoul(w[5]) - std::stoul(w[4]) + 1;
+    }
+    if(w.size() == 2 && w[0] == "family")
+      families.insert(w[1]);
+  }
+  EXPECT_EQ(conditions, faces_of_patch);
+  std::set<std::string> patches;
+  for(const auto& [name, count] : faces_of_patch)
+    patches.insert(name);
+  EXPECT_EQ(families, patches);
 }
 
 TEST(Cgns, NamesThatCgnsCannotHoldAreRefused)

@@ -2,16 +2,20 @@
 // files written, and `ssmesh check` judging our files and another mesher's.
 #include <CGAL/Semistructured_mesh_3/IO/read_gmsh.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_gmsh.h>
+#include <CGAL/Semistructured_mesh_3/gallery.h>
 #include <CGAL/Semistructured_mesh_3/make_layered_box_mesh.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -297,6 +301,120 @@ TEST(SsmeshCli, MeshWritesACgnsFileTheCheckerPasses)
   // every patch of the case is a boundary condition the checker went through
   for(const std::string patch : {"floor", "cylinder", "inlet", "outlet"})
     EXPECT_TRUE(contains(text, "checking BC \"" + patch + "\"")) << patch << "\n" << text;
+}
+#endif
+
+#if SSM3_TEST_HAS_OPENCASCADE
+namespace {
+
+/// The largest distance of the nodes of patch `patch` of `mesh` from the
+/// upright cylinder of radius `r` whose axis is the vertical through (x, y).
+double off_cylinder(const CGAL::Hybrid_mesh_3<>& mesh, const std::string& patch, double x, double y, double r)
+{
+  const auto id = std::find(mesh.patch_names().begin(), mesh.patch_names().end(), patch) - mesh.patch_names().begin();
+  double worst = -1;
+  const auto visit = [&](const auto& faces) {
+    for(const auto& f : faces)
+      if(f.patch == id)
+        for(auto v : f.vertices) {
+          const auto& p = mesh.point(v);
+          worst = std::max(worst, std::abs(std::hypot(p.x() - x, p.y() - y) - r));
+        }
+  };
+  visit(mesh.boundary_faces<3>());
+  visit(mesh.boundary_faces<4>());
+  return worst;
+}
+
+/// The "NN.N%" of the coverage row of a summary.
+std::string coverage_of(const std::string& output)
+{
+  const std::vector<std::string> words = line_words(output, "  coverage");
+  return words.size() > 1 ? words[1] : "";
+}
+
+} // namespace
+
+TEST(SsmeshCli, StepFileOfAGalleryCaseMeshesLikeItsStlWithNodesOnTheCylinder)
+{
+  const std::string step = output_file("box_cylinder.step"), stl = output_file("box_cylinder_for_step.stl");
+  const Cli_run write_step = ssmesh("gallery box_cylinder -o " + step);
+  ASSERT_EQ(write_step.exit_code, 0) << write_step.output;
+  ASSERT_EQ(ssmesh("gallery box_cylinder -o " + stl).exit_code, 0);
+  const std::string options = " --viscous floor,cylinder --layers 5 --size 0.12 --patch-size cylinder=0.06";
+  const Cli_run from_step = ssmesh("mesh " + step + options + " -o " + output_file("from_step.msh"));
+  const Cli_run from_stl = ssmesh("mesh " + stl + options + " -o " + output_file("from_stl.msh"));
+  ASSERT_EQ(from_step.exit_code, 0) << from_step.output;
+  ASSERT_EQ(from_stl.exit_code, 0) << from_stl.output;
+  // what the file held, each face with its id, and the nodes moved onto the CAD surfaces
+  EXPECT_TRUE(contains(from_step.output, "STEP in mm, 1 solid, 7 faces (7 named), 15 edges")) << from_step.output;
+  EXPECT_TRUE(contains(from_step.output, "CAD face")) << from_step.output;
+  EXPECT_TRUE(contains(from_step.output, "\n  CAD geometry ")) << from_step.output;
+  // the same validity and coverage as the STL
+  EXPECT_TRUE(contains(from_step.output, "valid (exact)")) << from_step.output;
+  EXPECT_TRUE(contains(from_stl.output, "valid (exact)")) << from_stl.output;
+  EXPECT_EQ(coverage_of(from_step.output), coverage_of(from_stl.output)) << from_step.output << from_stl.output;
+  EXPECT_EQ(coverage_of(from_step.output), "100.0%");
+  // the wall's nodes on the exact cylinder (the STL's on its chords)
+  const auto g = *SSM::internal::gallery::box_with_cylinder_of_spec("box_cylinder");
+  const double on_step = off_cylinder(SSM::IO::read_gmsh(output_file("from_step.msh")), "cylinder", g.floor_center_x,
+                                      g.center_y, g.radius);
+  const double on_stl = off_cylinder(SSM::IO::read_gmsh(output_file("from_stl.msh")), "cylinder", g.floor_center_x,
+                                     g.center_y, g.radius);
+  EXPECT_GE(on_step, 0);
+  EXPECT_LE(on_step, 1e-12);
+  EXPECT_GT(on_stl, 1e-7);
+  EXPECT_EQ(ssmesh("check " + output_file("from_step.msh")).exit_code, 0);
+}
+
+TEST(SsmeshCli, CadFacesAreGroupedIntoPatchesById)
+{
+  const std::string step = output_file("grouped.step"), brep = output_file("grouped.brep");
+  ASSERT_EQ(ssmesh("gallery box_cylinder -o " + step).exit_code, 0);
+  ASSERT_EQ(ssmesh("gallery box_cylinder -o " + brep).exit_code, 0);
+  // the face table of the named file gives the ids of the floor and the cylinder
+  const Cli_run listed = ssmesh("surface " + step + " --size 0.2 -o " + output_file("grouped.vtp"));
+  ASSERT_EQ(listed.exit_code, 0) << listed.output;
+  std::map<std::string, std::string> id_of;
+  std::istringstream lines(listed.output);
+  for(std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string id, name;
+    if(words >> id >> name && !id.empty() && std::isdigit(static_cast<unsigned char>(id[0])))
+      id_of[name] = id;
+  }
+  ASSERT_TRUE(id_of.count("floor") && id_of.count("cylinder")) << listed.output;
+  // BREP has no names: the walls are grouped by id, on the command line or in the config
+  const std::string walls = id_of["floor"] + "," + id_of["cylinder"];
+  const Cli_run grouped = ssmesh("mesh " + brep + " --patch walls=" + walls +
+                                 " --viscous walls --layers 3 --size 0.15 -o " + output_file("grouped.msh"));
+  ASSERT_EQ(grouped.exit_code, 0) << grouped.output;
+  EXPECT_TRUE(contains(grouped.output, "valid (exact)")) << grouped.output;
+  const CGAL::Hybrid_mesh_3<> mesh = SSM::IO::read_gmsh(output_file("grouped.msh"));
+  const std::set<std::string> names(mesh.patch_names().begin(), mesh.patch_names().end());
+  EXPECT_EQ(names.size(), 6u);
+  EXPECT_TRUE(names.count("walls"));
+  EXPECT_FALSE(names.count("face_" + id_of["floor"]));
+  const std::string config = output_file("grouped.json");
+  std::ofstream(config) << "{\"viscous\": [\"walls\"], \"layers\": 3, \"size\": 0.15,\n"
+                           " \"patches\": {\"walls\": [" + walls + "]}, \"cad\": {\"chord_tolerance\": 2e-4}}\n";
+  const Cli_run configured = ssmesh("mesh " + brep + " --config " + config + " -o " + output_file("grouped2.msh"));
+  ASSERT_EQ(configured.exit_code, 0) << configured.output;
+  EXPECT_TRUE(contains(configured.output, "layers           3 on walls")) << configured.output;
+  // nonsense is refused by name
+  const Cli_run not_cad = ssmesh("mesh " + output_file("box_cylinder_for_step.stl") + " --patch walls=1 -o " +
+                                 output_file("x.msh"));
+  EXPECT_EQ(not_cad.exit_code, 2);
+  EXPECT_TRUE(contains(not_cad.output, "--patch groups the faces of a CAD file")) << not_cad.output;
+  const Cli_run bad_id = ssmesh("mesh " + brep + " --patch walls=1,x -o " + output_file("x.msh"));
+  EXPECT_EQ(bad_id.exit_code, 2);
+  EXPECT_TRUE(contains(bad_id.output, "--patch walls needs a number, not 'x'")) << bad_id.output;
+  const Cli_run no_such_face = ssmesh("mesh " + brep + " --patch walls=99 -o " + output_file("x.msh"));
+  EXPECT_EQ(no_such_face.exit_code, 2);
+  EXPECT_TRUE(contains(no_such_face.output, "face 99")) << no_such_face.output;
+  const Cli_run no_cad_form = ssmesh("gallery flat_plate -o " + output_file("plate.step"));
+  EXPECT_EQ(no_cad_form.exit_code, 2);
+  EXPECT_TRUE(contains(no_cad_form.output, "has no CAD form")) << no_cad_form.output;
 }
 #endif
 

@@ -62,7 +62,7 @@ int run_gallery(const Arguments& args)
         throw SSM::Input_error("option " + args[i] + " needs a file name");
       output = args[++i];
     } else if(!args[i].empty() && args[i][0] == '-') {
-      throw SSM::Input_error("unknown option '" + args[i] + "' (gallery takes -o FILE.stl)");
+      throw SSM::Input_error("unknown option '" + args[i] + "' (gallery takes -o FILE.stl or -o FILE.step)");
     } else if(spec.empty()) {
       spec = args[i];
     } else {
@@ -91,10 +91,17 @@ int run_gallery(const Arguments& args)
     std::cout << "  " << surface.patch_names()[p] << ": " << faces_per_patch[p] << " triangles\n";
 
   if(!output.empty()) {
+    if(SSM::IO::is_cad_file(output)) {
+      // the case's CAD solid: planes and a cylinder, faces named after their patches (STEP, IGES)
+      SSM::write_gallery_cad(spec, output);
+      std::cout << "wrote " << output << " (CAD solid, faces named after their patches)\n";
+      return 0;
+    }
     const std::string extension = output.size() >= 4 ? output.substr(output.size() - 4) : "";
     if(extension != ".stl" && extension != ".STL")
       throw SSM::Input_error("cannot write '" + output +
-                             "': the gallery writes ASCII STL with one solid per patch (.stl)");
+                             "': the gallery writes ASCII STL with one solid per patch (.stl), or the CAD solid "
+                             "of a case made of CAD primitives (.step .iges .brep)");
     SSM::write_tagged_stl(output, surface);
     std::cout << "wrote " << output << "\n";
   }
@@ -102,10 +109,12 @@ int run_gallery(const Arguments& args)
 }
 
 const Registration registration("gallery",
-                                {"gallery [NAME[?p=v&...]] [-o FILE.stl]",
+                                {"gallery [NAME[?p=v&...]] [-o FILE.stl|FILE.step|FILE.iges|FILE.brep]",
                                  "list the built-in geometries with their parameters, defaults, ranges and "
                                  "viscous patches; with NAME, build it and report its patches; with -o, write "
-                                 "its reference surface as multi-solid ASCII STL (one solid per patch)",
+                                 "its reference surface as multi-solid ASCII STL (one solid per patch), or as a "
+                                 "CAD solid (STEP, IGES, BREP) for the cases made of a box and a cylinder "
+                                 "(box_cylinder, leaned_cylinder, cylinder_slab, cylinder_near_floor, cylinder_wake)",
                                  &run_gallery});
 
 } // namespace

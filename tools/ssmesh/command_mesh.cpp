@@ -13,13 +13,16 @@
 #include <CGAL/Semistructured_mesh_3/IO/write_VTU.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_mesh.h>
 #include <CGAL/Semistructured_mesh_3/IO/write_surface_mesh.h>
-#include <CGAL/make_semistructured_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/Sizing_estimate.h>
 #include <CGAL/Semistructured_mesh_3/Sizing_field.h>
+#include <CGAL/Semistructured_mesh_3/check_mesh.h>
 #include <CGAL/Semistructured_mesh_3/compute_quasinormals.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
 #include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
+#include <CGAL/Semistructured_mesh_3/snap_to_exact_geometry.h>
+#include <CGAL/make_semistructured_mesh_3.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -97,6 +100,7 @@ struct Settings
   Sizing_options sizing;                              // grading, refinement regions, gaps, cell budget
   double transition = 0;                              // the layers' transition ratio (0: off)
   bool growth_given = false;
+  SSM::IO::CAD_options cad; // CAD input: tessellation, unit, faces grouped into patches
 };
 
 int whole_number_of_layers(const std::string& where, double n)
@@ -230,14 +234,33 @@ void read_config(const std::string& file, Settings& settings)
         throw SSM::Input_error(where + " needs true or false, not '" + text + "'");
       settings.tets_only = text == "true";
     } else if(key == "patches") {
+      // CAD face ids of a patch: "wall": [3, 4, 7] or "wall": {"faces": [3, 4, 7], ...}
+      const auto face_ids = [&](const pt::ptree& list, const std::string& patch, const std::string& name) {
+        const std::string key = "config " + file + ": key '" + name + "'";
+        if(list.empty())
+          throw SSM::Input_error(key + " needs a list of CAD face ids");
+        std::vector<int>& ids = settings.cad.patches[patch];
+        for(const auto& item : list) {
+          const double id = item.first.empty() && item.second.empty() ? number(item.second, name) : -1;
+          if(!(id >= 1 && id <= 1e9 && id == std::floor(id)))
+            throw SSM::Input_error(key + " needs a list of CAD face ids (whole numbers from 1)");
+          ids.push_back(int(id));
+        }
+      };
       for(const auto& [patch, spec] : node) {
         if(patch.empty())
           throw SSM::Input_error(where + " needs an object of patch names");
+        if(!spec.empty() && spec.front().first.empty()) { // a list: the CAD faces of the patch
+          face_ids(spec, patch, "patches." + patch);
+          continue;
+        }
         SSM::Layer_spec& s = settings.patch_specs[patch];
         for(const auto& [field, value] : spec) {
           const std::string name = "patches." + patch + "." + field;
           const std::string key = "config " + file + ": key '" + name + "'";
-          if(field == "first_height")
+          if(field == "faces")
+            face_ids(value, patch, "patches." + patch + ".faces");
+          else if(field == "first_height")
             s.first_layer_height = positive(key, number(value, name));
           else if(field == "growth")
             s.growth_ratio = ratio(key, number(value, name));
@@ -249,15 +272,29 @@ void read_config(const std::string& file, Settings& settings)
             s.total_thickness = positive(key, number(value, name));
           else
             throw SSM::Input_error("config " + file + ": unknown key '" + name +
-                                   "' (a patch takes first_height, growth, layers and thickness)");
+                                   "' (a patch takes faces, first_height, growth, layers and thickness)");
         }
         if(s.number_of_layers != 0 && s.total_thickness != 0)
           throw SSM::Input_error("config " + file + ": patch '" + patch + "' gives both layers and thickness");
       }
+    } else if(key == "cad") {
+      for(const auto& [field, value] : node) {
+        const std::string name = "cad." + field;
+        const std::string key = "config " + file + ": key '" + name + "'";
+        if(field == "chord_tolerance")
+          settings.cad.chord_tolerance = positive(key, number(value, name));
+        else if(field == "angular_tolerance")
+          settings.cad.angular_tolerance = positive(key, number(value, name));
+        else if(field == "unit")
+          settings.cad.length_unit = value.get_value<std::string>();
+        else
+          throw SSM::Input_error(key + " is unknown (cad takes chord_tolerance, angular_tolerance and unit)");
+      }
     } else
       throw SSM::Input_error("config " + file + ": unknown key '" + key +
                              "' (known: viscous, layers, first_height, growth, size, patch_sizes, refinements, "
-                             "grading, gap_cells, gap_fraction, max_cells, transition_ratio, tets_only, patches)");
+                             "grading, gap_cells, gap_fraction, max_cells, transition_ratio, tets_only, patches, "
+                             "cad)");
   }
 }
 
@@ -278,8 +315,16 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
   std::cout << "summary\n";
   row("surface", std::to_string(result.number_of_surface_triangles) + " triangles, " +
                    std::to_string(result.number_of_surface_vertices) + " vertices (estimated " +
-                   SSM::internal::approximate_count(result.estimated_surface_triangles) + " triangles, " +
-                   SSM::internal::approximate_count(result.estimated_cells) + " cells)");
+                   SSM::approximate_count(result.estimated_surface_triangles) + " triangles, " +
+                   SSM::approximate_count(result.estimated_cells) + " cells)");
+  if(result.exact_geometry.applied) {
+    std::ostringstream cad;
+    print_exact_geometry(cad, result.exact_geometry);
+    std::string text = cad.str();
+    if(!text.empty() && text.back() == '\n')
+      text.pop_back();
+    row("CAD geometry", text);
+  }
   if(result.gap_refinements > 0)
     row("gaps", std::to_string(result.gap_refinements) + " surface samples refined for gaps, down to size " +
                   fixed(result.smallest_gap_size, 5));
@@ -387,7 +432,7 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
     std::array<const K::Point_3*, 6> p;
     for(std::size_t k = 0; k < 6; ++k)
       p[k] = &stack.mesh.point(prism.vertices[k]);
-    invalid += !SSM::internal::Layer_inflation::is_valid_prism<K>(p);
+    invalid += !SSM::is_valid_cell<6, K>(p);
   }
   std::cout << "layers: " << stack.number_of_nodes() << " nodes (" << junctions << " sliding on adjacent patches, "
             << stack.number_of_thinned_nodes << " thinned), " << stack.mesh.prisms().size() << " prisms in "
@@ -492,7 +537,7 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
 int run_mesh(const Arguments& args)
 {
   std::string input, output, stop_after, config;
-  SSM::IO::Write_options write_options; // --vtu ascii|binary
+  SSM::IO::Write_options write_options; // --vtu ascii|binary|compressed
   // the command-line options, applied over the config
   std::vector<std::function<void(Settings&)>> overrides;
   auto value_of = [&](std::size_t& i) -> const std::string& {
@@ -506,9 +551,11 @@ int run_mesh(const Arguments& args)
       output = value_of(i);
     else if(a == "--vtu") {
       const std::string encoding = value_of(i);
-      if(encoding != "ascii" && encoding != "binary")
-        throw SSM::Input_error("option --vtu needs ascii or binary, not '" + encoding + "'");
-      write_options.vtu_encoding = encoding == "ascii" ? SSM::IO::VTU_encoding::ascii : SSM::IO::VTU_encoding::binary;
+      if(encoding != "ascii" && encoding != "binary" && encoding != "compressed")
+        throw SSM::Input_error("option --vtu needs ascii, binary or compressed, not '" + encoding + "'");
+      write_options.vtu_encoding = encoding == "ascii"    ? SSM::IO::VTU_encoding::ascii
+                                   : encoding == "binary" ? SSM::IO::VTU_encoding::binary
+                                                          : SSM::IO::VTU_encoding::compressed;
     } else if(a == "--viscous") {
       const auto names = split_names(value_of(i));
       overrides.push_back([names](Settings& s) { s.viscous = names; });
@@ -559,6 +606,18 @@ int run_mesh(const Arguments& args)
       overrides.push_back([f](Settings& s) { s.gap_fraction = f; });
     } else if(a == "--tets-only")
       overrides.push_back([](Settings& s) { s.tets_only = true; });
+    else if(SSM::IO::CAD_options given; parse_cad_option(a, i, value_of, given))
+      overrides.push_back([given, a](Settings& s) {
+        if(a == "--patch")
+          for(const auto& [patch, ids] : given.patches)
+            s.cad.patches[patch].insert(s.cad.patches[patch].end(), ids.begin(), ids.end());
+        else if(a == "--chord-tolerance")
+          s.cad.chord_tolerance = given.chord_tolerance;
+        else if(a == "--angular-tolerance")
+          s.cad.angular_tolerance = given.angular_tolerance;
+        else
+          s.cad.length_unit = given.length_unit;
+      });
     else if(a == "--config")
       config = value_of(i);
     else if(a == "--stop-after")
@@ -571,7 +630,7 @@ int run_mesh(const Arguments& args)
       throw SSM::Input_error("more than one input given: '" + input + "' and '" + a + "'");
   }
   if(input.empty())
-    throw SSM::Input_error("no input: give a surface file (.stl .obj .ply .off .msh) or gallery:NAME");
+    throw SSM::Input_error(std::string("no input: give ") + input_formats());
   if(output.empty())
     throw SSM::Input_error("no output: give -o OUT");
   if(!stop_after.empty() && stop_after != "surface" && stop_after != "layers")
@@ -589,9 +648,7 @@ int run_mesh(const Arguments& args)
   for(const auto& apply : overrides)
     apply(settings);
 
-  const bool from_gallery = input.rfind("gallery:", 0) == 0;
-  const SSM::Tagged_surface_mesh<K> surface =
-    from_gallery ? SSM::make_gallery_surface<K>(input) : SSM::IO::read_tagged_surface<K>(input);
+  const SSM::Tagged_surface_mesh<K> surface = read_input_surface(input, settings.cad);
   // a gallery case's own viscous patches and sizing, where the user gave none
   const std::optional<SSM::Gallery_case> gallery = gallery_case_of(input);
   if(!viscous_given && gallery)
@@ -614,9 +671,10 @@ int run_mesh(const Arguments& args)
   print_sizing_line(std::cout, field);
 
   if(stop_after == "surface" || stop_after == "layers") {
-    const SSM::Classified_surface_mesh<K> surface_mesh = SSM::mesh_surface(
+    SSM::Classified_surface_mesh<K> surface_mesh = SSM::mesh_surface(
       brep, P::sizing_field(field, P::viscous_patches(settings.viscous, P::max_cells(settings.sizing.max_cells))));
     std::cout << input << ": " << surface_mesh.number_of_faces() << " surface triangles\n";
+    print_exact_geometry(std::cout, SSM::snap_to_exact_geometry(brep, surface_mesh), "CAD geometry: ");
     if(stop_after == "layers") {
       if(settings.viscous.empty())
         throw SSM::Input_error("--stop-after layers: no viscous patch; give --viscous P1,P2,... (patch names of " +
@@ -632,10 +690,10 @@ int run_mesh(const Arguments& args)
     std::cout << input << ": no viscous patch, tetrahedra alone\n";
   {
     // long work is announced: what the sizes are expected to make (the pipeline refuses it above --max-cells)
-    const SSM::internal::Sizing_estimate estimate = SSM::internal::estimate_sizing(brep, field);
-    std::cout << "sizing: about " << SSM::internal::approximate_count(estimate.surface_triangles)
-              << " surface triangles and " << SSM::internal::approximate_count(estimate.tetrahedra)
-              << " tetrahedra expected (budget " << SSM::internal::approximate_count(settings.sizing.max_cells)
+    const SSM::Sizing_estimate estimate = SSM::estimate_sizing(brep, field);
+    std::cout << "sizing: about " << SSM::approximate_count(estimate.surface_triangles)
+              << " surface triangles and " << SSM::approximate_count(estimate.tetrahedra)
+              << " tetrahedra expected (budget " << SSM::approximate_count(settings.sizing.max_cells)
               << " cells)\n"
               << std::flush;
   }
@@ -668,21 +726,25 @@ int run_mesh(const Arguments& args)
 
 const Registration registration(
   "mesh", {"mesh INPUT -o OUT [--viscous P1,P2] [--layers N] [--first-height H] [--growth R] [--size S]\n"
+           "          [--patch NAME=ID,ID ...] [--chord-tolerance F] [--angular-tolerance A] [--unit U]\n"
            "          [--patch-size NAME=S ...] [--grading R] [--grading-from P1,P2] [--refine REGION ...]\n"
            "          [--gap-cells N] [--gap-fraction F] [--max-cells N] [--transition-ratio Q] [--tets-only] [--config FILE.json]\n"
-           "          [--stop-after surface|layers] [--vtu ascii|binary]\n"
+           "          [--stop-after surface|layers] [--vtu ascii|binary|compressed]\n"
            "          REGION: box:X0,Y0,Z0,X1,Y1,Z1:SIZE | sphere:X,Y,Z,R:SIZE | cylinder:X0,Y0,Z0,X1,Y1,Z1,R:SIZE |\n"
            "                  wake:PATCH:DX,DY,DZ,LENGTH:SIZE[:RATE]",
-           "mesh a tagged surface file or gallery:NAME end to end: prism layers on the viscous patches (a gallery "
+           "mesh a tagged surface file, a CAD file (STEP, IGES, BREP: --patch groups its faces by id, "
+           "--chord-tolerance F is its tessellation's distance to the CAD surfaces as a fraction of the model's "
+           "size, 1e-4 by default; its nodes are moved onto the CAD surfaces) or gallery:NAME end to end: prism layers on the viscous patches (a gallery "
            "case's by default, with its sizing if it has one), tetrahedra elsewhere, checked exactly before it is written (.vtu .msh .su2 .mesh .cgns); "
            "no viscous patch or --layers 0: tetrahedra alone; --tets-only splits the prisms; the JSON config gives "
            "viscous, layers, first_height, growth, size, patch_sizes {NAME: S}, refinements [REGION, ...], "
            "grading {ratio, from}, gap_cells, max_cells, transition_ratio, tets_only and per-patch "
-           "{first_height, growth, layers or thickness}; --grading R grades the size from the viscous patches "
+           "{faces, first_height, growth, layers or thickness} (a list of CAD face ids alone groups them), cad "
+           "{chord_tolerance, angular_tolerance, unit}; --grading R grades the size from the viscous patches "
            "(or --grading-from), --refine adds a region, --gap-cells N gives gaps between walls N cells across "
            "(3 by default, 0: off), --transition-ratio Q makes the last layer Q times the tetrahedra's size; "
            "sizes estimated to make more than --max-cells cells (5e7) are refused before meshing; a .vtu is "
-           "binary above 200,000 cells and faces, text below, unless --vtu says; "
+           "binary (zlib-compressed) above 200,000 cells and faces, text below, unless --vtu says; "
            "exit 1 if no valid mesh could be made",
            &run_mesh});
 

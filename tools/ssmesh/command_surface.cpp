@@ -11,6 +11,7 @@
 #include <CGAL/Semistructured_mesh_3/IO/write_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
+#include <CGAL/Semistructured_mesh_3/snap_to_exact_geometry.h>
 #include <CGAL/Semistructured_mesh_3/surface_mesh_quality.h>
 
 #include <CGAL/Real_timer.h>
@@ -33,6 +34,7 @@ int run_surface(const Arguments& args)
   double size = 0, curvature_tolerance = 0;
   SSM::Brep_options brep_options;
   SSM::Tagged_surface_requirements requirements;
+  SSM::IO::CAD_options cad;
   std::map<std::string, double> patch_sizes;
   Sizing_options sizing;
   std::vector<std::string> viscous;
@@ -64,7 +66,9 @@ int run_surface(const Arguments& args)
       brep_options.corner_angle = positive_number(a, value_of(i));
     else if(a == "--split-angle")
       requirements.sharp_angle_for_untagged_input = positive_number(a, value_of(i));
-    else if(a == "--mesher") {
+    else if(parse_cad_option(a, i, value_of, cad)) {
+      // a CAD input option, taken
+    } else if(a == "--mesher") {
       mesher = value_of(i);
       if(mesher != "mesh3" && mesher != "remesh")
         throw SSM::Input_error("option --mesher takes 'mesh3' or 'remesh', not '" + mesher + "'");
@@ -76,15 +80,13 @@ int run_surface(const Arguments& args)
       throw SSM::Input_error("more than one input given: '" + input + "' and '" + a + "'");
   }
   if(input.empty())
-    throw SSM::Input_error("no input: give a surface file (.stl .obj .ply .off .msh) or gallery:NAME");
+    throw SSM::Input_error(std::string("no input: give ") + input_formats());
   if(output.empty())
     throw SSM::Input_error("no output: give -o OUT.vtp, OUT.stl or OUT.msh");
 
   CGAL::Real_timer timer;
   timer.start();
-  const bool from_gallery = input.rfind("gallery:", 0) == 0;
-  const SSM::Tagged_surface_mesh<K> surface =
-    from_gallery ? SSM::make_gallery_surface<K>(input) : SSM::IO::read_tagged_surface<K>(input, requirements);
+  const SSM::Tagged_surface_mesh<K> surface = read_input_surface(input, cad, requirements);
   const SSM::Brep<K> brep(surface, brep_options);
   const auto gallery = gallery_case_of(input);
   apply_gallery_sizing(gallery, size, patch_sizes);
@@ -96,10 +98,11 @@ int run_surface(const Arguments& args)
   field.bind(brep, 0, viscous);
   const auto np = SSM::parameters::sizing_field(
     field, SSM::parameters::viscous_patches(viscous, SSM::parameters::max_cells(sizing.max_cells)));
-  const SSM::Classified_surface_mesh<K> mesh =
+  SSM::Classified_surface_mesh<K> mesh =
     mesher == "remesh"
       ? SSM::mesh_surface(brep, SSM::parameters::surface_mesher(SSM::Isotropic_remeshing_tag(), np))
       : SSM::mesh_surface(brep, SSM::parameters::surface_mesher(SSM::Mesh_3_tag(), np));
+  const SSM::Exact_geometry_report exact = SSM::snap_to_exact_geometry(brep, mesh); // CAD input
   timer.stop();
 
   const SSM::Surface_mesh_quality quality = SSM::measure_surface_mesh_quality(mesh, brep);
@@ -107,6 +110,7 @@ int run_surface(const Arguments& args)
             << timer.time() << " s)\n";
   print_sizing_line(std::cout, field);
   SSM::print_surface_mesh_quality(std::cout, quality);
+  print_exact_geometry(std::cout, exact, "CAD geometry: ");
   const bool valid = quality.closed && quality.manifold && !quality.self_intersecting &&
                      quality.preserved_edges == quality.edges && quality.misclassified_vertices == 0;
   if(!valid) {
@@ -122,8 +126,10 @@ const Registration registration("surface",
                                 {"surface INPUT -o OUT [--size S] [--patch-size NAME=S ...] [--curvature-tolerance T]\n"
                                  "          [--grading R] [--grading-from P1,P2] [--refine REGION ...]\n"
                                  "          [--gap-cells N] [--viscous P1,P2] [--max-cells N]\n"
-                                 "          [--mesher mesh3|remesh] [--sharp-angle A] [--corner-angle A] [--split-angle A]",
-                                 "mesh all patches of a tagged surface file (.stl .obj .ply .off .msh) or gallery:NAME "
+                                 "          [--mesher mesh3|remesh] [--sharp-angle A] [--corner-angle A] [--split-angle A]\n"
+                                 "          [--patch NAME=ID,ID ...] [--chord-tolerance F] [--angular-tolerance A] [--unit U]",
+                                 "mesh all patches of a tagged surface file (.stl .obj .ply .off .msh), a CAD file "
+                                 "(.step .iges .brep; its nodes on the CAD surfaces, see ssmesh mesh) or gallery:NAME "
                                  "conformingly; write .vtp .stl or .msh and print a summary; the sizing options "
                                  "are those of ssmesh mesh (--viscous names the walls whose gaps are refined and "
                                  "graded from: a gallery case's by default)",

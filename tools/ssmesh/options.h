@@ -4,11 +4,15 @@
 #define SSMESH_OPTIONS_H
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/Exact_geometry_report.h>
+#include <CGAL/Semistructured_mesh_3/IO/CAD_tessellation.h>
+#include <CGAL/Semistructured_mesh_3/IO/read_tagged_surface.h>
 #include <CGAL/Semistructured_mesh_3/Gallery_case.h>
 #include <CGAL/Semistructured_mesh_3/Sizing_field.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <optional>
@@ -269,6 +273,65 @@ template <class K> void print_sizing_line(std::ostream& out, const CGAL::Semistr
              " surface samples refined, down to " + std::to_string(field.smallest_gap_size()).substr(0, 8);
   if(!parts.empty())
     out << "sizing: global " << field.bound_global_size() << "; " << parts << "\n";
+}
+
+/// Takes `args[i]` if it is an option of CAD input (consuming its value):
+/// --patch NAME=ID,ID,... (faces grouped into a patch; repeatable),
+/// --chord-tolerance F, --angular-tolerance DEGREES, --unit mm|cm|m|in|ft.
+template <class Value_of>
+bool parse_cad_option(const std::string& a, std::size_t& i, Value_of&& value_of,
+                      CGAL::Semistructured_mesh_3::IO::CAD_options& cad)
+{
+  using CGAL::Semistructured_mesh_3::Input_error;
+  if(a == "--patch") {
+    const std::string spec = value_of(i);
+    const std::size_t eq = spec.find('=');
+    if(eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+      throw Input_error("option --patch needs NAME=ID,ID,... (CAD face ids), not '" + spec + "'");
+    std::vector<int>& ids = cad.patches[spec.substr(0, eq)];
+    for(const std::string& id : name_list("--patch " + spec.substr(0, eq), spec.substr(eq + 1))) {
+      const double value = number("--patch " + spec.substr(0, eq), id);
+      if(!(value >= 1 && value <= 1e9 && value == std::floor(value)))
+        throw Input_error("option --patch " + spec.substr(0, eq) + " needs face ids (whole numbers from 1), not '" +
+                          id + "'");
+      ids.push_back(int(value));
+    }
+  } else if(a == "--chord-tolerance")
+    cad.chord_tolerance = positive_number(a, value_of(i));
+  else if(a == "--angular-tolerance")
+    cad.angular_tolerance = positive_number(a, value_of(i));
+  else if(a == "--unit")
+    cad.length_unit = value_of(i);
+  else
+    return false;
+  return true;
+}
+
+/// The input surface: `gallery:SPEC`, a tagged surface file, or a CAD file
+/// (whose summary is printed); see input_surface.cpp.
+CGAL::Semistructured_mesh_3::Tagged_surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel>
+read_input_surface(const std::string& input, const CGAL::Semistructured_mesh_3::IO::CAD_options& cad,
+                   const CGAL::Semistructured_mesh_3::Tagged_surface_requirements& requirements = {});
+
+/// The formats an input can be, for messages.
+inline const char* input_formats()
+{
+  return "a surface file (.stl .obj .ply .off .msh), a CAD file (.step .stp .iges .igs .brep) or gallery:NAME";
+}
+
+/// One line on the nodes moved onto the CAD surfaces (nothing for other input).
+inline void print_exact_geometry(std::ostream& out, const CGAL::Semistructured_mesh_3::Exact_geometry_report& r,
+                                 const std::string& indent = "")
+{
+  if(!r.applied)
+    return;
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "%s%zu nodes on the CAD surfaces and %zu on its curves (%zu kept on the tessellation): %.2e off "
+                "on the tessellation at most (%.2e mean), %.2e after\n",
+                indent.c_str(), r.nodes_on_surfaces, r.nodes_on_curves, r.nodes_kept, r.max_distance_before,
+                r.mean_distance_before, r.max_distance_after);
+  out << line;
 }
 
 } // namespace ssmesh

@@ -28,6 +28,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -157,6 +158,8 @@ public:
       throw Input_error("Brep: the surface has no faces");
     if(reference_->has_garbage())
       reference_->collect_garbage();
+    else
+      exact_geometry_ = input.exact_geometry(); // its triangles are the faces in their order
     const auto patches = reference_->template property_map<face_descriptor, Patch_id>("f:patch").first;
     for(auto f : reference_->faces())
       if(get(patches, f) < 0 || std::size_t(get(patches, f)) >= input.number_of_patches())
@@ -242,6 +245,41 @@ public:
   Point_3 move_on_surface(std::size_t s, const Point_3& source, const Point_3& target) const
   {
     return closest_point_on_sheet(sheet_at(s, source), target);
+  }
+
+  /// The exact geometry the reference mesh approximates (CAD surfaces and
+  /// curves: see `Tagged_surface_mesh::exact_geometry()`), or null.
+  const std::shared_ptr<const Exact_surface_geometry>& exact_geometry() const { return exact_geometry_; }
+
+  /// The point of the exact surface under surface `s` closest to `p` (through
+  /// the reference face `p` projects on), or nothing without exact geometry
+  /// or when its projection fails.
+  std::optional<Point_3> exact_point_on_surface(std::size_t s, const Point_3& p) const
+  {
+    if(!exact_geometry_)
+      return std::nullopt;
+    const auto face = surface_tree(s).closest_point_and_primitive(p).second;
+    const auto q = exact_geometry_->project_on_surface(std::size_t(face), {CGAL::to_double(p.x()), CGAL::to_double(p.y()),
+                                                                           CGAL::to_double(p.z())});
+    return q ? std::optional<Point_3>(Point_3((*q)[0], (*q)[1], (*q)[2])) : std::nullopt;
+  }
+
+  /// The point of the exact curve under edge `e` closest to `p`, or nothing
+  /// without exact geometry, where the edge lies on no curve of the model
+  /// (a crease of the tessellation) or when the projection fails.
+  std::optional<Point_3> exact_point_on_edge(std::size_t e, const Point_3& p) const
+  {
+    if(!exact_geometry_)
+      return std::nullopt;
+    const auto [k, t, point] = locate_on_edge(e, p);
+    (void)t;
+    (void)point;
+    const auto as_array = [](const Point_3& q) {
+      return Exact_surface_geometry::Point{{CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())}};
+    };
+    const auto& points = edges_[e].points;
+    const auto q = exact_geometry_->project_on_curve(as_array(points[k]), as_array(points[k + 1]), as_array(p));
+    return q ? std::optional<Point_3>(Point_3((*q)[0], (*q)[1], (*q)[2])) : std::nullopt;
   }
 
   /// The surface nearest to `p` and the closest point on it.
@@ -608,6 +646,7 @@ private:
 
   Brep_options options_;
   std::unique_ptr<Reference_mesh> reference_;
+  std::shared_ptr<const Exact_surface_geometry> exact_geometry_;
   internal::Brep_topology<Point_3> topology_;
   CGAL::Bbox_3 bbox_;
   std::vector<Surface> surfaces_;

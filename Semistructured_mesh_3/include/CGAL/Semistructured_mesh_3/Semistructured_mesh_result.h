@@ -9,6 +9,7 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_SEMISTRUCTURED_MESH_RESULT_H
 
 #include <CGAL/Hybrid_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/Exact_geometry_report.h>
 #include <CGAL/Semistructured_mesh_3/Fill_report.h>
 #include <CGAL/Semistructured_mesh_3/Mesh_check_report.h>
 #include <CGAL/Semistructured_mesh_3/Patch_retriangulation_report.h>
@@ -43,6 +44,8 @@ struct Semistructured_mesh_result
   /// @{
   std::size_t number_of_surface_triangles = 0;
   std::size_t number_of_surface_vertices = 0;
+  /// The nodes moved from the tessellation onto the exact CAD geometry (CAD input only).
+  Exact_geometry_report exact_geometry;
   /// @}
 
   /// \name Sizing

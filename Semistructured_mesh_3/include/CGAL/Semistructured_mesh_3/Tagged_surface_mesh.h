@@ -12,8 +12,10 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Hybrid_mesh_3.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/Exact_surface_geometry.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -85,9 +87,20 @@ public:
   std::size_t number_of_faces() const { return mesh_.number_of_faces(); }
   std::size_t number_of_patches() const { return patch_names_.size(); }
 
+  /// The exact surfaces and curves the triangles approximate (face `f`
+  /// approximates the surface of triangle `std::size_t(f)`), or null: a CAD
+  /// file read by `IO::read_cad()` has them. Whoever moves the vertices or
+  /// renumbers the faces of `mesh()` must reset it.
+  const std::shared_ptr<const Exact_surface_geometry>& exact_geometry() const { return exact_geometry_; }
+  void set_exact_geometry(std::shared_ptr<const Exact_surface_geometry> geometry)
+  {
+    exact_geometry_ = std::move(geometry);
+  }
+
 private:
   Mesh mesh_;
   std::vector<std::string> patch_names_;
+  std::shared_ptr<const Exact_surface_geometry> exact_geometry_;
 };
 
 } // namespace Semistructured_mesh_3

@@ -24,6 +24,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Report_printing.h>
 #include <CGAL/Semistructured_mesh_3/internal/Vertex_checks.h>
 
+#include <array>
 #include <ostream>
 
 namespace CGAL {
@@ -62,6 +63,17 @@ namespace Semistructured_mesh_3 {
 // triangles, cancelling), and a doubly covered region would count twice on
 // both sides. It is kept as a floating-point cross-check of the bookkeeping
 // (see internal/Enclosed_volume.h for its tolerance).
+
+/// \ingroup PkgSemistructuredMesh3Ref
+/// True if the cell of `N` vertices (4 tetrahedron, 5 pyramid, 6 prism, in
+/// the vertex order of `Hybrid_mesh_3`) at the points `p` is valid as
+/// `check_mesh()` judges a cell: every tetrahedron of every admissible split
+/// positive (`CGAL::orientation`, exact).
+template <int N, class GT = Exact_predicates_inexact_constructions_kernel>
+bool is_valid_cell(const std::array<const typename GT::Point_3*, N>& p, const GT& gt = GT())
+{
+  return internal::classify_cell<N>(p, gt).validity == internal::Cell_validity::valid;
+}
 
 /// \ingroup PkgSemistructuredMesh3Check
 ///

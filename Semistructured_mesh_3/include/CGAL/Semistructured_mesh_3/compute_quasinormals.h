@@ -3,7 +3,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // compute_quasinormals(): the inflation directions of the viscous patches
-// from the solid model (pipeline stage 2 of DESIGN.md, paper section IV).
+// from the solid model (stage 2 of the manual's pipeline page, paper section IV).
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_COMPUTE_QUASINORMALS_H
 #define CGAL_SEMISTRUCTURED_MESH_3_COMPUTE_QUASINORMALS_H

@@ -12,6 +12,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/Gallery_case.h>
+#include <CGAL/Semistructured_mesh_3/IO/CAD_tessellation.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/annular_cascade.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/box_cylinder.h>
@@ -32,6 +33,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -206,6 +208,68 @@ Tagged_surface_mesh<GeomTraits> make_gallery_surface(const std::string& spec)
   if(values.integer("merged") == 1)
     G::merge_patches(surface, values.gallery_case().merged_by_kind);
   return surface;
+}
+
+/// \ingroup PkgSemistructuredMesh3Gallery
+/// The gallery cases that `write_gallery_cad()` can write: those made of CAD
+/// primitives (a box, a cylinder and a boolean cut).
+inline std::vector<std::string> gallery_cases_with_cad()
+{
+  return {"box_cylinder", "leaned_cylinder", "cylinder_slab", "cylinder_near_floor", "cylinder_wake"};
+}
+
+namespace internal {
+namespace gallery {
+
+/// The box and cylinder of a specification of one of `gallery_cases_with_cad()`,
+/// its patch names as the specification names them (merged by kind with merged=1); none for another case.
+inline std::optional<Box_with_cylinder> box_with_cylinder_of_spec(const std::string& spec)
+{
+  const Parameter_values values = parse_gallery_spec(spec, gallery_cases());
+  const std::string& name = values.gallery_case().name;
+  Box_with_cylinder g;
+  if(name == "box_cylinder" || name == "leaned_cylinder")
+    g = box_cylinder_geometry(values);
+  else if(name == "cylinder_slab")
+    g = cylinder_slab_geometry(values);
+  else if(name == "cylinder_near_floor")
+    g = cylinder_near_floor_geometry(values);
+  else if(name == "cylinder_wake")
+    g = cylinder_wake_geometry(values);
+  else
+    return std::nullopt;
+  for(std::string* patch : {&g.floor, &g.ceiling, &g.inlet, &g.outlet, &g.side_low_y, &g.side_high_y, &g.symmetry,
+                            &g.cylinder})
+    *patch = patch_name_in(values, *patch);
+  return g;
+}
+
+} // namespace gallery
+} // namespace internal
+
+/// \ingroup PkgSemistructuredMesh3Gallery
+///
+/// Writes the gallery case `spec` (see `make_gallery_surface()`) as a CAD
+/// solid: STEP (.step, .stp) and IGES (.iges, .igs) with each face named
+/// after its patch, OpenCASCADE BREP (.brep) without names. Only the cases of
+/// `gallery_cases_with_cad()` have a CAD form; their faces are the exact
+/// planes and cylinder that the triangulated case samples. Needs the compiled
+/// component `CGAL::Semistructured_mesh_3_CAD` built with OpenCASCADE.
+///
+/// \throws Input_error for a case with no CAD form (naming those that have
+///         one), an unknown extension, a build without OpenCASCADE, or a file
+///         that cannot be written.
+inline void write_gallery_cad(const std::string& spec, const std::string& filename)
+{
+  const std::optional<internal::gallery::Box_with_cylinder> shape = internal::gallery::box_with_cylinder_of_spec(spec);
+  if(!shape) {
+    std::string cases;
+    for(const std::string& c : gallery_cases_with_cad())
+      cases += (cases.empty() ? "" : ", ") + c;
+    throw Input_error("gallery case '" + spec + "' has no CAD form (only " + cases +
+                      " are made of CAD primitives); write it as a tagged surface (.stl) instead");
+  }
+  IO::internal::write_box_with_cylinder_cad(*shape, filename);
 }
 
 } // namespace Semistructured_mesh_3

@@ -2,8 +2,8 @@
 // This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// inflate_layers(): the prism layers on the viscous patches (pipeline stage 3
-// of DESIGN.md, paper section III), with junction nodes sliding on the
+// inflate_layers(): the prism layers on the viscous patches (stage 2 of the
+// manual's pipeline page, paper section III), with junction nodes sliding on the
 // patches that are not inflated.
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INFLATE_LAYERS_H

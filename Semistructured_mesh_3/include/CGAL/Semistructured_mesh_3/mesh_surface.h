@@ -3,7 +3,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // mesh_surface(): the conforming surface triangulation of all the patches of
-// a B-rep (pipeline stage 1 of DESIGN.md), every vertex classified on a B-rep
+// a B-rep (stage 1 of the manual's pipeline page), every vertex classified on a B-rep
 // vertex, edge or surface and lying on the reference geometry.
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_MESH_SURFACE_H

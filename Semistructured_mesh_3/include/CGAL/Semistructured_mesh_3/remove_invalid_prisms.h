@@ -3,7 +3,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // remove_invalid_prisms(): the exact checks of the prism layers and the
-// removal of the cells that fail them (pipeline stage 4 of DESIGN.md, the
+// removal of the cells that fail them (stage 3 of the manual's pipeline page, the
 // paper's "fallback position", section III and Fig. 6).
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_REMOVE_INVALID_PRISMS_H

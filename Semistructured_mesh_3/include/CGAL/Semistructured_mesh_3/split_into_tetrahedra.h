@@ -3,7 +3,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // split_into_tetrahedra(): a pure tetrahedral mesh from a hybrid one (paper
-// section V, pipeline stage 7 of DESIGN.md).
+// section V, stage 7 of the manual's pipeline page).
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_SPLIT_INTO_TETRAHEDRA_H
 #define CGAL_SEMISTRUCTURED_MESH_3_SPLIT_INTO_TETRAHEDRA_H

@@ -38,8 +38,9 @@ struct Write_options
   std::vector<Point_data> point_data;
   /// Patches written as walls in an OpenFOAM polyMesh (see `OpenFOAM_options`).
   std::vector<std::string> openfoam_wall_patches;
-  /// How a `.vtu` file stores its arrays; unset: binary for a mesh of more than
-  /// `vtu_binary_above` cells and boundary faces, ASCII (readable) for smaller ones.
+  /// How a `.vtu` file stores its arrays; unset: binary (zlib-compressed where the
+  /// build has zlib) for a mesh of more than `vtu_binary_above` cells and boundary
+  /// faces, ASCII (readable) for smaller ones.
   std::optional<VTU_encoding> vtu_encoding;
   std::size_t vtu_binary_above = 200000;
 };
@@ -59,7 +60,7 @@ inline const char* supported_mesh_extensions()
 /// \ingroup PkgSemistructuredMesh3IO
 /// Writes `mesh` to `filename` in the format its extension names (case
 /// ignored): `.vtu` `write_VTU()` (binary above `options.vtu_binary_above`
-/// elements unless `options.vtu_encoding` says), `.msh` `write_gmsh()` (version
+/// elements, zlib-compressed where the build has zlib, unless `options.vtu_encoding` says), `.msh` `write_gmsh()` (version
 /// `options.gmsh_version`, 4.1 by default), `.su2` `write_SU2()`, `.mesh`
 /// `write_medit()`, `.cgns` `write_CGNS()` (where built with the CGNS
 /// library, `CGAL_SSM3_USE_CGNS`; else an Input_error says so). A name with no extension, ending in `/` or naming a
@@ -88,7 +89,9 @@ void write_mesh(const std::string& filename, const Hybrid_mesh_3<GT>& mesh,
     const std::size_t elements = mesh.number_of_cells() + mesh.number_of_boundary_faces();
     const VTU_encoding encoding =
       options.vtu_encoding ? *options.vtu_encoding
-                           : (elements > options.vtu_binary_above ? VTU_encoding::binary : VTU_encoding::ascii);
+                           : (elements <= options.vtu_binary_above ? VTU_encoding::ascii
+                              : vtu_compression_support()         ? VTU_encoding::compressed
+                                                                  : VTU_encoding::binary);
     write_VTU(filename, mesh, options.point_data, {}, encoding);
   }
   else if(lower == ".msh")

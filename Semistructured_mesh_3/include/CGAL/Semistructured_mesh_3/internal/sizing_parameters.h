@@ -13,6 +13,7 @@
 
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/Sizing_estimate.h>
 #include <CGAL/Semistructured_mesh_3/Sizing_field.h>
 #include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
 
@@ -80,50 +81,10 @@ Semistructured_mesh_3::Sizing_field<K> sizing_field_of(const Brep<K>& brep, cons
   return field;
 }
 
-/// An estimate of what a field makes on its B-rep: surface triangles, and
-/// tetrahedra from the volume integral of 1 / (h^3 / (6 sqrt 2)) (the volume
-/// of the regular tetrahedron of edge h) over a grid of the bounding box.
-struct Sizing_estimate
-{
-  double surface_triangles = 0;
-  double tetrahedra = 0;
-  double cells(double prisms) const { return tetrahedra + surface_triangles + prisms; }
-};
-
-template <class K>
-Sizing_estimate estimate_sizing(const Brep<K>& brep, const Semistructured_mesh_3::Sizing_field<K>& field)
-{
-  Sizing_estimate e;
-  e.surface_triangles = field.estimated_surface_triangles();
-  const CGAL::Side_of_triangle_mesh<typename Brep<K>::Reference_mesh, K> inside(brep.reference_mesh());
-  const CGAL::Bbox_3 box = brep.bbox();
-  const int n = 24;
-  double cell_volume = 1;
-  for(int k = 0; k < 3; ++k)
-    cell_volume *= (box.max(k) - box.min(k)) / n;
-  for(int i = 0; i < n; ++i)
-    for(int j = 0; j < n; ++j)
-      for(int k = 0; k < n; ++k) {
-        const typename K::Point_3 p(box.xmin() + (i + 0.5) * (box.xmax() - box.xmin()) / n,
-                                    box.ymin() + (j + 0.5) * (box.ymax() - box.ymin()) / n,
-                                    box.zmin() + (k + 0.5) * (box.zmax() - box.zmin()) / n);
-        if(inside(p) != CGAL::ON_BOUNDED_SIDE)
-          continue;
-        const double h = field(p);
-        e.tetrahedra += cell_volume / (h * h * h / (6 * std::sqrt(2.0)));
-      }
-  return e;
-}
-
-inline std::string approximate_count(double n)
-{
-  char text[32];
-  if(n < 1e12)
-    std::snprintf(text, sizeof text, "%.0f", n);
-  else
-    std::snprintf(text, sizeof text, "%.3g", n);
-  return text;
-}
+// Sizing_estimate, estimate_sizing() and approximate_count() are public (Sizing_estimate.h).
+using Semistructured_mesh_3::Sizing_estimate;
+using Semistructured_mesh_3::approximate_count;
+using Semistructured_mesh_3::estimate_sizing;
 
 /// Throws `Input_error` when the estimate exceeds `max_cells`.
 inline void check_cell_budget(const Sizing_estimate& e, double prisms, double max_cells, const std::string& stage)

@@ -35,6 +35,9 @@ struct Tagged_triangle_soup
   std::vector<std::string> patch_names;
   /// True when the file carries no patch information (OFF, untagged PLY/OBJ, binary STL).
   bool untagged = false;
+  /// What the source faces are where they are not the file's polygons ("CAD face" for a
+  /// tessellated CAD file): then every message names the triangle's source face so.
+  std::string source_face_kind;
 
   Patch_id add_patch(const std::string& name)
   {
@@ -81,7 +84,9 @@ struct Tagged_triangle_soup
   std::string describe_triangle(std::size_t t) const
   {
     std::string s = "triangle " + std::to_string(t);
-    if(t < triangle_source_faces.size() && triangle_source_faces[t] != t)
+    if(!source_face_kind.empty() && t < triangle_source_faces.size())
+      s += " (" + source_face_kind + " " + std::to_string(triangle_source_faces[t]);
+    else if(t < triangle_source_faces.size() && triangle_source_faces[t] != t)
       s += " (face " + std::to_string(triangle_source_faces[t]) + " of the file";
     else
       s += " (";

@@ -179,9 +179,6 @@ private:
         const auto angles = dihedral_angles(Vector3::of(s_.points[w[0]]), Vector3::of(s_.points[w[2]]),
                                             Vector3::of(s_.points[w[1]]), Vector3::of(apex_point));
         if(*std::min_element(angles.begin(), angles.end()) < s_.settings.dihedral_floor[std::size_t(attempt)]) {
-#ifdef CGAL_SSM3_DEBUG_FILL
-          ++debug_reject_[attempt][0];
-#endif
           continue;
         }
       }
@@ -190,53 +187,11 @@ private:
         const auto v = s_.front.face(f).v;
         const Local_vertex chosen = c.is_new ? s_.add_vertex(c.point) : c.vertex;
         s_.add_tetrahedron({{v[0], v[2], v[1], chosen}});
-#ifdef CGAL_SSM3_DEBUG_FILL
-        {
-          const auto angles = dihedral_angles(Vector3::of(s_.points[v[0]]), Vector3::of(s_.points[v[2]]),
-                                              Vector3::of(s_.points[v[1]]), Vector3::of(s_.points[chosen]));
-          const double smallest = *std::min_element(angles.begin(), angles.end());
-          debug_made_[attempt][c.is_new]++;
-          if(smallest < 10)
-            debug_bad_[attempt][c.is_new]++;
-        }
-#endif
         return true;
       }
-#ifdef CGAL_SSM3_DEBUG_FILL
-      ++debug_reject_[attempt][blocker != no_face ? 1 : 2];
-#endif
       if(blocker != no_face)
         selection.add_blocker_vertices(f, blocker, attempt, candidates);
     }
-#ifdef CGAL_SSM3_DEBUG_FILL
-    ++debug_failed_[attempt][candidates.empty() ? 0 : 1];
-#endif
-#ifdef CGAL_SSM3_DEBUG_FILL
-    static int reported = 0;
-    if(attempt == 3 && reported < 3) {
-      ++reported;
-      const auto& u = s_.front.face(f).v;
-      std::cerr << "face " << f << " (" << u[0] << "," << u[1] << "," << u[2] << ") size " << s_.front.face(f).size
-                << " nearby " << nearby.faces.size() << " candidates " << candidates.size() << "\n";
-      for(const auto& c : candidates) {
-        Face_id blocker;
-        const bool ok = Candidate_validation<GT>::is_valid(s_, f, c.is_new ? Local_vertex(s_.points.size()) : c.vertex,
-                                                           c.is_new ? c.point : s_.points[c.vertex], nearby, blocker);
-        std::cerr << "   cand " << (c.is_new ? std::string("new") : std::to_string(c.vertex)) << " q " << c.quality
-                  << " score " << c.score << " valid " << ok << " blocker " << int(blocker);
-        if(blocker != no_face) {
-          const auto& bv = s_.front.face(blocker).v;
-          int shared = 0;
-          for(auto w : bv)
-            shared += (w == u[0] || w == u[1] || w == u[2] || (!c.is_new && w == c.vertex));
-          const Vector3 bc = (Vector3::of(s_.points[bv[0]]) + Vector3::of(s_.points[bv[1]]) + Vector3::of(s_.points[bv[2]])) * (1.0 / 3);
-          const Vector3 fc = (Vector3::of(s_.points[u[0]]) + Vector3::of(s_.points[u[1]]) + Vector3::of(s_.points[u[2]])) * (1.0 / 3);
-          std::cerr << " (" << bv[0] << "," << bv[1] << "," << bv[2] << ") shares " << shared << " distance " << (bc - fc).length();
-        }
-        std::cerr << "\n";
-      }
-    }
-#endif
     return false;
   }
 
@@ -246,47 +201,6 @@ private:
     for(int round = 1;; ++round) {
       if(s_.front.empty())
         return;
-#ifdef CGAL_SSM3_DEBUG_FILL
-      {
-        std::size_t input_faces = 0, n = 0;
-        s_.front.for_each_face([&](Face_id f) {
-          ++n;
-          const auto& u = s_.front.face(f).v;
-          input_faces += s_.is_input_vertex(u[0]) && s_.is_input_vertex(u[1]) && s_.is_input_vertex(u[2]);
-        });
-        std::cerr << "round " << round << ": " << n << " faces left, " << input_faces << " on input vertices only\n";
-        std::size_t original = 0;
-        s_.front.for_each_face([&](Face_id f) { original += s_.front.face(f).original; });
-        std::cerr << "  of which input faces: " << original << " (of " << checked_.faces.size() << ")\n";
-        for(const auto& pocket : front_components(s_, false)) {
-          if(pocket.size() == 4) {
-            const auto& u = s_.front.face(pocket[0]).v;
-            Local_vertex d = 0;
-            for(Local_vertex w : s_.front.face(pocket[1]).v)
-              if(w != u[0] && w != u[1] && w != u[2])
-                d = w;
-            std::cerr << "  4-pocket orientation " << int(CGAL::orientation(s_.points[u[0]], s_.points[u[1]], s_.points[u[2]], s_.points[d]));
-            Nearby_faces nb;
-            Face_id blocker;
-            bool ok = Candidate_validation<GT>::is_valid(s_, pocket[0], d, s_.points[d], nb, blocker);
-            std::cerr << " valid " << ok << " blocker " << blocker;
-            if(blocker != no_face) {
-              const auto& bv = s_.front.face(blocker).v;
-              std::cerr << " (" << bv[0] << "," << bv[1] << "," << bv[2] << ")";
-            }
-            std::cerr << " fails " << s_.front.face(pocket[0]).fails << "\n";
-          }
-          std::cerr << "  component of " << pocket.size() << " faces:";
-          for(Face_id f : pocket) {
-            const auto& u = s_.front.face(f).v;
-            std::cerr << " (" << u[0] << (s_.is_input_vertex(u[0]) ? "i" : "") << "," << u[1]
-                      << (s_.is_input_vertex(u[1]) ? "i" : "") << "," << u[2] << (s_.is_input_vertex(u[2]) ? "i" : "")
-                      << ")";
-          }
-          std::cerr << "\n";
-        }
-      }
-#endif
       fill_pockets(true);
       fill_pockets(false);
       for(const auto& pocket : front_components(s_, false))
@@ -336,15 +250,6 @@ private:
     const auto& v = s_.front.face(left.front()).v;
     const Vector3 c = (Vector3::of(s_.points[v[0]]) + Vector3::of(s_.points[v[1]]) + Vector3::of(s_.points[v[2]])) *
                       (1.0 / 3.0);
-#ifdef CGAL_SSM3_DEBUG_FILL
-    for(Face_id f : left) {
-      const auto& u = s_.front.face(f).v;
-      std::cerr << "stuck face " << f << " fails " << s_.front.face(f).fails << ":";
-      for(auto w : u)
-        std::cerr << " [" << w << (s_.is_input_vertex(w) ? "i" : "") << " " << s_.points[w] << "]";
-      std::cerr << "\n";
-    }
-#endif
     std::ostringstream m;
     m << "fill_with_tetrahedra: could not close the front after " << s_.settings.max_retreat_rounds
       << " retreat rounds (option max_retreat_rounds): " << left.size() << " faces remain, the first near (" << c.x
@@ -395,54 +300,11 @@ private:
       }
       ++r.number_of_tetrahedra;
     }
-#ifdef CGAL_SSM3_DEBUG_FILL
-    {
-      double worst = 180;
-      Tetrahedron_id worst_t = 0;
-      for(Tetrahedron_id t = 0; t < s_.tetrahedra.number_of_slots(); ++t) {
-        if(!s_.tetrahedra[t].alive)
-          continue;
-        const auto& v = s_.tetrahedra[t].v;
-        for(double a : dihedral_angles(Vector3::of(s_.points[v[0]]), Vector3::of(s_.points[v[1]]),
-                                       Vector3::of(s_.points[v[2]]), Vector3::of(s_.points[v[3]])))
-          if(a < worst) {
-            worst = a;
-            worst_t = t;
-          }
-      }
-      const auto& v = s_.tetrahedra[worst_t].v;
-      std::cerr << "worst tetrahedron " << worst << ":";
-      for(auto u : v)
-        std::cerr << " " << u << (s_.is_input_vertex(u) ? "i" : "");
-      int boundary_faces = 0;
-      for(const auto& f : checked_.faces) {
-        int shared = 0;
-        for(auto u : f)
-          shared += (u == v[0] || u == v[1] || u == v[2] || u == v[3]);
-        boundary_faces += shared == 3;
-      }
-      std::cerr << " with " << boundary_faces << " input faces\n";
-    }
-#endif
     r.mean_dihedral_angle = r.number_of_tetrahedra > 0 ? angle_sum / (6.0 * double(r.number_of_tetrahedra)) : 0;
     if(r.number_of_tetrahedra == 0)
       r.minimum_dihedral_angle = 0;
   }
 
-#ifdef CGAL_SSM3_DEBUG_FILL
-  std::size_t debug_made_[4][2] = {}, debug_bad_[4][2] = {}, debug_reject_[4][3] = {}, debug_failed_[4][2] = {};
-public:
-  ~Advancing_front_mesher()
-  {
-    for(int a = 0; a < 4; ++a)
-      std::cerr << "attempt " << a << ": existing " << debug_made_[a][0] << " (" << debug_bad_[a][0]
-                << " under 10 degrees), new " << debug_made_[a][1] << " (" << debug_bad_[a][1] << "); rejected: angle "
-                << debug_reject_[a][0] << ", blocked " << debug_reject_[a][1] << ", other " << debug_reject_[a][2]
-                << "; faces failed with no candidate " << debug_failed_[a][0] << ", with " << debug_failed_[a][1]
-                << "\n";
-  }
-private:
-#endif
   Mesh& mesh_;
   const std::vector<Input_face>& input_;
   std::function<double(const Point_3&)> user_sizing_;

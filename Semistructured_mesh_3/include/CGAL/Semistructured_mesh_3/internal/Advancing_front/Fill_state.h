@@ -22,10 +22,6 @@
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Tetrahedron_store.h>
 
 #include <array>
-#ifdef CGAL_SSM3_TUNING
-#include <cstdio>
-#include <cstdlib>
-#endif
 #include <vector>
 
 namespace CGAL {
@@ -51,18 +47,6 @@ struct Fill_settings
   std::array<double, 4> dihedral_floor{{12.0, 8.0, 3.0, 1.0}};
   // Search radius around the ideal point, in target lengths, by number of failures.
   std::array<double, 4> search_radius{{0.9, 1.4, 2.5, 3.5}};
-#ifdef CGAL_SSM3_TUNING
-  Fill_settings()
-  {
-    auto read = [](const char* name, std::array<double, 4>& a) {
-      if(const char* v = std::getenv(name))
-        std::sscanf(v, "%lf,%lf,%lf,%lf", &a[0], &a[1], &a[2], &a[3]);
-    };
-    read("SSM3_QUALITY", quality_floor);
-    read("SSM3_DIHEDRAL", dihedral_floor);
-    read("SSM3_RADIUS", search_radius);
-  }
-#endif
 };
 
 template <class GT>

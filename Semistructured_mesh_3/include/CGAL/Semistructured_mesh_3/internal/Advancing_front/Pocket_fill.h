@@ -20,10 +20,6 @@
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Kernel_point.h>
 
 #include <algorithm>
-#ifdef CGAL_SSM3_DEBUG_FILL
-#include <fstream>
-#include <iostream>
-#endif
 #include <array>
 #include <numeric>
 #include <vector>
@@ -120,10 +116,6 @@ bool fill_pocket_from_star_point(Fill_state<GT>& s, const std::vector<Face_id>& 
     triangles.push_back(s.front.face(f).v);
   }
   const Kernel_point kernel = pocket_kernel_point(s, triangles);
-#ifdef CGAL_SSM3_DEBUG_FILL
-  std::cerr << "pocket of " << pocket.size() << " faces: kernel found " << kernel.found << " depth " << kernel.depth
-            << "\n";
-#endif
   if(!kernel.found || !(kernel.depth > 0))
     return false;
   const Vector3 x = kernel.point;
@@ -164,18 +156,6 @@ template <class GT>
 bool fill_pocket_exhaustively(Fill_state<GT>& s, const std::vector<Face_id>& pocket, std::size_t max_steps)
 {
   using Point_3 = typename GT::Point_3;
-#ifdef CGAL_SSM3_DEBUG_FILL
-  {
-    static int dumped = 0;
-    std::ofstream out("pocket" + std::to_string(dumped++) + ".txt");
-    out.precision(17);
-    for(Face_id f : pocket) {
-      for(Local_vertex u : s.front.face(f).v)
-        out << u << " " << (s.is_input_vertex(u) ? 1 : 0) << " " << s.points[u] << " ";
-      out << "\n";
-    }
-  }
-#endif
   std::vector<char> in_pocket(s.points.size(), 0);
   std::vector<Local_vertex> vertices;
   for(Face_id f : pocket) {
@@ -273,9 +253,6 @@ bool fill_pocket_exhaustively(Fill_state<GT>& s, const std::vector<Face_id>& poc
       }
     }
     if(best_face == no_face) {
-#ifdef CGAL_SSM3_DEBUG_FILL
-      std::cerr << "exhaustive: no valid tetrahedron at step " << step << " with " << faces.size() << " faces\n";
-#endif
       break;
     }
     const auto v = s.front.face(best_face).v;
@@ -290,10 +267,6 @@ bool fill_pocket_exhaustively(Fill_state<GT>& s, const std::vector<Face_id>& poc
     }
     added.push_back(s.add_tetrahedron({{v[0], v[2], v[1], apex}}));
   }
-#ifdef CGAL_SSM3_DEBUG_FILL
-  std::cerr << "exhaustive: gave up on a pocket of " << pocket.size() << " faces after " << added.size()
-            << " tetrahedra, " << faces.size() << " faces left\n";
-#endif
   for(auto it = added.rbegin(); it != added.rend(); ++it)
     s.remove_tetrahedron(*it);
   return false;

@@ -17,14 +17,20 @@
 #include <CGAL/Semistructured_mesh_3/internal/IO/VTK_prism_vertex_order.h>
 #include <CGAL/Semistructured_mesh_3/internal/IO/check_mesh_for_writing.h>
 
+#ifdef CGAL_SSM3_USE_ZLIB
+#include <zlib.h>
+#endif
+
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <string_view>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace CGAL {
@@ -34,9 +40,23 @@ namespace IO {
 /// \ingroup PkgSemistructuredMesh3IO
 /// How write_VTU() stores the arrays.
 enum class VTU_encoding {
-  ascii, ///< numbers as text inside each DataArray (readable, about 3x larger and slower)
-  binary ///< little-endian bytes, base64, in one AppendedData block (header_type UInt64)
+  ascii,  ///< numbers as text inside each DataArray (readable, about 3x larger and slower)
+  binary, ///< little-endian bytes, base64, in one AppendedData block (header_type UInt64)
+  /// as `binary`, each array compressed with zlib in blocks of 64 KiB (VTK's
+  /// vtkZLibDataCompressor); needs zlib at build time (`CGAL_SSM3_USE_ZLIB`)
+  compressed
 };
+
+/// \ingroup PkgSemistructuredMesh3IO
+/// True if this build writes zlib-compressed VTU (`VTU_encoding::compressed`).
+inline constexpr bool vtu_compression_support()
+{
+#ifdef CGAL_SSM3_USE_ZLIB
+  return true;
+#else
+  return false;
+#endif
+}
 
 namespace internal {
 
@@ -147,7 +167,15 @@ private:
 class VTU_arrays
 {
 public:
-  VTU_arrays(Text_writer& out, VTU_encoding encoding) : out_(out), binary_(encoding == VTU_encoding::binary) {}
+  VTU_arrays(Text_writer& out, VTU_encoding encoding)
+    : out_(out), binary_(encoding != VTU_encoding::ascii), compressed_(encoding == VTU_encoding::compressed)
+  {
+#ifndef CGAL_SSM3_USE_ZLIB
+    if(compressed_)
+      throw Input_error("write_VTU: compressed VTU needs zlib, and this program was built without it (Debian: "
+                        "zlib1g-dev); write binary or ascii VTU");
+#endif
+  }
 
   /// One DataArray of `count` tuples of `components` values; `value(i)` gives value `i` (tuple-major) as `T`.
   template <class T, class Value>
@@ -160,6 +188,26 @@ public:
     if(components != 1)
       out_ << " NumberOfComponents=\"" << components << "\"";
     const std::size_t n = count * std::size_t(components);
+    if(compressed_) {
+      // compressed now (the offsets need the sizes), written at the end: the header and the blocks, each in base64
+      std::vector<unsigned char> raw(n * sizeof(T));
+      for(std::size_t i = 0; i < n; ++i) {
+        const T v = T(value(i));
+        std::memcpy(raw.data() + i * sizeof(T), &v, sizeof v);
+      }
+      auto block = std::make_shared<Compressed_array>(compress(raw));
+      out_ << " format=\"appended\" offset=\"" << offset_ << "\"/>\n";
+      offset_ += 4 * ((block->header.size() * sizeof(std::uint64_t) + 2) / 3) + 4 * ((block->bytes.size() + 2) / 3);
+      emitters_.push_back([this, block] {
+        Base64_writer header(out_);
+        header.put(block->header.data(), block->header.size() * sizeof(std::uint64_t));
+        header.finish();
+        Base64_writer bytes(out_);
+        bytes.put(block->bytes.data(), block->bytes.size());
+        bytes.finish();
+      });
+      return;
+    }
     if(binary_) {
       // the bytes go to the AppendedData block at the end, in the order of the arrays
       out_ << " format=\"appended\" offset=\"" << offset_ << "\"/>\n";
@@ -188,6 +236,7 @@ public:
   }
 
   bool binary() const { return binary_; }
+  bool compressed() const { return compressed_; }
 
   /// The AppendedData block (binary only), after the grid: each array's byte count (UInt64), then its bytes.
   void finish()
@@ -201,8 +250,38 @@ public:
   }
 
 private:
+  /// An array compressed as VTK reads it: the header (number of blocks, block
+  /// size, size of the last block, compressed size of each block) and the blocks.
+  struct Compressed_array
+  {
+    std::vector<std::uint64_t> header;
+    std::vector<unsigned char> bytes;
+  };
+
+  static Compressed_array compress(const std::vector<unsigned char>& raw)
+  {
+    Compressed_array out;
+    const std::size_t block_size = 65536;
+    const std::size_t blocks = (raw.size() + block_size - 1) / block_size;
+    out.header = {std::uint64_t(blocks), std::uint64_t(block_size),
+                  std::uint64_t(blocks == 0 ? 0 : raw.size() - (blocks - 1) * block_size)};
+#ifdef CGAL_SSM3_USE_ZLIB
+    std::vector<unsigned char> buffer(compressBound(uLong(block_size)));
+    for(std::size_t b = 0; b < blocks; ++b) {
+      const std::size_t size = (std::min)(block_size, raw.size() - b * block_size);
+      uLongf length = uLongf(buffer.size());
+      // level 1: most of the size for a fraction of the time of the default level
+      if(compress2(buffer.data(), &length, raw.data() + b * block_size, uLong(size), 1) != Z_OK)
+        throw Error("write_VTU: zlib could not compress an array");
+      out.header.push_back(std::uint64_t(length));
+      out.bytes.insert(out.bytes.end(), buffer.begin(), buffer.begin() + std::ptrdiff_t(length));
+    }
+#endif
+    return out;
+  }
+
   Text_writer& out_;
-  bool binary_;
+  bool binary_, compressed_;
   std::uint64_t offset_ = 0;
   std::vector<std::function<void()>> emitters_;
 };
@@ -231,7 +310,8 @@ void write_VTU(std::ostream& os, const Hybrid_mesh_3<GT>& mesh, const std::vecto
     out << ' ' << p << "=&quot;" << xml_escaped(mesh.patch_names()[p]) << "&quot;";
   out << " -->\n";
   out << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\""
-      << (arrays.binary() ? " header_type=\"UInt64\"" : "") << ">\n  <UnstructuredGrid>\n";
+      << (arrays.binary() ? " header_type=\"UInt64\"" : "")
+      << (arrays.compressed() ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n  <UnstructuredGrid>\n";
   // Patch names as FieldData: one single-value Int32 array per patch, named after
   // it and holding its id (the "patch" cell data value), readable by ParaView and meshio.
   if(mesh.number_of_patches() > 0) {

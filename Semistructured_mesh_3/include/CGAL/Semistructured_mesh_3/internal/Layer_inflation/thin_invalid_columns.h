@@ -26,19 +26,6 @@ namespace Semistructured_mesh_3 {
 namespace internal {
 namespace Layer_inflation {
 
-/// True if every tetrahedron of every admissible split of the prism is positive (exact).
-template <class K>
-bool is_valid_prism(const std::array<const typename K::Point_3*, 6>& p)
-{
-  using Splits = Cell_splits<6>;
-  for(int t = 0; t < Splits::number_of_tetrahedra; ++t) {
-    const int* v = Splits::tetrahedron[t];
-    if(CGAL::orientation(*p[v[0]], *p[v[1]], *p[v[2]], *p[v[3]]) != CGAL::POSITIVE)
-      return false;
-  }
-  return true;
-}
-
 /// True if every tetrahedron of every admissible split of the cell of `N`
 /// vertices is positive (exact); `point(v)` gives the point of a vertex.
 template <int N, class PointOf>

@@ -2,7 +2,7 @@
 // This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The driver of make_semistructured_mesh_3(): the stages of DESIGN.md in
+// The driver of make_semistructured_mesh_3(): the stages of the manual's pipeline page in
 // order, each with the caller's named parameters, and the assembly of their
 // results into one Hybrid_mesh_3.
 
@@ -26,6 +26,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/visitor_parameter.h>
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
 #include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
+#include <CGAL/Semistructured_mesh_3/snap_to_exact_geometry.h>
 #include <CGAL/Semistructured_mesh_3/split_into_tetrahedra.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -233,6 +234,7 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
     stage("surface", [&] {
       surface =
         mesh_surface(brep, parameters::sizing_field(field, parameters::viscous_patches(result.viscous_patches, np)));
+      result.exact_geometry = snap_to_exact_geometry(brep, surface); // CAD input: nodes onto the CAD surfaces
     });
     result.number_of_surface_triangles = surface.number_of_faces();
     result.number_of_surface_vertices = surface.number_of_vertices();

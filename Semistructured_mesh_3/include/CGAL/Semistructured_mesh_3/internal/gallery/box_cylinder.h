@@ -50,8 +50,8 @@ inline Gallery_case box_cylinder_case(const std::string& name, double default_an
   return c;
 }
 
-template <class GeomTraits>
-Tagged_surface_mesh<GeomTraits> make_box_cylinder(const Parameter_values& p)
+/// The box and cylinder of the case (also what its CAD form is built from).
+inline Box_with_cylinder box_cylinder_geometry(const Parameter_values& p)
 {
   const std::string& name = p.gallery_case().name;
   Box_with_cylinder g;
@@ -84,7 +84,15 @@ Tagged_surface_mesh<GeomTraits> make_box_cylinder(const Parameter_values& p)
   const double longest = std::max({g.length, g.width, g.height});
   g.plane_spacing = std::min(std::max(6 * wall_step, longest / 150), std::min(g.width, g.height) / 4);
   g.axial_spacing = 2 * g.plane_spacing;
-  return make_box_with_cylinder<GeomTraits>(g, name);
+  g.case_name = name;
+  return g;
+}
+
+template <class GeomTraits>
+Tagged_surface_mesh<GeomTraits> make_box_cylinder(const Parameter_values& p)
+{
+  const Box_with_cylinder g = box_cylinder_geometry(p);
+  return make_box_with_cylinder<GeomTraits>(g, g.case_name);
 }
 
 } // namespace gallery

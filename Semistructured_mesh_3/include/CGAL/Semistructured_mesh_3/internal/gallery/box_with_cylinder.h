@@ -19,6 +19,7 @@
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/internal/gallery/Box_with_cylinder_shape.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/Surface_builder.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/triangulate_face_with_holes.h>
 
@@ -30,23 +31,6 @@ namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 namespace gallery {
-
-/// Sizes and names of a box with a cylinder between its floor and ceiling.
-struct Box_with_cylinder
-{
-  double x_min = 0, y_min = 0, z_min = 0; ///< corner of the (full) box
-  double length = 4, width = 2, height = 1; ///< extents along x, y, z
-  double radius = 0.25;
-  double angle_degrees = 90;   ///< between the axis and the floor; the axis leans toward +x
-  double floor_center_x = 1.5; ///< the axis meets the floor at (floor_center_x, center_y, z_min)
-  double center_y = 1;
-  bool half = false;           ///< keep only y >= center_y, with a symmetry plane through the axis
-  int segments = 192;          ///< around the full cylinder
-  double plane_spacing = 0.05; ///< along the box edges and inside the planar faces
-  double axial_spacing = 0.1;  ///< between the cylinder's rows, along its axis
-  std::string floor = "floor", ceiling = "ceiling", inlet = "inlet", outlet = "outlet";
-  std::string side_low_y = "side_left", side_high_y = "side_right", symmetry = "symmetry", cylinder = "cylinder";
-};
 
 /// cos and sin of an angle in degrees, exact at 90 (so the upright cylinder's
 /// generators are exactly vertical).

@@ -46,8 +46,8 @@ inline Gallery_case cylinder_near_floor_case()
   return c;
 }
 
-template <class GeomTraits>
-Tagged_surface_mesh<GeomTraits> make_cylinder_near_floor(const Parameter_values& p)
+/// The box and cylinder of the case (also what its CAD form is built from).
+inline Box_with_cylinder cylinder_near_floor_geometry(const Parameter_values& p)
 {
   Box_with_cylinder g;
   g.radius = p["radius"];
@@ -73,7 +73,15 @@ Tagged_surface_mesh<GeomTraits> make_cylinder_near_floor(const Parameter_values&
   g.ceiling = "sides";
   g.side_low_y = "floor";
   g.side_high_y = "top";
-  return make_box_with_cylinder<GeomTraits>(g, "cylinder_near_floor");
+  g.case_name = "cylinder_near_floor";
+  return g;
+}
+
+template <class GeomTraits>
+Tagged_surface_mesh<GeomTraits> make_cylinder_near_floor(const Parameter_values& p)
+{
+  const Box_with_cylinder g = cylinder_near_floor_geometry(p);
+  return make_box_with_cylinder<GeomTraits>(g, g.case_name);
 }
 
 } // namespace gallery

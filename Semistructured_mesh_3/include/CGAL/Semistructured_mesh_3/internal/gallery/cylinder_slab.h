@@ -41,8 +41,8 @@ inline Gallery_case cylinder_slab_case()
   return c;
 }
 
-template <class GeomTraits>
-Tagged_surface_mesh<GeomTraits> make_cylinder_slab(const Parameter_values& p)
+/// The box and cylinder of the case (also what its CAD form is built from).
+inline Box_with_cylinder cylinder_slab_geometry(const Parameter_values& p)
 {
   Box_with_cylinder g;
   g.radius = p["radius"];
@@ -67,7 +67,15 @@ Tagged_surface_mesh<GeomTraits> make_cylinder_slab(const Parameter_values& p)
   g.floor = "back";
   g.ceiling = "front";
   g.side_low_y = g.side_high_y = "farfield";
-  return make_box_with_cylinder<GeomTraits>(g, "cylinder_slab");
+  g.case_name = "cylinder_slab";
+  return g;
+}
+
+template <class GeomTraits>
+Tagged_surface_mesh<GeomTraits> make_cylinder_slab(const Parameter_values& p)
+{
+  const Box_with_cylinder g = cylinder_slab_geometry(p);
+  return make_box_with_cylinder<GeomTraits>(g, g.case_name);
 }
 
 } // namespace gallery

@@ -53,7 +53,8 @@ inline Gallery_case cylinder_wake_case()
   return c;
 }
 
-template <class GeomTraits> Tagged_surface_mesh<GeomTraits> make_cylinder_wake(const Parameter_values& p)
+/// The box and cylinder of the case (also what its CAD form is built from).
+inline Box_with_cylinder cylinder_wake_geometry(const Parameter_values& p)
 {
   Box_with_cylinder g;
   g.radius = p["radius"];
@@ -79,7 +80,15 @@ template <class GeomTraits> Tagged_surface_mesh<GeomTraits> make_cylinder_wake(c
   g.ceiling = "sides";
   g.side_low_y = "bottom";
   g.side_high_y = "top";
-  return make_box_with_cylinder<GeomTraits>(g, "cylinder_wake");
+  g.case_name = "cylinder_wake";
+  return g;
+}
+
+template <class GeomTraits>
+Tagged_surface_mesh<GeomTraits> make_cylinder_wake(const Parameter_values& p)
+{
+  const Box_with_cylinder g = cylinder_wake_geometry(p);
+  return make_box_with_cylinder<GeomTraits>(g, g.case_name);
 }
 
 } // namespace gallery

@@ -1,0 +1,252 @@
+// The hand-written containers and solvers under the engines, against plain
+// references: Open_hash_map (the front's face and edge tables) against
+// std::unordered_map, Dynamic_box_octree (the front's overlap search) against
+// a brute-force scan, and deepest_kernel_point() (the pocket fill's linear
+// program) on shapes whose answer is known.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Kernel_point.h>
+#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Open_hash_map.h>
+#include <CGAL/Semistructured_mesh_3/internal/Dynamic_box_octree.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <set>
+#include <unordered_map>
+#include <vector>
+
+namespace I = CGAL::Semistructured_mesh_3::internal;
+
+namespace {
+
+struct Mixed_hash
+{
+  std::uint64_t operator()(std::uint64_t k) const
+  {
+    k ^= k >> 33;
+    k *= 0xff51afd7ed558ccdULL;
+    k ^= k >> 33;
+    return k;
+  }
+};
+
+/// Sends every key to one of the last four slots of the table, whatever its size: long probe runs that
+/// wrap around its end.
+struct Colliding_hash
+{
+  std::uint64_t operator()(std::uint64_t k) const { return ~std::uint64_t(0) - k % 4; }
+};
+
+template <class Hash> void compare_with_unordered_map(std::uint32_t seed, std::uint64_t key_range, int operations)
+{
+  I::Open_hash_map<std::uint64_t, std::int32_t, Hash, -1> map;
+  std::unordered_map<std::uint64_t, std::int32_t> reference;
+  std::mt19937_64 random(seed);
+  for(int op = 0; op < operations; ++op) {
+    const std::uint64_t key = random() % key_range;
+    switch(random() % 3) {
+    case 0:
+    case 1: {
+      const std::int32_t value = std::int32_t(random() % 1000000);
+      map.insert_or_assign(key, value);
+      reference[key] = value;
+      break;
+    }
+    default:
+      map.erase(key);
+      reference.erase(key);
+    }
+    ASSERT_EQ(map.size(), reference.size()) << "after operation " << op;
+    if(op % 97 == 0)
+      for(std::uint64_t k = 0; k < key_range; ++k) {
+        const auto found = reference.find(k);
+        ASSERT_EQ(map.find(k), found == reference.end() ? -1 : found->second) << "key " << k << " after " << op;
+      }
+  }
+  map.clear();
+  EXPECT_EQ(map.size(), 0u);
+  for(std::uint64_t k = 0; k < key_range; ++k)
+    EXPECT_EQ(map.find(k), -1);
+}
+
+} // namespace
+
+TEST(OpenHashMap, AgreesWithUnorderedMapThroughInsertsErasesAndGrowth)
+{
+  compare_with_unordered_map<Mixed_hash>(1, 5000, 40000); // grows from 16 slots to thousands
+  compare_with_unordered_map<Mixed_hash>(2, 40, 20000);   // a small table, churned
+}
+
+TEST(OpenHashMap, BackwardShiftKeepsLongCollidingRunsFindable)
+{
+  // every key on one of four homes, the table wrapping around: erasing from the middle of a run must
+  // move later entries back without losing any
+  compare_with_unordered_map<Colliding_hash>(3, 300, 20000);
+}
+
+TEST(OpenHashMap, AssigningAKeyTwiceKeepsOneEntry)
+{
+  I::Open_hash_map<std::uint64_t, std::int32_t, Mixed_hash, -1> map;
+  map.insert_or_assign(7, 1);
+  map.insert_or_assign(7, 2);
+  EXPECT_EQ(map.size(), 1u);
+  EXPECT_EQ(map.find(7), 2);
+  map.erase(8); // absent: nothing happens
+  EXPECT_EQ(map.size(), 1u);
+  map.erase(7);
+  EXPECT_EQ(map.find(7), -1);
+  EXPECT_EQ(map.size(), 0u);
+}
+
+namespace {
+
+I::Box_3 random_box(std::mt19937& random, double domain, double largest)
+{
+  std::uniform_real_distribution<double> where(0, domain), size(0, largest);
+  I::Box_3 b;
+  for(int i = 0; i < 3; ++i) {
+    b.min[std::size_t(i)] = where(random);
+    b.max[std::size_t(i)] = b.min[std::size_t(i)] + size(random);
+  }
+  return b;
+}
+
+} // namespace
+
+TEST(DynamicBoxOctree, FindsExactlyTheOverlappingBoxesThroughInsertsAndRemovals)
+{
+  std::mt19937 random(11);
+  I::Dynamic_box_octree tree;
+  I::Box_3 domain;
+  domain.max = {{10, 10, 10}};
+  tree.reset(domain);
+  std::vector<I::Box_3> boxes;
+  std::vector<bool> stored;
+  // boxes of every size, from points to half the domain, some sticking out of it
+  for(int round = 0; round < 3000; ++round) {
+    const bool add = boxes.empty() || random() % 3 != 0;
+    if(add) {
+      const double largest = round % 10 == 0 ? 5.0 : round % 3 == 0 ? 0.0 : 0.3;
+      boxes.push_back(random_box(random, 10.5, largest));
+      stored.push_back(true);
+      tree.insert(I::Dynamic_box_octree::Id(boxes.size() - 1), boxes.back());
+    } else {
+      const std::size_t id = random() % boxes.size();
+      if(stored[id]) {
+        tree.remove(I::Dynamic_box_octree::Id(id));
+        stored[id] = false;
+      }
+    }
+    if(round % 50 != 0)
+      continue;
+    std::size_t count = 0;
+    for(bool s : stored)
+      count += s ? 1 : 0;
+    ASSERT_EQ(tree.size(), count);
+    for(int q = 0; q < 20; ++q) {
+      const I::Box_3 query = random_box(random, 10, q % 5 == 0 ? 4.0 : 0.5);
+      std::set<std::size_t> found, expected;
+      tree.for_each_overlapping(query, [&](I::Dynamic_box_octree::Id id) { found.insert(id); });
+      for(std::size_t id = 0; id < boxes.size(); ++id)
+        if(stored[id] && boxes[id].overlaps(query))
+          expected.insert(id);
+      ASSERT_EQ(found, expected) << "round " << round << ", query " << q;
+    }
+  }
+}
+
+TEST(DynamicBoxOctree, TouchingBoxesOverlapAndResetEmptiesTheTree)
+{
+  I::Box_3 a, b;
+  a.max = {{1, 1, 1}};
+  b.min = {{1, 0, 0}}; // shares the face x = 1
+  b.max = {{2, 1, 1}};
+  EXPECT_TRUE(a.overlaps(b)) << "closed boxes: touching counts";
+  I::Dynamic_box_octree tree;
+  I::Box_3 domain;
+  domain.max = {{2, 2, 2}};
+  tree.reset(domain);
+  tree.insert(0, a);
+  std::vector<I::Dynamic_box_octree::Id> found;
+  tree.for_each_overlapping(b, [&](I::Dynamic_box_octree::Id id) { found.push_back(id); });
+  EXPECT_EQ(found, std::vector<I::Dynamic_box_octree::Id>{0});
+  tree.reset(domain);
+  EXPECT_EQ(tree.size(), 0u);
+  found.clear();
+  tree.for_each_overlapping(b, [&](I::Dynamic_box_octree::Id id) { found.push_back(id); });
+  EXPECT_TRUE(found.empty());
+}
+
+namespace {
+
+/// The outward unit normals and offsets of the faces of a convex polyhedron given by (normal, point) pairs.
+void add_plane(std::vector<I::Vector3>& normals, std::vector<double>& offsets, I::Vector3 n, I::Vector3 p)
+{
+  const double length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
+  n = n * (1 / length);
+  normals.push_back(n);
+  offsets.push_back(n.x * p.x + n.y * p.y + n.z * p.z);
+}
+
+} // namespace
+
+TEST(KernelPoint, TheDeepestPointOfABoxIsItsCentre)
+{
+  std::vector<I::Vector3> normals;
+  std::vector<double> offsets;
+  // the box [0,4] x [0,2] x [0,6]: the deepest points are on the segment x = 1..3 at y = 1, depth 1
+  add_plane(normals, offsets, {1, 0, 0}, {4, 0, 0});
+  add_plane(normals, offsets, {-1, 0, 0}, {0, 0, 0});
+  add_plane(normals, offsets, {0, 1, 0}, {0, 2, 0});
+  add_plane(normals, offsets, {0, -1, 0}, {0, 0, 0});
+  add_plane(normals, offsets, {0, 0, 1}, {0, 0, 6});
+  add_plane(normals, offsets, {0, 0, -1}, {0, 0, 0});
+  const I::Kernel_point k = I::deepest_kernel_point(normals, offsets);
+  ASSERT_TRUE(k.found);
+  EXPECT_NEAR(k.depth, 1, 1e-12);
+  EXPECT_NEAR(k.point.y, 1, 1e-12);
+  EXPECT_GE(k.point.x, 1 - 1e-12);
+  EXPECT_LE(k.point.x, 3 + 1e-12);
+  EXPECT_GE(k.point.z, 1 - 1e-12);
+  EXPECT_LE(k.point.z, 5 + 1e-12);
+}
+
+TEST(KernelPoint, TheDeepestPointOfATetrahedronIsItsIncentre)
+{
+  // the corner tetrahedron (0,0,0), (1,0,0), (0,1,0), (0,0,1): inradius 1 / (3 + sqrt 3), incentre (r, r, r)
+  std::vector<I::Vector3> normals;
+  std::vector<double> offsets;
+  add_plane(normals, offsets, {-1, 0, 0}, {0, 0, 0});
+  add_plane(normals, offsets, {0, -1, 0}, {0, 0, 0});
+  add_plane(normals, offsets, {0, 0, -1}, {0, 0, 0});
+  add_plane(normals, offsets, {1, 1, 1}, {1, 0, 0});
+  const I::Kernel_point k = I::deepest_kernel_point(normals, offsets);
+  ASSERT_TRUE(k.found);
+  const double r = 1 / (3 + std::sqrt(3.0));
+  EXPECT_NEAR(k.depth, r, 1e-12);
+  EXPECT_NEAR(k.point.x, r, 1e-12);
+  EXPECT_NEAR(k.point.y, r, 1e-12);
+  EXPECT_NEAR(k.point.z, r, 1e-12);
+}
+
+TEST(KernelPoint, AnEmptyKernelHasANegativeDepthAndTooFewFacesNoAnswer)
+{
+  // x <= 0 and x >= 1 cannot both hold: the deepest point is half a unit outside both
+  std::vector<I::Vector3> normals;
+  std::vector<double> offsets;
+  add_plane(normals, offsets, {1, 0, 0}, {0, 0, 0});
+  add_plane(normals, offsets, {-1, 0, 0}, {1, 0, 0});
+  add_plane(normals, offsets, {0, 1, 0}, {0, 1, 0});
+  add_plane(normals, offsets, {0, -1, 0}, {0, -1, 0});
+  add_plane(normals, offsets, {0, 0, 1}, {0, 0, 1});
+  add_plane(normals, offsets, {0, 0, -1}, {0, 0, -1});
+  const I::Kernel_point k = I::deepest_kernel_point(normals, offsets);
+  ASSERT_TRUE(k.found);
+  EXPECT_NEAR(k.depth, -0.5, 1e-12);
+  EXPECT_NEAR(k.point.x, 0.5, 1e-12);
+  normals.resize(3);
+  offsets.resize(3);
+  EXPECT_FALSE(I::deepest_kernel_point(normals, offsets).found) << "three planes bound no pocket";
+}
