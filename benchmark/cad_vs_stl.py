@@ -51,9 +51,10 @@ def distance_off(stl, patch, cylinder):
 
 def gallery_options(ssmesh, case):
     """The case's viscous patches and sizes as options for a file input."""
-    text = subprocess.run([ssmesh, "gallery", case], stdout=subprocess.PIPE, text=True).stdout
+    text = subprocess.run([ssmesh, "gallery"], stdout=subprocess.PIPE, text=True).stdout  # every case described
     name = case.split("?")[0]
-    block = text[text.find(name + "\n"):]
+    block = text[text.find("\n" + name + "\n") + 1:]
+    block = block[:block.find("\n\n")]
     options = ["--viscous", field(r"^\s+viscous: (.*)$", block).replace(" ", "")]
     sizing = field(r"^\s+sizing: (.*)$", block, "")
     for part in re.split(r"[,;] ", sizing):

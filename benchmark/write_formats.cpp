@@ -81,7 +81,7 @@ int main(int argc, char** argv)
 #ifdef CGAL_SSM3_USE_CGNS
   formats.push_back({"CGNS", dir + "/formats.cgns", [&](const std::string& f) { SIO::write_CGNS(f, mesh); }});
 #endif
-  std::cout << std::left << std::setw(12) << "format" << std::right << std::setw(12) << "write (s)" << std::setw(12)
+  std::cout << std::left << std::setw(16) << "format" << std::right << std::setw(12) << "write (s)" << std::setw(12)
             << "size (MB)" << std::setw(18) << "meshio read (s)" << "\n";
   for(const Format& format : formats) {
     const double write = seconds_of([&] { format.write(format.file); });
@@ -96,7 +96,7 @@ int main(int argc, char** argv)
         pclose(pipe);
       }
     }
-    std::cout << std::left << std::setw(12) << format.name << std::right << std::setw(12) << std::fixed
+    std::cout << std::left << std::setw(16) << format.name << std::right << std::setw(12) << std::fixed
               << std::setprecision(2) << write << std::setw(12) << std::setprecision(1)
               << double(size_of(format.file)) / 1e6 << std::setw(18) << read << "\n";
   }
