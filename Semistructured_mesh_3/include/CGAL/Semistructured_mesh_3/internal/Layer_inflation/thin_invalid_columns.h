@@ -14,32 +14,19 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_LAYER_INFLATION_THIN_INVALID_COLUMNS_H
 
 #include <CGAL/Semistructured_mesh_3/internal/Cell_splits.h>
+#include <CGAL/Semistructured_mesh_3/internal/Cell_validity.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/thickness_field.h>
 
 #include <algorithm>
 #include <array>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 namespace Layer_inflation {
-
-/// True if every tetrahedron of every admissible split of the cell of `N`
-/// vertices is positive (exact); `point(v)` gives the point of a vertex.
-template <int N, class PointOf>
-bool is_valid_cell(const std::array<Vertex_index, 6>& vertices, const PointOf& point)
-{
-  using Splits = Cell_splits<N>;
-  for(int t = 0; t < Splits::number_of_tetrahedra; ++t) {
-    const int* v = Splits::tetrahedron[t];
-    if(CGAL::orientation(point(vertices[std::size_t(v[0])]), point(vertices[std::size_t(v[1])]),
-                         point(vertices[std::size_t(v[2])]), point(vertices[std::size_t(v[3])])) != CGAL::POSITIVE)
-      return false;
-  }
-  return true;
-}
 
 /// The first invalid layer (1..N) of the column over the prism bottom
 /// `bottom` (node indices in prism order), or 0 if all are valid. Each
@@ -60,9 +47,17 @@ int first_invalid_layer(const std::vector<std::vector<typename K::Point_3>>& col
     const Prism_checks::Layer_cell cell = collapsed_cell(Prism_checks::Column{bottom}, 0, k, numbering);
     if(cell.size == 0)
       break; // above the column
-    const bool valid = cell.size == 6   ? is_valid_cell<6>(cell.vertices, point)
-                       : cell.size == 5 ? is_valid_cell<5>(cell.vertices, point)
-                                        : is_valid_cell<4>(cell.vertices, point);
+    // the check's own verdict (classify_cell): every tetrahedron of every admissible split positive
+    const auto valid_as = [&](auto size) {
+      constexpr int N = decltype(size)::value;
+      std::array<const typename K::Point_3*, N> p;
+      for(int i = 0; i < N; ++i)
+        p[std::size_t(i)] = &point(cell.vertices[std::size_t(i)]);
+      return classify_cell<N, K>(p, K()).validity == Cell_validity::valid;
+    };
+    const bool valid = cell.size == 6   ? valid_as(std::integral_constant<int, 6>())
+                       : cell.size == 5 ? valid_as(std::integral_constant<int, 5>())
+                                        : valid_as(std::integral_constant<int, 4>());
     if(!valid)
       return k;
   }
