@@ -81,6 +81,12 @@ int run_gallery(const Arguments& args)
     return 0;
   }
 
+  if(!output.empty() && SSM::IO::is_cad_file(output)) {
+    // the case's CAD solid: planes and a cylinder, faces named after their patches (STEP, IGES); no triangles
+    SSM::write_gallery_cad(spec, output);
+    std::cout << "wrote " << output << " (CAD solid, faces named after their patches)\n";
+    return 0;
+  }
   const SSM::Tagged_surface_mesh<> surface = SSM::make_gallery_surface(spec);
   std::vector<std::size_t> faces_per_patch(surface.number_of_patches(), 0);
   for(auto f : faces(surface.mesh()))
@@ -91,12 +97,6 @@ int run_gallery(const Arguments& args)
     std::cout << "  " << surface.patch_names()[p] << ": " << faces_per_patch[p] << " triangles\n";
 
   if(!output.empty()) {
-    if(SSM::IO::is_cad_file(output)) {
-      // the case's CAD solid: planes and a cylinder, faces named after their patches (STEP, IGES)
-      SSM::write_gallery_cad(spec, output);
-      std::cout << "wrote " << output << " (CAD solid, faces named after their patches)\n";
-      return 0;
-    }
     const std::string extension = output.size() >= 4 ? output.substr(output.size() - 4) : "";
     if(extension != ".stl" && extension != ".STL")
       throw SSM::Input_error("cannot write '" + output +

@@ -222,7 +222,6 @@ std::string clean_name(const TCollection_ExtendedString& name)
 void collect_face_names(const Handle(TDocStd_Document) & document,
                         std::map<const TopoDS_TShape*, std::string>& names)
 {
-  const Handle(XCAFDoc_ShapeTool) shapes = XCAFDoc_DocumentTool::ShapeTool(document->Main());
   const Handle(XCAFDoc_ColorTool) colours = XCAFDoc_DocumentTool::ColorTool(document->Main());
   std::map<const TopoDS_TShape*, std::string> by_colour;
   for(TDF_ChildIterator it(document->Main(), true); it.More(); it.Next()) {
@@ -245,7 +244,6 @@ void collect_face_names(const Handle(TDocStd_Document) & document,
       by_colour.emplace(shape.TShape().get(), std::string("colour_") + hex);
     }
   }
-  (void)shapes;
   for(const auto& [face, name] : by_colour)
     names.emplace(face, name); // a name wins over a colour
 }
