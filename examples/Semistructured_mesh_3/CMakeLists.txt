@@ -1,6 +1,6 @@
 # Examples: one small, readable program per feature; each also runs as a test.
 set(SSM3_EXAMPLES layered_box read_mesh_and_print_quality write_OpenFOAM_case mesh_gallery_case_with_tetrahedra
-                 per_patch_layers mesh_stl_with_named_solids mesh_with_tetrahedra_only)
+                 per_patch_layers mesh_stl_with_named_solids mesh_with_tetrahedra_only mesh_stage_by_stage)
 if(SSM3_HAS_CGNS)
   list(APPEND SSM3_EXAMPLES write_cgns)
 endif()

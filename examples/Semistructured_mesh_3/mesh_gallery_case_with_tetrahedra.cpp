@@ -8,6 +8,7 @@
 #include <CGAL/Semistructured_mesh_3/check_mesh.h>
 #include <CGAL/Semistructured_mesh_3/fill_with_tetrahedra.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
+#include <CGAL/Semistructured_mesh_3/interior_front.h>
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
 
 #include <cstdlib>
@@ -29,21 +30,7 @@ int main(int argc, char* argv[])
     // The surface triangles, oriented out of the fluid, are both the boundary
     // faces (with their patch) and the front the tetrahedra grow from.
     CGAL::Hybrid_mesh_3<K> mesh;
-    for(const std::string& name : surface.patch_names())
-      mesh.add_patch(name);
-    const auto& sm = surface.mesh();
-    std::vector<SSM::Vertex_index> index(sm.number_of_vertices() + sm.number_of_removed_vertices());
-    for(auto v : sm.vertices())
-      index[std::size_t(v)] = mesh.add_vertex(sm.point(v));
-    std::vector<std::array<SSM::Vertex_index, 3>> front;
-    for(auto f : sm.faces()) {
-      std::array<SSM::Vertex_index, 3> t;
-      int i = 0;
-      for(auto v : CGAL::vertices_around_face(sm.halfedge(f), sm))
-        t[std::size_t(i++)] = index[std::size_t(v)];
-      mesh.add_boundary_triangle(t[0], t[1], t[2], surface.patch(f));
-      front.push_back(t);
-    }
+    const std::vector<std::array<SSM::Vertex_index, 3>> front = SSM::surface_front(surface, mesh);
     SSM::fill_with_tetrahedra(mesh, front);
 
     const SSM::Mesh_check_report report = SSM::check_mesh(mesh);

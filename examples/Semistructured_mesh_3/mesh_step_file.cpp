@@ -47,7 +47,7 @@ int main(int argc, char* argv[])
                 << ")\n";
 
     const SSM::Semistructured_mesh_result<K> result = CGAL::make_semistructured_mesh_3(
-      brep, P::viscous_patches(viscous, P::number_of_layers(6, P::first_layer_height(0.002, P::growth_ratio(1.25)))));
+      brep, P::viscous_patches(viscous).number_of_layers(6).first_layer_height(0.002).growth_ratio(1.25));
 
     const SSM::Exact_geometry_report& exact = result.exact_geometry;
     std::cout << exact.nodes_on_surfaces << " nodes moved onto the CAD surfaces and " << exact.nodes_on_curves

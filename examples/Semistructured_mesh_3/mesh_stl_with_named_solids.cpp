@@ -37,7 +37,7 @@ int main(int argc, char* argv[])
       std::cout << "patch " << brep.surface(s).name << "\n";
 
     const SSM::Semistructured_mesh_result<K> result = CGAL::make_semistructured_mesh_3(
-      brep, P::viscous_patches(viscous, P::number_of_layers(6, P::first_layer_height(0.002, P::growth_ratio(1.25)))));
+      brep, P::viscous_patches(viscous).number_of_layers(6).first_layer_height(0.002).growth_ratio(1.25));
 
     std::cout << result.mesh.prisms().size() << " prisms, " << result.mesh.pyramids().size() << " pyramids, "
               << result.mesh.tetrahedra().size() << " tetrahedra; " << 100 * result.coverage()

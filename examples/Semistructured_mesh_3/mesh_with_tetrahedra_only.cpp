@@ -28,8 +28,7 @@ int main(int argc, char* argv[])
       if(c.name == name)
         walls = c.viscous_patches;
     const SSM::Semistructured_mesh_result<K> result = CGAL::make_semistructured_mesh_3(
-      brep, P::viscous_patches(walls,
-                               P::number_of_layers(8, P::first_layer_height(0.002, P::tetrahedra_only(true)))));
+      brep, P::viscous_patches(walls).number_of_layers(8).first_layer_height(0.002).tetrahedra_only(true));
 
     std::size_t in_layers = 0; // tetrahedra that come from prisms and pyramids
     for(const auto& t : result.mesh.tetrahedra())

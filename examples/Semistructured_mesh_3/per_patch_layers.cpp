@@ -33,9 +33,12 @@ int main(int argc, char* argv[])
     patches["floor"].growth_ratio = 1.3;
 
     const SSM::Semistructured_mesh_result<K> result = CGAL::make_semistructured_mesh_3(
-      brep, P::viscous_patches(std::vector<std::string>{"floor", "cylinder"},
-                               P::number_of_layers(5, P::first_layer_height(0.004, P::growth_ratio(1.2,
-                                 P::patch_layer_specs(patches, P::target_edge_length(0.12)))))));
+      brep, P::viscous_patches(std::vector<std::string>{"floor", "cylinder"})
+              .number_of_layers(5)
+              .first_layer_height(0.004)
+              .growth_ratio(1.2)
+              .patch_layer_specs(patches)
+              .target_edge_length(0.12));
 
     SSM::print_report(std::cout, result.layers); // per patch: its number of layers, cells kept, coverage
     std::cout << result.mesh.prisms().size() << " prisms, " << result.mesh.pyramids().size() << " pyramids, "

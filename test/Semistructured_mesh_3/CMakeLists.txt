@@ -84,3 +84,10 @@ if(TARGET doc AND NOT SSM3_SANITIZE)
                    -P ${PROJECT_SOURCE_DIR}/doc/Semistructured_mesh_3/build_manual.cmake)
   set_tests_properties(user_manual_builds PROPERTIES LABELS "doc" TIMEOUT 600)
 endif()
+
+# The layout: no stage includes another stage's internals, no cycle between folders.
+if(SSM3_PYTHON AND NOT SSM3_SANITIZE)
+  add_test(NAME layout_no_stage_includes_another_stages_internals
+           COMMAND ${SSM3_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/include_graph.py --check)
+  set_tests_properties(layout_no_stage_includes_another_stages_internals PROPERTIES LABELS "layout")
+endif()

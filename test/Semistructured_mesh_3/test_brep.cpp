@@ -5,7 +5,7 @@
 // threads at once.
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
-#include <CGAL/Semistructured_mesh_3/internal/validate_tagged_surface.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/validate_tagged_surface.h>
 
 #include <CGAL/Aff_transformation_3.h>
 #include <CGAL/Random.h>
@@ -34,7 +34,7 @@ double length(const Vector& v) { return std::sqrt(v.squared_length()); }
 TEST(Brep, BoxHasSixSurfacesTwelveEdgesEightVertices)
 {
   const auto surface = brep_test::box(4);
-  SSM::internal::validate_tagged_surface(surface, "box");
+  SSM::IO::internal::validate_tagged_surface(surface, "box");
   const Brep brep(surface);
   ASSERT_EQ(brep.number_of_surfaces(), 6u);
   ASSERT_EQ(brep.number_of_edges(), 12u);
@@ -85,7 +85,7 @@ TEST(Brep, LeftAndRightSurfacesFollowThePolylineDirection)
 TEST(Brep, CavityEdgesAreConvex)
 {
   const auto surface = brep_test::box_with_cavity(3);
-  SSM::internal::validate_tagged_surface(surface, "box with cavity");
+  SSM::IO::internal::validate_tagged_surface(surface, "box with cavity");
   const Brep brep(surface);
   EXPECT_EQ(brep.number_of_surfaces(), 12u);
   EXPECT_EQ(brep.number_of_edges(), 24u);
@@ -168,7 +168,7 @@ TEST(Brep, CylinderRimsAreClosedEdgesWithoutVertices)
 {
   const double r = 1.5;
   const auto surface = brep_test::cylinder(64, 4, r, 2);
-  SSM::internal::validate_tagged_surface(surface, "cylinder");
+  SSM::IO::internal::validate_tagged_surface(surface, "cylinder");
   const Brep brep(surface);
   ASSERT_EQ(brep.number_of_surfaces(), 3u);
   ASSERT_EQ(brep.number_of_edges(), 2u);

@@ -2,9 +2,9 @@
 // warning; meshes breaking one rule are reported with that defect, naming the
 // element at fault; the quality figures match hand-computed values.
 #include <CGAL/Semistructured_mesh_3/check_mesh.h>
-#include <CGAL/Semistructured_mesh_3/internal/Cell_splits.h>
-#include <CGAL/Semistructured_mesh_3/internal/Certified_separation.h>
-#include <CGAL/Semistructured_mesh_3/internal/Triangle_crossing.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Cell_splits.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Certified_separation.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Triangle_crossing.h>
 #include <CGAL/Semistructured_mesh_3/make_layered_box_mesh.h>
 
 #include <gtest/gtest.h>

@@ -6,7 +6,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Kernel_point.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Open_hash_map.h>
-#include <CGAL/Semistructured_mesh_3/internal/Dynamic_box_octree.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Dynamic_box_octree.h>
 
 #include <gtest/gtest.h>
 
@@ -182,7 +182,7 @@ TEST(DynamicBoxOctree, TouchingBoxesOverlapAndResetEmptiesTheTree)
 namespace {
 
 /// The outward unit normals and offsets of the faces of a convex polyhedron given by (normal, point) pairs.
-void add_plane(std::vector<I::Vector3>& normals, std::vector<double>& offsets, I::Vector3 n, I::Vector3 p)
+void add_plane(std::vector<I::Vector_3d>& normals, std::vector<double>& offsets, I::Vector_3d n, I::Vector_3d p)
 {
   const double length = std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z);
   n = n * (1 / length);
@@ -194,7 +194,7 @@ void add_plane(std::vector<I::Vector3>& normals, std::vector<double>& offsets, I
 
 TEST(KernelPoint, TheDeepestPointOfABoxIsItsCentre)
 {
-  std::vector<I::Vector3> normals;
+  std::vector<I::Vector_3d> normals;
   std::vector<double> offsets;
   // the box [0,4] x [0,2] x [0,6]: the deepest points are on the segment x = 1..3 at y = 1, depth 1
   add_plane(normals, offsets, {1, 0, 0}, {4, 0, 0});
@@ -216,7 +216,7 @@ TEST(KernelPoint, TheDeepestPointOfABoxIsItsCentre)
 TEST(KernelPoint, TheDeepestPointOfATetrahedronIsItsIncentre)
 {
   // the corner tetrahedron (0,0,0), (1,0,0), (0,1,0), (0,0,1): inradius 1 / (3 + sqrt 3), incentre (r, r, r)
-  std::vector<I::Vector3> normals;
+  std::vector<I::Vector_3d> normals;
   std::vector<double> offsets;
   add_plane(normals, offsets, {-1, 0, 0}, {0, 0, 0});
   add_plane(normals, offsets, {0, -1, 0}, {0, 0, 0});
@@ -234,7 +234,7 @@ TEST(KernelPoint, TheDeepestPointOfATetrahedronIsItsIncentre)
 TEST(KernelPoint, AnEmptyKernelHasANegativeDepthAndTooFewFacesNoAnswer)
 {
   // x <= 0 and x >= 1 cannot both hold: the deepest point is half a unit outside both
-  std::vector<I::Vector3> normals;
+  std::vector<I::Vector_3d> normals;
   std::vector<double> offsets;
   add_plane(normals, offsets, {1, 0, 0}, {0, 0, 0});
   add_plane(normals, offsets, {-1, 0, 0}, {1, 0, 0});

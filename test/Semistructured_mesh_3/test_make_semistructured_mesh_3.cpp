@@ -5,10 +5,21 @@
 // variants are valid too; the re-triangulated patches cover exactly the patch
 // minus the layer strip and conform to it; per-patch numbers of layers
 // (floor vs cylinder) end valid with each patch's count; bad options are
-// refused by name; the final check on the patches names a lost one.
+// refused by name; the final check on the patches names a lost one; the
+// stages called one by one from public functions make the very same mesh, and
+// named parameters chain as CGAL's do.
 #include <CGAL/make_semistructured_mesh_3.h>
 
+#include <CGAL/Semistructured_mesh_3/check_mesh.h>
+#include <CGAL/Semistructured_mesh_3/fill_with_tetrahedra.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
+#include <CGAL/Semistructured_mesh_3/inflate_layers.h>
+#include <CGAL/Semistructured_mesh_3/interior_front.h>
+#include <CGAL/Semistructured_mesh_3/make_sizing_field.h>
+#include <CGAL/Semistructured_mesh_3/mesh_surface.h>
+#include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
+#include <CGAL/Semistructured_mesh_3/retriangulate_patches.h>
+#include <CGAL/Semistructured_mesh_3/snap_to_exact_geometry.h>
 
 #include <gtest/gtest.h>
 
@@ -458,4 +469,111 @@ TEST(MakeSemistructuredMesh3, FinalPatchCheckNamesALostPatch)
   const std::string moved_message = message(moved);
   EXPECT_NE(moved_message.find("patch 'floor' has the area"), std::string::npos) << moved_message;
   EXPECT_NE(moved_message.find("patch 'ceiling' has the area"), std::string::npos) << moved_message;
+}
+
+// ---- the stages composed by hand ---------------------------------------------
+
+namespace {
+
+void expect_same_mesh(const CGAL::Hybrid_mesh_3<K>& a, const CGAL::Hybrid_mesh_3<K>& b)
+{
+  EXPECT_EQ(a.patch_names(), b.patch_names());
+  ASSERT_EQ(a.number_of_vertices(), b.number_of_vertices());
+  EXPECT_TRUE(a.points() == b.points()); // exactly: the same constructions in the same order
+  EXPECT_TRUE(a.prisms() == b.prisms());
+  EXPECT_TRUE(a.pyramids() == b.pyramids());
+  EXPECT_TRUE(a.tetrahedra() == b.tetrahedra());
+  EXPECT_TRUE(a.boundary_triangles() == b.boundary_triangles());
+  EXPECT_TRUE(a.boundary_quadrilaterals() == b.boundary_quadrilaterals());
+}
+
+struct Stage_counter : SSM::Semistructured_mesh_default_visitor
+{
+  std::vector<std::string> stages;
+  void on_stage_begin(const char* stage) { stages.push_back(stage); }
+};
+
+} // namespace
+
+// Every stage make_semistructured_mesh_3() runs is a public function: called one
+// by one with the same parameters they make the very same mesh (the leaned
+// cylinder: removed and collapsed columns, bare walls, re-triangulated patches).
+TEST(MakeSemistructuredMesh3, StagesComposedByHandGiveTheSameMesh)
+{
+  const SSM::Brep<K>& brep = brep_of("gallery:leaned_cylinder");
+  const std::vector<std::string> viscous{"floor", "cylinder"};
+  const auto whole = CGAL::make_semistructured_mesh_3(brep, P::viscous_patches(viscous).number_of_layers(6));
+
+  const SSM::Sizing_field<K> field = SSM::make_sizing_field(brep, viscous);
+  SSM::Classified_surface_mesh<K> surface = SSM::mesh_surface(brep, P::sizing_field(field).viscous_patches(viscous));
+  SSM::snap_to_exact_geometry(brep, surface);
+  SSM::Layer_stack<K> stack = SSM::inflate_layers(brep, surface, viscous, P::sizing_field(field).number_of_layers(6));
+  const SSM::Prism_layer_report layers = SSM::remove_invalid_prisms(stack, brep, surface);
+  const SSM::Patch_triangles patches = SSM::retriangulate_patches(brep, surface, viscous, stack, layers);
+  const auto front = SSM::interior_front(stack, patches, surface.patch_names());
+  CGAL::Hybrid_mesh_3<K> mesh = std::move(stack.mesh);
+  SSM::fill_with_tetrahedra(mesh, front, P::sizing_field(field));
+  SSM::replace_layer_tops(mesh, stack.top_patch, patches);
+
+  EXPECT_LT(layers.total().faces_with_all_layers, layers.total().wall_faces); // the removal path was taken
+  EXPECT_FALSE(patches.triangles.empty());
+  EXPECT_TRUE(SSM::check_mesh(mesh).valid());
+  expect_same_mesh(mesh, whole.mesh);
+}
+
+TEST(MakeSemistructuredMesh3, TetrahedraAloneComposedByHandGiveTheSameMesh)
+{
+  const SSM::Brep<K>& brep = brep_of("gallery:box_cylinder");
+  const auto whole = CGAL::make_semistructured_mesh_3(brep, P::target_edge_length(edge_length));
+
+  const SSM::Sizing_field<K> field = SSM::make_sizing_field(brep, {}, P::target_edge_length(edge_length));
+  const SSM::Classified_surface_mesh<K> surface = SSM::mesh_surface(brep, P::sizing_field(field));
+  CGAL::Hybrid_mesh_3<K> mesh;
+  const auto front = SSM::surface_front(surface, mesh);
+  EXPECT_EQ(front.size(), surface.number_of_faces());
+  SSM::fill_with_tetrahedra(mesh, front, P::sizing_field(field));
+  expect_same_mesh(mesh, whole.mesh);
+  EXPECT_THROW(SSM::surface_front(surface, mesh), SSM::Input_error); // into a mesh that is not empty
+}
+
+// The interior front of a stack whose patch triangles are left out is open: refused, the edge named.
+TEST(MakeSemistructuredMesh3, AnOpenInteriorFrontIsRefusedWithItsPlace)
+{
+  const SSM::Brep<K>& brep = brep_of("gallery:box_cylinder");
+  const std::vector<std::string> viscous{"floor", "cylinder"};
+  const SSM::Classified_surface_mesh<K> surface = SSM::mesh_surface(brep, P::target_edge_length(edge_length));
+  SSM::Layer_stack<K> stack = SSM::inflate_layers(brep, surface, viscous, P::number_of_layers(2));
+  SSM::Patch_triangles patches = SSM::retriangulate_patches(brep, surface, viscous, stack);
+  ASSERT_NO_THROW(SSM::interior_front(stack, patches, surface.patch_names()));
+  patches.triangles.pop_back();
+  patches.patches.pop_back();
+  try {
+    SSM::interior_front(stack, patches, surface.patch_names());
+    ADD_FAILURE() << "an open front was accepted";
+  } catch(const SSM::Meshing_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not closed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("edge"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(SSM::retriangulate_patches(brep, surface, {"no_such_patch"}, stack), SSM::Input_error);
+}
+
+// Named parameters chain as CGAL's do (CGAL's visitor among them), and mean what the nested form means.
+TEST(MakeSemistructuredMesh3, ChainedParametersAreTheNestedOnes)
+{
+  const SSM::Brep<K>& brep = brep_of("gallery:box_cylinder");
+  const std::vector<std::string> viscous{"floor", "cylinder"};
+  const auto nested = CGAL::make_semistructured_mesh_3(
+    brep, P::viscous_patches(viscous, P::number_of_layers(3, P::first_layer_height(0.004, P::growth_ratio(1.3,
+                                        P::target_edge_length(edge_length))))));
+  Stage_counter counter;
+  const auto chained = CGAL::make_semistructured_mesh_3(brep, P::viscous_patches(viscous)
+                                                                .number_of_layers(3)
+                                                                .visitor(std::ref(counter))
+                                                                .first_layer_height(0.004)
+                                                                .growth_ratio(1.3)
+                                                                .target_edge_length(edge_length));
+  expect_same_mesh(chained.mesh, nested.mesh);
+  EXPECT_EQ(chained.number_of_layers, 3);
+  const std::vector<std::string> expected{"surface", "layers", "prism checks", "patches", "front", "fill", "check"};
+  EXPECT_EQ(counter.stages, expected);
 }

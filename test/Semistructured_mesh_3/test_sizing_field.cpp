@@ -7,7 +7,7 @@
 #include <CGAL/Semistructured_mesh_3/Sizing_field.h>
 #include <CGAL/Semistructured_mesh_3/gallery.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/layer_heights.h>
-#include <CGAL/Semistructured_mesh_3/internal/sizing_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/Sizing/sizing_parameters.h>
 
 #include "brep_test_shapes.h"
 

@@ -5,7 +5,7 @@
 // prisms, pyramids and tetrahedra conforms across every shared quadrilateral
 // (check_mesh finds the result valid, with the same volume).
 #include <CGAL/Semistructured_mesh_3/check_mesh.h>
-#include <CGAL/Semistructured_mesh_3/internal/Cell_splits.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Cell_splits.h>
 #include <CGAL/Semistructured_mesh_3/make_layered_box_mesh.h>
 #include <CGAL/Semistructured_mesh_3/split_into_tetrahedra.h>
 

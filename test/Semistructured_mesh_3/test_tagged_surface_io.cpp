@@ -3,7 +3,7 @@
 // closed and oriented out of the domain; each bad file under
 // data/bad_surfaces/ is refused with an Input_error naming what is wrong.
 #include <CGAL/Semistructured_mesh_3/IO/read_tagged_surface.h>
-#include <CGAL/Semistructured_mesh_3/internal/validate_tagged_surface.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/validate_tagged_surface.h>
 
 #include <CGAL/boost/graph/helpers.h>
 
@@ -45,7 +45,7 @@ void expect_valid_box(const Surface& s, const std::string& what)
   EXPECT_EQ(s.number_of_faces(), 12u) << what;
   EXPECT_EQ(s.mesh().number_of_vertices(), 8u) << what;
   EXPECT_TRUE(CGAL::is_closed(s.mesh())) << what;
-  EXPECT_NO_THROW(SSM::internal::validate_tagged_surface(s, what)) << what;
+  EXPECT_NO_THROW(SSM::IO::internal::validate_tagged_surface(s, what)) << what;
 }
 
 } // namespace
@@ -117,7 +117,7 @@ TEST(TaggedSurfaceIO, GmshPhysicalSurfacesBecomePatches)
 {
   const Surface s = SSM::IO::read_tagged_surface<K>(data_dir + "/surfaces/box_physical.msh");
   EXPECT_TRUE(CGAL::is_closed(s.mesh()));
-  EXPECT_NO_THROW(SSM::internal::validate_tagged_surface(s, "box_physical.msh"));
+  EXPECT_NO_THROW(SSM::IO::internal::validate_tagged_surface(s, "box_physical.msh"));
   const auto count = faces_per_patch(s);
   ASSERT_EQ(count.size(), 6u);
   for(const char* name : {"floor", "ceiling", "front", "back", "inlet", "outlet"})
@@ -151,7 +151,7 @@ TEST(TaggedSurfaceIO, InsideOutSurfaceIsTurnedOutward)
   SSM::Tagged_surface_repairs repairs;
   const Surface s = SSM::IO::read_tagged_surface<K>(data_dir + "/bad_surfaces/inside_out.off", {}, &repairs);
   EXPECT_EQ(repairs.flipped_triangles, 4u);
-  EXPECT_NO_THROW(SSM::internal::validate_tagged_surface(s, "inside_out.off"));
+  EXPECT_NO_THROW(SSM::IO::internal::validate_tagged_surface(s, "inside_out.off"));
   SSM::Tagged_surface_requirements strict;
   strict.repair_orientation = false;
   EXPECT_NE(reading_error("inside_out.off", strict).find("point into the domain"), std::string::npos);
@@ -223,12 +223,12 @@ TEST(TaggedSurfaceIO, ValidationOfSurfacesMadeInCode)
   s.add_face(a, c, b, wall);
   s.add_face(a, b, d, wall);
   s.add_face(b, c, d, wall);
-  EXPECT_THROW(SSM::internal::validate_tagged_surface(s, "three faces"), SSM::Input_error); // open
+  EXPECT_THROW(SSM::IO::internal::validate_tagged_surface(s, "three faces"), SSM::Input_error); // open
   s.add_face(a, d, c, wall);
-  EXPECT_NO_THROW(SSM::internal::validate_tagged_surface(s, "tetrahedron"));
+  EXPECT_NO_THROW(SSM::IO::internal::validate_tagged_surface(s, "tetrahedron"));
   CGAL::Polygon_mesh_processing::reverse_face_orientations(s.mesh());
   try {
-    SSM::internal::validate_tagged_surface(s, "inverted tetrahedron");
+    SSM::IO::internal::validate_tagged_surface(s, "inverted tetrahedron");
     ADD_FAILURE() << "an inverted surface passed";
   } catch(const SSM::Input_error& e) {
     EXPECT_NE(std::string(e.what()).find("point into the domain"), std::string::npos) << e.what();

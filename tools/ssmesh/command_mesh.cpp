@@ -89,13 +89,13 @@ struct Progress : SSM::Semistructured_mesh_default_visitor
 struct Settings
 {
   std::vector<std::string> viscous;
-  int layers = 10;
-  double first_height = 0; // 0: 1e-3 of the bounding box diagonal
-  double growth = 1.2;
+  int layers = SSM::Layer_defaults::number_of_layers;
+  double first_height = 0; // 0: the library's default fraction of the bounding box diagonal
+  double growth = SSM::Layer_defaults::growth_ratio;
   double size = 0; // 0: the surface mesher's default
   std::map<std::string, double> patch_sizes; // surface edge lengths by patch name
   bool tets_only = false;
-  double gap_fraction = 0.4; // the most of a gap in front of a wall its layers may fill
+  double gap_fraction = SSM::Layer_defaults::gap_fraction; // the most of a gap in front of a wall its layers may fill
   std::map<std::string, SSM::Layer_spec> patch_specs; // a field left at 0: the global value
   Sizing_options sizing;                              // grading, refinement regions, gaps, cell budget
   double transition = 0;                              // the layers' transition ratio (0: off)
@@ -416,11 +416,11 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
   namespace P = SSM::parameters;
   SSM::Layer_stack<K> stack = SSM::inflate_layers(
     brep, surface_mesh, settings.viscous,
-    P::number_of_layers(settings.layers,
-                        P::first_layer_height(settings.first_height,
-                                              P::growth_ratio(settings.growth,
-                                                              P::patch_layer_specs(settings.patch_specs,
-                                                                                   P::gap_fraction(settings.gap_fraction)))))
+    P::number_of_layers(settings.layers)
+      .first_layer_height(settings.first_height)
+      .growth_ratio(settings.growth)
+      .patch_layer_specs(settings.patch_specs)
+      .gap_fraction(settings.gap_fraction)
       .visitor(std::ref(progress)));
 
   std::size_t junctions = 0;
@@ -661,9 +661,9 @@ int run_mesh(const Arguments& args)
   settings.sizing.apply_gallery(gallery);
   const SSM::Brep<K> brep(surface);
   if(settings.first_height == 0)
-    settings.first_height = 1e-3 * brep.bbox_diagonal();
+    settings.first_height = SSM::Layer_defaults::first_layer_height_fraction * brep.bbox_diagonal();
   if(settings.size == 0)
-    settings.size = brep.bbox_diagonal() / 20;
+    settings.size = brep.bbox_diagonal() / SSM::Sizing_defaults::edges_per_diagonal;
   namespace P = SSM::parameters;
   // the one sizing field of every stage, bound once (its gap rays are cast here)
   SSM::Sizing_field<K> field = settings.sizing.field<K>(settings.size, settings.patch_sizes);
@@ -672,7 +672,7 @@ int run_mesh(const Arguments& args)
 
   if(stop_after == "surface" || stop_after == "layers") {
     SSM::Classified_surface_mesh<K> surface_mesh = SSM::mesh_surface(
-      brep, P::sizing_field(field, P::viscous_patches(settings.viscous, P::max_cells(settings.sizing.max_cells))));
+      brep, P::sizing_field(field).viscous_patches(settings.viscous).max_cells(settings.sizing.max_cells));
     std::cout << input << ": " << surface_mesh.number_of_faces() << " surface triangles\n";
     print_exact_geometry(std::cout, SSM::snap_to_exact_geometry(brep, surface_mesh), "CAD geometry: ");
     if(stop_after == "layers") {
@@ -699,21 +699,16 @@ int run_mesh(const Arguments& args)
   }
   Progress progress;
   const SSM::Semistructured_mesh_result<K> result = CGAL::make_semistructured_mesh_3(
-    brep, P::viscous_patches(
-            settings.viscous,
-            P::number_of_layers(
-              settings.layers,
-              P::first_layer_height(
-                settings.first_height,
-                P::growth_ratio(settings.growth,
-                                P::patch_layer_specs(
-                                  settings.patch_specs,
-                                  P::sizing_field(
-                                    field, P::max_cells(settings.sizing.max_cells,
-                                                        P::layer_transition_ratio(
-                                                          settings.transition,
-                                                          P::tetrahedra_only(settings.tets_only,
-                                                                             P::gap_fraction(settings.gap_fraction))))))))))
+    brep, P::viscous_patches(settings.viscous)
+            .number_of_layers(settings.layers)
+            .first_layer_height(settings.first_height)
+            .growth_ratio(settings.growth)
+            .patch_layer_specs(settings.patch_specs)
+            .sizing_field(field)
+            .max_cells(settings.sizing.max_cells)
+            .layer_transition_ratio(settings.transition)
+            .tetrahedra_only(settings.tets_only)
+            .gap_fraction(settings.gap_fraction)
             .visitor(std::ref(progress)));
   // what the layers achieved, per patch: cells kept and removed by reason, coverage, thickness, worst quality
   if(!result.viscous_patches.empty())

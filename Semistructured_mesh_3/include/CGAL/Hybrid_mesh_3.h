@@ -85,6 +85,12 @@ struct Cell
   Cell_region region = Cell_region::interior;
   /// Layer index for boundary-layer cells (1 = at the wall), 0 otherwise.
   int layer = 0;
+
+  friend bool operator==(const Cell& a, const Cell& b)
+  {
+    return a.vertices == b.vertices && a.region == b.region && a.layer == b.layer;
+  }
+  friend bool operator!=(const Cell& a, const Cell& b) { return !(a == b); }
 };
 
 /// A boundary face with `N` vertices (3 or 4), oriented with its normal
@@ -94,6 +100,12 @@ struct Boundary_face
 {
   std::array<Vertex_index, N> vertices;
   Patch_id patch = 0;
+
+  friend bool operator==(const Boundary_face& a, const Boundary_face& b)
+  {
+    return a.vertices == b.vertices && a.patch == b.patch;
+  }
+  friend bool operator!=(const Boundary_face& a, const Boundary_face& b) { return !(a == b); }
 };
 
 /// Local faces of each cell type, each listed so that its normal (right-hand

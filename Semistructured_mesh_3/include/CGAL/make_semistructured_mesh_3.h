@@ -13,7 +13,7 @@
 #include <CGAL/Semistructured_mesh_3/Semistructured_mesh_default_visitor.h>
 #include <CGAL/Semistructured_mesh_3/Semistructured_mesh_result.h>
 #include <CGAL/Semistructured_mesh_3/internal/Pipeline/run_pipeline.h>
-#include <CGAL/Semistructured_mesh_3/internal/pipeline_named_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 

@@ -13,8 +13,8 @@
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
-#include <CGAL/Semistructured_mesh_3/internal/brep_corner_normals.h>
-#include <CGAL/Semistructured_mesh_3/internal/build_brep_topology.h>
+#include <CGAL/Semistructured_mesh_3/internal/Brep/brep_corner_normals.h>
+#include <CGAL/Semistructured_mesh_3/internal/Brep/build_brep_topology.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_segment_primitive.h>

@@ -36,6 +36,20 @@ struct Layer_spec
 
 /// \ingroup PkgSemistructuredMesh3Layers
 ///
+/// The defaults of `inflate_layers()`, which `make_semistructured_mesh_3()`
+/// and `ssmesh` take too.
+struct Layer_defaults
+{
+  static constexpr int number_of_layers = 10;
+  static constexpr double growth_ratio = 1.2;
+  /// The first layer's height, as a fraction of the B-rep's bounding-box diagonal.
+  static constexpr double first_layer_height_fraction = 1e-3;
+  /// The most of the free distance in front of a wall that its layers may fill.
+  static constexpr double gap_fraction = 0.4;
+};
+
+/// \ingroup PkgSemistructuredMesh3Layers
+///
 /// The prism layers grown on the viscous patches by `inflate_layers()`.
 ///
 /// The *nodes* are the vertices of the viscous faces of the surface mesh, in

@@ -13,7 +13,7 @@
 
 #include <CGAL/Hybrid_mesh_3.h>
 #include <CGAL/Semistructured_mesh_3/Quality_report.h>
-#include <CGAL/Semistructured_mesh_3/internal/Report_printing.h>
+#include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Report_printing.h>
 
 #include <algorithm>
 #include <array>

@@ -9,10 +9,11 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_SIZING_FIELD_H
 #define CGAL_SEMISTRUCTURED_MESH_3_SIZING_FIELD_H
 
+#include <CGAL/Semistructured_mesh_3/Sizing_defaults.h>
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
-#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Sizing_field.h>
-#include <CGAL/Semistructured_mesh_3/internal/surface_sizing.h>
+#include <CGAL/Semistructured_mesh_3/internal/Sizing/Sizing_field.h>
+#include <CGAL/Semistructured_mesh_3/internal/Sizing/surface_sizing.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -335,12 +336,12 @@ private:
     std::vector<Grading_state> gradings;
     struct Wake_state
     {
-      internal::Vector3 d;   // unit direction
+      internal::Vector_3d d;   // unit direction
       double t0 = 0, t1 = 0; // the region's extent along d (from the body's upstream end)
       double body_end = 0;   // the body's downstream end along d
-      std::vector<std::array<internal::Vector3, 3>> shadow; // the patch's faces flattened on the plane normal to d
+      std::vector<std::array<internal::Vector_3d, 3>> shadow; // the patch's faces flattened on the plane normal to d
       std::shared_ptr<void> tree;                           // an AABB tree over `shadow`
-      std::function<double(const internal::Vector3&)> distance_to_shadow;
+      std::function<double(const internal::Vector_3d&)> distance_to_shadow;
     };
     std::vector<Wake_state> wakes; // in the order of the wake regions
     internal::Sizing_field<Point_3> gap;
@@ -354,7 +355,7 @@ private:
       throw Error("Sizing_field: not bound to a B-rep (call bind() first)");
     return *state_;
   }
-  double region_size(std::size_t i, const internal::Vector3& x) const;
+  double region_size(std::size_t i, const internal::Vector_3d& x) const;
   double unbound_parts(const Point_3& p, bool& needs_binding) const;
   std::shared_ptr<State> state_;
 };
@@ -362,7 +363,7 @@ private:
 namespace internal {
 
 /// Distance from `x` to the box [lo, hi].
-inline double distance_to_box(const Vector3& x, const std::array<double, 3>& lo, const std::array<double, 3>& hi)
+inline double distance_to_box(const Vector_3d& x, const std::array<double, 3>& lo, const std::array<double, 3>& hi)
 {
   const double c[3] = {x.x, x.y, x.z};
   double d2 = 0;
@@ -374,11 +375,11 @@ inline double distance_to_box(const Vector3& x, const std::array<double, 3>& lo,
 }
 
 /// Distance from `x` to the cylinder of axis a-b (flat ends) and radius r.
-inline double distance_to_cylinder(const Vector3& x, const Vector3& a, const Vector3& b, double r)
+inline double distance_to_cylinder(const Vector_3d& x, const Vector_3d& a, const Vector_3d& b, double r)
 {
-  const Vector3 axis = b - a;
+  const Vector_3d axis = b - a;
   const double length = axis.length();
-  const Vector3 u = axis * (1 / length);
+  const Vector_3d u = axis * (1 / length);
   const double t = (x - a).dot(u);
   const double radial = ((x - a) - u * t).length();
   const double out_r = (std::max)(0.0, radial - r);
@@ -386,13 +387,13 @@ inline double distance_to_cylinder(const Vector3& x, const Vector3& a, const Vec
   return std::sqrt(out_r * out_r + out_t * out_t);
 }
 
-inline Vector3 vec(const std::array<double, 3>& a)
+inline Vector_3d vec(const std::array<double, 3>& a)
 {
-  return Vector3(a[0], a[1], a[2]);
+  return Vector_3d(a[0], a[1], a[2]);
 }
 
 /// The sizes of a field checked positive and finite (a user function's value).
-inline double checked_size(double value, const Vector3& x, const char* what)
+inline double checked_size(double value, const Vector_3d& x, const char* what)
 {
   if(!(value > 0) || !std::isfinite(value)) {
     std::ostringstream m;
@@ -413,23 +414,23 @@ void sample_reference_faces(const Brep<K>& brep, const std::vector<typename Brep
   const auto& mesh = brep.reference_mesh();
   struct Piece
   {
-    Vector3 a, b, c;
+    Vector_3d a, b, c;
     int depth;
   };
   std::vector<Piece> stack;
   for(auto f : faces) {
     const auto h = mesh.halfedge(f);
-    stack.push_back({Vector3::of(mesh.point(mesh.source(h))), Vector3::of(mesh.point(mesh.target(h))),
-                     Vector3::of(mesh.point(mesh.target(mesh.next(h)))), 0});
+    stack.push_back({Vector_3d::from_point(mesh.point(mesh.source(h))), Vector_3d::from_point(mesh.point(mesh.target(h))),
+                     Vector_3d::from_point(mesh.point(mesh.target(mesh.next(h)))), 0});
     while(!stack.empty()) {
       const Piece t = stack.back();
       stack.pop_back();
-      const Vector3 centroid = (t.a + t.b + t.c) * (1.0 / 3);
+      const Vector_3d centroid = (t.a + t.b + t.c) * (1.0 / 3);
       const double area = 0.5 * (t.b - t.a).cross(t.c - t.a).length();
       const double diameter = (std::max)((t.b - t.a).length(), (std::max)((t.c - t.b).length(), (t.a - t.c).length()));
       const double h = target(centroid, f);
       if(t.depth < max_depth && diameter > factor * h) {
-        const Vector3 ab = (t.a + t.b) * 0.5, bc = (t.b + t.c) * 0.5, ca = (t.c + t.a) * 0.5;
+        const Vector_3d ab = (t.a + t.b) * 0.5, bc = (t.b + t.c) * 0.5, ca = (t.c + t.a) * 0.5;
         stack.push_back({t.a, ab, ca, t.depth + 1});
         stack.push_back({ab, t.b, bc, t.depth + 1});
         stack.push_back({ca, bc, t.c, t.depth + 1});
@@ -442,7 +443,7 @@ void sample_reference_faces(const Brep<K>& brep, const std::vector<typename Brep
 
 } // namespace internal
 
-template <class K> double Sizing_field<K>::region_size(std::size_t i, const internal::Vector3& x) const
+template <class K> double Sizing_field<K>::region_size(std::size_t i, const internal::Vector_3d& x) const
 {
   const Refinement_region& r = regions[i];
   const double slope = growth_rate - 1;
@@ -459,7 +460,7 @@ template <class K> double Sizing_field<K>::region_size(std::size_t i, const inte
       w += regions[j].kind == Refinement_region::wake;
     const auto& wake = state().wakes[w];
     const double t = x.dot(wake.d);
-    const internal::Vector3 across = x - wake.d * t;
+    const internal::Vector_3d across = x - wake.d * t;
     const double out_across = wake.distance_to_shadow(across);
     const double out_along = t < wake.t0 ? wake.t0 - t : (t > wake.t1 ? t - wake.t1 : 0.0);
     const double along = (std::min)((std::max)(t, wake.body_end), wake.t1) - wake.body_end; // past the body
@@ -471,7 +472,7 @@ template <class K> double Sizing_field<K>::region_size(std::size_t i, const inte
 
 template <class K> double Sizing_field<K>::unbound_parts(const Point_3& p, bool& needs_binding) const
 {
-  const internal::Vector3 x = internal::Vector3::of(p);
+  const internal::Vector_3d x = internal::Vector_3d::from_point(p);
   double h = std::numeric_limits<double>::infinity();
   needs_binding = !gradings.empty() || gap_cells > 0;
   for(std::size_t i = 0; i < regions.size(); ++i) {
@@ -489,7 +490,7 @@ template <class K> double Sizing_field<K>::unbound_parts(const Point_3& p, bool&
 template <class K> double Sizing_field<K>::point_size_without_gap(const Point_3& p) const
 {
   const State& s = state();
-  const internal::Vector3 x = internal::Vector3::of(p);
+  const internal::Vector_3d x = internal::Vector_3d::from_point(p);
   double h = std::numeric_limits<double>::infinity();
   for(const auto& g : s.gradings) {
     double d2 = std::numeric_limits<double>::infinity();
@@ -540,11 +541,11 @@ template <class K> double Sizing_field<K>::estimated_surface_triangles() const
     brep.reference_mesh().template property_map<typename Brep<K>::face_descriptor, Patch_id>("f:patch").first;
   internal::sample_reference_faces(
     brep, all, 8.0, 5,
-    [&](const internal::Vector3& c, typename Brep<K>::face_descriptor f) {
+    [&](const internal::Vector_3d& c, typename Brep<K>::face_descriptor f) {
       const Point_3 p(c.x, c.y, c.z);
       return (std::min)(s.surface_lengths[std::size_t(get(patches, f))], point_size(p));
     },
-    [&](const internal::Vector3&, double area, typename Brep<K>::face_descriptor, double h) {
+    [&](const internal::Vector_3d&, double area, typename Brep<K>::face_descriptor, double h) {
       total += area / (std::sqrt(3.0) / 4 * h * h);
     });
   return total;
@@ -557,11 +558,13 @@ void Sizing_field<K>::bind(const Brep<K>& brep, double default_size, const std::
   if(state_ && state_->brep == &brep && state_->made_from == description(default_size, viscous))
     return;
   check();
-  using Vector3 = internal::Vector3;
+  using Vector_3d = internal::Vector_3d;
   auto s = std::make_shared<State>();
   s->brep = &brep;
   s->made_from = description(default_size, viscous);
-  s->global = global_size > 0 ? global_size : (default_size > 0 ? default_size : brep.bbox_diagonal() / 20);
+  s->global = global_size > 0    ? global_size
+              : default_size > 0 ? default_size
+                                 : brep.bbox_diagonal() / Sizing_defaults::edges_per_diagonal;
   const auto surface_of = [&](const std::string& name, const std::string& what) {
     for(std::size_t i = 0; i < brep.number_of_surfaces(); ++i)
       if(brep.surface(i).name == name)
@@ -607,17 +610,17 @@ void Sizing_field<K>::bind(const Brep<K>& brep, double default_size, const std::
     if(r.kind != Refinement_region::wake)
       continue;
     typename State::Wake_state w;
-    const Vector3 d = internal::vec(r.direction);
+    const Vector_3d d = internal::vec(r.direction);
     w.d = d * (1 / d.length());
     const std::size_t body = surface_of(r.patch, "a wake region");
     const auto& mesh = brep.reference_mesh();
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     auto shadow = std::make_shared<Shadow>();
     for(auto f : brep.surface(body).faces) {
-      std::array<Vector3, 3> t;
+      std::array<Vector_3d, 3> t;
       std::size_t k = 0;
       for(auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-        const Vector3 x = Vector3::of(mesh.point(v));
+        const Vector_3d x = Vector_3d::from_point(mesh.point(v));
         const double along = x.dot(w.d);
         lo = (std::min)(lo, along);
         hi = (std::max)(hi, along);
@@ -639,7 +642,7 @@ void Sizing_field<K>::bind(const Brep<K>& brep, double default_size, const std::
     w.t1 = hi + r.length;
     w.tree = shadow;
     const Shadow* raw = shadow.get();
-    w.distance_to_shadow = [raw](const Vector3& x) {
+    w.distance_to_shadow = [raw](const Vector_3d& x) {
       return std::sqrt(CGAL::to_double(raw->tree.squared_distance(Point_3(x.x, x.y, x.z))));
     };
     s->wakes.push_back(std::move(w));
@@ -657,13 +660,13 @@ void Sizing_field<K>::bind(const Brep<K>& brep, double default_size, const std::
     Face_tree tree(faces(mesh).first, faces(mesh).second, mesh);
     const auto patches = mesh.template property_map<typename Brep<K>::face_descriptor, Patch_id>("f:patch").first;
     const double facing = std::cos(30 * CGAL_PI / 180); // walls within 30 degrees of facing each other
-    std::vector<Vector3> positions;
+    std::vector<Vector_3d> positions;
     std::vector<double> sizes;
     std::vector<typename Brep<K>::face_descriptor> all;
     for(auto f : mesh.faces())
       all.push_back(f);
     // the gap seen from a point of face f: along the face's normal into the fluid to the first face hit
-    const auto gap_at = [&](const Vector3& c, typename Brep<K>::face_descriptor f) {
+    const auto gap_at = [&](const Vector_3d& c, typename Brep<K>::face_descriptor f) {
       const auto n = brep.face_normal(f);
       const typename K::Ray_3 ray(Point_3(c.x, c.y, c.z), -n);
       const auto skip = [f](typename Brep<K>::face_descriptor g) { return g == f; };
@@ -689,7 +692,7 @@ void Sizing_field<K>::bind(const Brep<K>& brep, double default_size, const std::
     std::size_t budget = 4000000; // rays at most
     internal::sample_reference_faces(
       brep, all, spacing, 12,
-      [&](const Vector3& c, typename Brep<K>::face_descriptor f) {
+      [&](const Vector_3d& c, typename Brep<K>::face_descriptor f) {
         const Point_3 p(c.x, c.y, c.z);
         const double h0 = (std::min)(bound.surface_lengths[std::size_t(get(patches, f))], point_size_without_gap(p));
         if(budget == 0)
@@ -699,7 +702,7 @@ void Sizing_field<K>::bind(const Brep<K>& brep, double default_size, const std::
         // the gap asks for g / cells, never below gap_floor times the size
         return (std::max)(gap_floor * h0, (std::min)(h0, g / gap_cells));
       },
-      [&](const Vector3& c, double, typename Brep<K>::face_descriptor f, double h) {
+      [&](const Vector_3d& c, double, typename Brep<K>::face_descriptor f, double h) {
         const Point_3 p(c.x, c.y, c.z);
         const double h0 = (std::min)(bound.surface_lengths[std::size_t(get(patches, f))], point_size_without_gap(p));
         if(h < h0) {

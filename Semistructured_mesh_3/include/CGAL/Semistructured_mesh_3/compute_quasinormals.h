@@ -20,8 +20,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Quasinormals/normal_field_statistics.h>
 #include <CGAL/Semistructured_mesh_3/internal/Quasinormals/smooth_edge_normals.h>
 #include <CGAL/Semistructured_mesh_3/internal/Quasinormals/smooth_surface_normals.h>
-#include <CGAL/Semistructured_mesh_3/internal/layer_named_parameters.h>
-#include <CGAL/Semistructured_mesh_3/internal/visitor_parameter.h>
+#include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 

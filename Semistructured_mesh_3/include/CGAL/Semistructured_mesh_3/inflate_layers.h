@@ -20,8 +20,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/stack_layers.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/thickness_field.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/thin_invalid_columns.h>
-#include <CGAL/Semistructured_mesh_3/internal/layer_named_parameters.h>
-#include <CGAL/Semistructured_mesh_3/internal/visitor_parameter.h>
+#include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 
@@ -146,14 +145,15 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
 
   Layer_spec default_spec;
   default_spec.first_layer_height =
-    choose_parameter(get_parameter(np, internal_np::first_layer_height), 1e-3 * brep.bbox_diagonal());
-  default_spec.growth_ratio = choose_parameter(get_parameter(np, internal_np::growth_ratio), 1.2);
+    choose_parameter(get_parameter(np, internal_np::first_layer_height),
+                     Layer_defaults::first_layer_height_fraction * brep.bbox_diagonal());
+  default_spec.growth_ratio = choose_parameter(get_parameter(np, internal_np::growth_ratio), Layer_defaults::growth_ratio);
   L::check_layer_spec(default_spec, "");
   constexpr bool layers_given = !is_default_parameter<NamedParameters, internal_np::number_of_layers_t>::value;
   constexpr bool thickness_given = !is_default_parameter<NamedParameters, internal_np::total_thickness_t>::value;
   static_assert(!(layers_given && thickness_given),
                 "inflate_layers: give number_of_layers or total_thickness, not both");
-  int layers = choose_parameter(get_parameter(np, internal_np::number_of_layers), 10);
+  int layers = choose_parameter(get_parameter(np, internal_np::number_of_layers), Layer_defaults::number_of_layers);
   if constexpr(thickness_given)
     layers = L::layers_for_thickness(default_spec, get_parameter(np, internal_np::total_thickness));
   if(layers < 1 || layers > 1000)

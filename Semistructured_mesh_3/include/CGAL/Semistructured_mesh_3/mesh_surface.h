@@ -12,14 +12,14 @@
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
-#include <CGAL/Semistructured_mesh_3/internal/check_surface_sheets.h>
-#include <CGAL/Semistructured_mesh_3/internal/improve_surface_mesh.h>
-#include <CGAL/Semistructured_mesh_3/internal/mesh_brep_surfaces_with_Mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/internal/Surface_meshing/check_surface_sheets.h>
+#include <CGAL/Semistructured_mesh_3/internal/Surface_meshing/improve_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/internal/Surface_meshing/mesh_brep_surfaces_with_Mesh_3.h>
 #include <CGAL/Semistructured_mesh_3/Sizing_field.h>
-#include <CGAL/Semistructured_mesh_3/internal/pipeline_named_parameters.h>
-#include <CGAL/Semistructured_mesh_3/internal/sizing_parameters.h>
-#include <CGAL/Semistructured_mesh_3/internal/remesh_brep_surfaces.h>
-#include <CGAL/Semistructured_mesh_3/internal/surface_sizing.h>
+#include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/Sizing/sizing_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/Surface_meshing/remesh_brep_surfaces.h>
+#include <CGAL/Semistructured_mesh_3/internal/Sizing/surface_sizing.h>
 #include <CGAL/Semistructured_mesh_3/surface_mesh_quality.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -83,10 +83,10 @@ std::vector<double> remeshing_lengths(const Brep<K>& brep, std::vector<double> l
   for(std::size_t s = 0; s < brep.number_of_surfaces(); ++s)
     sample_reference_faces(
       brep, brep.surface(s).faces, 4.0, 5,
-      [&](const Vector3& c, typename Brep<K>::face_descriptor) {
+      [&](const Vector_3d& c, typename Brep<K>::face_descriptor) {
         return (std::min)(lengths[s], field.point_size(typename K::Point_3(c.x, c.y, c.z)));
       },
-      [&](const Vector3&, double, typename Brep<K>::face_descriptor, double h) {
+      [&](const Vector_3d&, double, typename Brep<K>::face_descriptor, double h) {
         lengths[s] = (std::min)(lengths[s], h);
       });
   return lengths;

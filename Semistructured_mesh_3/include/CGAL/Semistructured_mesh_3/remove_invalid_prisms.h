@@ -15,8 +15,7 @@
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
 #include <CGAL/Semistructured_mesh_3/Prism_layer_report.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/Prism_layer_cleaner.h>
-#include <CGAL/Semistructured_mesh_3/internal/pipeline_named_parameters.h>
-#include <CGAL/Semistructured_mesh_3/internal/prism_check_named_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 

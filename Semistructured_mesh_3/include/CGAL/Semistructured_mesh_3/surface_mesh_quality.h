@@ -12,7 +12,7 @@
 
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
-#include <CGAL/Semistructured_mesh_3/internal/describe_point.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/describe_point.h>
 
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>

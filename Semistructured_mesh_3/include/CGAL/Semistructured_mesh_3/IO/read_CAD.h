@@ -12,9 +12,9 @@
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/IO/CAD_tessellation.h>
-#include <CGAL/Semistructured_mesh_3/IO/internal/Tagged_triangle_soup.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/Tagged_triangle_soup.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
-#include <CGAL/Semistructured_mesh_3/internal/validate_tagged_surface.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/validate_tagged_surface.h>
 
 #include <cmath>
 #include <map>
@@ -88,7 +88,7 @@ Tagged_surface_mesh<K> read_cad(const std::string& filename, const CAD_options& 
 {
   CAD_tessellation cad = tessellate_cad_file(filename, options);
   const std::vector<std::string> names = cad_patch_names(cad.face_names, options, filename);
-  Semistructured_mesh_3::internal::Tagged_triangle_soup<typename K::Point_3> soup;
+  Semistructured_mesh_3::IO::internal::Tagged_triangle_soup<typename K::Point_3> soup;
   soup.source = filename;
   soup.source_face_kind = "CAD face";
   soup.points.reserve(cad.points.size());
@@ -127,7 +127,7 @@ Tagged_surface_mesh<K> read_cad(const std::string& filename, const CAD_options& 
   if(summary)
     *summary = cad.summary;
   Tagged_surface_mesh<K> surface =
-    Semistructured_mesh_3::internal::make_validated_tagged_surface<K>(soup, requirements, repairs);
+    Semistructured_mesh_3::IO::internal::make_validated_tagged_surface<K>(soup, requirements, repairs);
   // the faces of the surface are the triangles in their order (see make_validated_tagged_surface)
   if(surface.number_of_faces() == cad.triangles.size())
     surface.set_exact_geometry(cad.exact_geometry);

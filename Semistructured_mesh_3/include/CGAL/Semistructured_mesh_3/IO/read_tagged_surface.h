@@ -11,14 +11,14 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_IO_READ_TAGGED_SURFACE_H
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
-#include <CGAL/Semistructured_mesh_3/IO/internal/Tagged_triangle_soup.h>
-#include <CGAL/Semistructured_mesh_3/IO/internal/read_MSH_soup.h>
-#include <CGAL/Semistructured_mesh_3/IO/internal/read_OBJ_soup.h>
-#include <CGAL/Semistructured_mesh_3/IO/internal/read_OFF_soup.h>
-#include <CGAL/Semistructured_mesh_3/IO/internal/read_PLY_soup.h>
-#include <CGAL/Semistructured_mesh_3/IO/internal/read_STL_soup.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/Tagged_triangle_soup.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/read_MSH_soup.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/read_OBJ_soup.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/read_OFF_soup.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/read_PLY_soup.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/read_STL_soup.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
-#include <CGAL/Semistructured_mesh_3/internal/validate_tagged_surface.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/validate_tagged_surface.h>
 
 #include <algorithm>
 #include <cctype>
@@ -70,7 +70,7 @@ Tagged_surface_mesh<K> read_tagged_surface(std::istream& in, Surface_format form
                                            const Tagged_surface_requirements& requirements = {},
                                            Tagged_surface_repairs* repairs = nullptr)
 {
-  Semistructured_mesh_3::internal::Tagged_triangle_soup<typename K::Point_3> soup;
+  Semistructured_mesh_3::IO::internal::Tagged_triangle_soup<typename K::Point_3> soup;
   soup.source = source;
   std::string stem = source.substr(source.find_last_of("/\\") == std::string::npos ? 0
                                                                                    : source.find_last_of("/\\") + 1);
@@ -78,13 +78,13 @@ Tagged_surface_mesh<K> read_tagged_surface(std::istream& in, Surface_format form
   if(stem.empty())
     stem = "surface";
   switch(format) {
-  case Surface_format::STL: Semistructured_mesh_3::internal::read_STL_soup(in, stem, soup); break;
-  case Surface_format::OBJ: Semistructured_mesh_3::internal::read_OBJ_soup(in, stem, soup); break;
-  case Surface_format::PLY: Semistructured_mesh_3::internal::read_PLY_soup(in, stem, soup); break;
-  case Surface_format::OFF: Semistructured_mesh_3::internal::read_OFF_soup(in, stem, soup); break;
-  case Surface_format::MSH: Semistructured_mesh_3::internal::read_MSH_soup<K>(in, soup); break;
+  case Surface_format::STL: Semistructured_mesh_3::IO::internal::read_STL_soup(in, stem, soup); break;
+  case Surface_format::OBJ: Semistructured_mesh_3::IO::internal::read_OBJ_soup(in, stem, soup); break;
+  case Surface_format::PLY: Semistructured_mesh_3::IO::internal::read_PLY_soup(in, stem, soup); break;
+  case Surface_format::OFF: Semistructured_mesh_3::IO::internal::read_OFF_soup(in, stem, soup); break;
+  case Surface_format::MSH: Semistructured_mesh_3::IO::internal::read_MSH_soup<K>(in, soup); break;
   }
-  return Semistructured_mesh_3::internal::make_validated_tagged_surface<K>(soup, requirements, repairs);
+  return Semistructured_mesh_3::IO::internal::make_validated_tagged_surface<K>(soup, requirements, repairs);
 }
 
 /// \ingroup PkgSemistructuredMesh3IO

@@ -105,16 +105,16 @@ private:
       for(int k = 0; k < 3; ++k) {
         // Each edge appears in two faces; counting it from both sides keeps the mean unbiased.
         const Local_vertex u = f[std::size_t(k)], v = f[std::size_t((k + 1) % 3)];
-        const double l = (Vector3::of(s_.points[u]) - Vector3::of(s_.points[v])).length();
+        const double l = (Vector_3d::from_point(s_.points[u]) - Vector_3d::from_point(s_.points[v])).length();
         length_sum[u] += l;
         length_sum[v] += l;
         edges[u] += 1;
         edges[v] += 1;
       }
-    std::vector<Vector3> positions;
+    std::vector<Vector_3d> positions;
     std::vector<double> sizes;
     for(std::size_t v = 0; v < s_.points.size(); ++v) {
-      positions.push_back(Vector3::of(s_.points[v]));
+      positions.push_back(Vector_3d::from_point(s_.points[v]));
       sizes.push_back(length_sum[v] / edges[v]);
     }
     s_.sizing.build(positions, sizes, s_.settings.growth_rate, user_sizing_);
@@ -176,8 +176,8 @@ private:
       // and every other apex would leave it thinner still.
       if(s_.settings.dihedral_floor[std::size_t(attempt)] > 0 && !c.closes_sharp_fold) {
         const auto& w = s_.front.face(f).v;
-        const auto angles = dihedral_angles(Vector3::of(s_.points[w[0]]), Vector3::of(s_.points[w[2]]),
-                                            Vector3::of(s_.points[w[1]]), Vector3::of(apex_point));
+        const auto angles = dihedral_angles(Vector_3d::from_point(s_.points[w[0]]), Vector_3d::from_point(s_.points[w[2]]),
+                                            Vector_3d::from_point(s_.points[w[1]]), Vector_3d::from_point(apex_point));
         if(*std::min_element(angles.begin(), angles.end()) < s_.settings.dihedral_floor[std::size_t(attempt)]) {
           continue;
         }
@@ -248,7 +248,7 @@ private:
     std::vector<Face_id> left;
     s_.front.for_each_face([&](Face_id f) { left.push_back(f); });
     const auto& v = s_.front.face(left.front()).v;
-    const Vector3 c = (Vector3::of(s_.points[v[0]]) + Vector3::of(s_.points[v[1]]) + Vector3::of(s_.points[v[2]])) *
+    const Vector_3d c = (Vector_3d::from_point(s_.points[v[0]]) + Vector_3d::from_point(s_.points[v[1]]) + Vector_3d::from_point(s_.points[v[2]])) *
                       (1.0 / 3.0);
     std::ostringstream m;
     m << "fill_with_tetrahedra: could not close the front after " << s_.settings.max_retreat_rounds
@@ -289,8 +289,8 @@ private:
         continue;
       const auto& v = s_.tetrahedra[t].v;
       mesh_.add_tetrahedron(index[v[0]], index[v[1]], index[v[2]], index[v[3]], Cell_region::interior);
-      const Vector3 p0 = Vector3::of(s_.points[v[0]]), p1 = Vector3::of(s_.points[v[1]]),
-                    p2 = Vector3::of(s_.points[v[2]]), p3 = Vector3::of(s_.points[v[3]]);
+      const Vector_3d p0 = Vector_3d::from_point(s_.points[v[0]]), p1 = Vector_3d::from_point(s_.points[v[1]]),
+                    p2 = Vector_3d::from_point(s_.points[v[2]]), p3 = Vector_3d::from_point(s_.points[v[3]]);
       r.meshed_volume += (p1 - p0).dot((p2 - p0).cross(p3 - p0)) / 6.0;
       for(double a : dihedral_angles(p0, p1, p2, p3)) {
         r.minimum_dihedral_angle = (std::min)(r.minimum_dihedral_angle, a);

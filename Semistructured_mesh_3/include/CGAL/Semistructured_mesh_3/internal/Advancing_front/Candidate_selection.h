@@ -65,24 +65,24 @@ public:
     candidates.clear();
     const auto& face = s_.front.face(f);
     const Point_3 &pa = s_.points[face.v[0]], &pb = s_.points[face.v[1]], &pc = s_.points[face.v[2]];
-    a_ = Vector3::of(pa);
-    b_ = Vector3::of(pb);
-    c_ = Vector3::of(pc);
-    const Vector3 normal = (b_ - a_).cross(c_ - a_);
+    a_ = Vector_3d::from_point(pa);
+    b_ = Vector_3d::from_point(pb);
+    c_ = Vector_3d::from_point(pc);
+    const Vector_3d normal = (b_ - a_).cross(c_ - a_);
     const double normal_length = normal.length();
     if(!(normal_length > 0))
       return;
-    const Vector3 inward = normal * (-1.0 / normal_length);
-    const Vector3 centroid = (a_ + b_ + c_) * (1.0 / 3.0);
+    const Vector_3d inward = normal * (-1.0 / normal_length);
+    const Vector_3d centroid = (a_ + b_ + c_) * (1.0 / 3.0);
     const double face_size = face.size;
     const double spread = ((a_ - centroid).squared_length() + (b_ - centroid).squared_length() +
                            (c_ - centroid).squared_length()) / 3.0;
 
     // Target length: the field a little inside the face, within [0.7, 1.5] face sizes.
-    const Vector3 probe = centroid + inward * (0.8 * face_size);
+    const Vector_3d probe = centroid + inward * (0.8 * face_size);
     double bound = std::numeric_limits<double>::infinity();
     for(Local_vertex u : face.v)
-      bound = (std::min)(bound, s_.target_size[u] + s_.sizing.slope() * (probe - Vector3::of(s_.points[u])).length());
+      bound = (std::min)(bound, s_.target_size[u] + s_.sizing.slope() * (probe - Vector_3d::from_point(s_.points[u])).length());
     const double field = s_.sizing.estimate(Point_3(probe.x, probe.y, probe.z), bound);
     const double length = (std::max)(0.7 * face_size, (std::min)(1.5 * face_size, field));
     const double height =
@@ -117,7 +117,7 @@ public:
       const Local_vertex u = neighbour_[k];
       if(u != Local_vertex(-1) && mark_[u] != stamp_) {
         mark_[u] = stamp_;
-        add_existing(u, pa, pb, pc, Vector3::of(s_.points[u]), candidates);
+        add_existing(u, pa, pb, pc, Vector_3d::from_point(s_.points[u]), candidates);
       }
     }
     for(Face_id g : nearby.faces) {
@@ -128,7 +128,7 @@ public:
       for(Local_vertex u : w) {
         if(mark_[u] == stamp_)
           continue;
-        const Vector3 q = Vector3::of(s_.points[u]);
+        const Vector_3d q = Vector_3d::from_point(s_.points[u]);
         if(!touching && (q - ideal_).length() > radius)
           continue;
         mark_[u] = stamp_;
@@ -146,7 +146,7 @@ public:
     const double heights[6] = {1.0, 0.6, 0.35, 0.2, 0.1, 0.05};
     const int number_of_heights = attempt == 0 ? 1 : attempt < 3 ? 3 : 6;
     for(int i = 0; i < number_of_heights; ++i) {
-      const Vector3 p = centroid + inward * (height * heights[i]);
+      const Vector_3d p = centroid + inward * (height * heights[i]);
       bool free = true;
       for(Face_id g : nearby.faces) {
         if(g == f)
@@ -154,8 +154,8 @@ public:
         const auto& other = s_.front.face(g);
         if(box_distance_exceeds(other.box, p, free_distance))
           continue;
-        if(distance_to_triangle(p, Vector3::of(s_.points[other.v[0]]), Vector3::of(s_.points[other.v[1]]),
-                                Vector3::of(s_.points[other.v[2]])) < free_distance) {
+        if(distance_to_triangle(p, Vector_3d::from_point(s_.points[other.v[0]]), Vector_3d::from_point(s_.points[other.v[1]]),
+                                Vector_3d::from_point(s_.points[other.v[2]])) < free_distance) {
           free = false;
           break;
         }
@@ -198,17 +198,17 @@ public:
         mark_.resize(std::size_t(u) + 1, 0);
       mark_[u] = stamp_;
       const std::size_t before = candidates.size();
-      add_existing(u, pa, pb, pc, Vector3::of(s_.points[u]), candidates);
+      add_existing(u, pa, pb, pc, Vector_3d::from_point(s_.points[u]), candidates);
       if(candidates.size() > before &&
          !(candidates.back().quality > (candidates.back().closes_sharp_fold ? numerically_flat_quality : floor)))
         candidates.pop_back();
     }
   }
 
-  const Vector3& ideal_point() const { return ideal_; }
+  const Vector_3d& ideal_point() const { return ideal_; }
 
 private:
-  void add_existing(Local_vertex u, const Point_3& pa, const Point_3& pb, const Point_3& pc, const Vector3& q,
+  void add_existing(Local_vertex u, const Point_3& pa, const Point_3& pb, const Point_3& pc, const Vector_3d& q,
                     std::vector<Candidate>& candidates) const
   {
     if(CGAL::orientation(pa, pb, pc, s_.points[u]) != CGAL::NEGATIVE)
@@ -237,11 +237,11 @@ private:
   void find_neighbours(Face_id f)
   {
     const auto& v = s_.front.face(f).v;
-    const Vector3* corner[3] = {&a_, &b_, &c_};
+    const Vector_3d* corner[3] = {&a_, &b_, &c_};
     for(int k = 0; k < 3; ++k) {
       neighbour_[k] = Local_vertex(-1);
       sharp_neighbour_[k] = Local_vertex(-1);
-      const Vector3 &x = *corner[k], &y = *corner[(k + 1) % 3];
+      const Vector_3d &x = *corner[k], &y = *corner[(k + 1) % 3];
       edge_origin_[k] = x;
       edge_direction_[k] = y - x;
       const double l = edge_direction_[k].length();
@@ -253,8 +253,8 @@ private:
         continue;
       for(Local_vertex d : s_.front.face(g).v)
         if(d != v[std::size_t(k)] && d != v[std::size_t((k + 1) % 3)]) {
-          const Vector3 q = Vector3::of(s_.points[d]);
-          Vector3 w = (q - x) - edge_direction_[k] * (q - x).dot(edge_direction_[k]);
+          const Vector_3d q = Vector_3d::from_point(s_.points[d]);
+          Vector_3d w = (q - x) - edge_direction_[k] * (q - x).dot(edge_direction_[k]);
           const double wl = w.length();
           if(!(wl > 0))
             continue;
@@ -269,7 +269,7 @@ private:
   // A tetrahedron whose new face makes a thin wedge of empty space with the front face
   // across the same edge leaves a gap only slivers can fill (the "fold angle" of Ani3D).
   // Returns a factor in (0, 1] for the score (1 from 30 degrees up), or 0 to reject.
-  double fold_factor(Local_vertex apex, const Vector3& p) const
+  double fold_factor(Local_vertex apex, const Vector_3d& p) const
   {
     const double pi = 3.14159265358979323846;
     static const double reject_below[4] = {12, 6, 0, 0}; // degrees, by attempt
@@ -277,8 +277,8 @@ private:
     for(int k = 0; k < 3; ++k) {
       if(neighbour_[k] == Local_vertex(-1) || neighbour_[k] == apex) // none, or that face gets closed
         continue;
-      const Vector3& e = edge_direction_[k];
-      Vector3 u = (p - edge_origin_[k]) - e * (p - edge_origin_[k]).dot(e);
+      const Vector_3d& e = edge_direction_[k];
+      Vector_3d u = (p - edge_origin_[k]) - e * (p - edge_origin_[k]).dot(e);
       const double ul = u.length();
       if(!(ul > 0))
         return 0;
@@ -297,7 +297,7 @@ private:
     return (std::min)(1.0, 0.25 + degrees / 40.0);
   }
 
-  static bool box_distance_exceeds(const Box_3& b, const Vector3& p, double d)
+  static bool box_distance_exceeds(const Box_3& b, const Vector_3d& p, double d)
   {
     const double c[3] = {p.x, p.y, p.z};
     double d2 = 0;
@@ -309,20 +309,20 @@ private:
   }
 
   // Distance from p to the triangle abc (doubles; a heuristic, never a validity decision).
-  static double distance_to_triangle(const Vector3& p, const Vector3& a, const Vector3& b, const Vector3& c)
+  static double distance_to_triangle(const Vector_3d& p, const Vector_3d& a, const Vector_3d& b, const Vector_3d& c)
   {
-    const Vector3 ab = b - a, ac = c - a, ap = p - a;
+    const Vector_3d ab = b - a, ac = c - a, ap = p - a;
     const double d1 = ab.dot(ap), d2 = ac.dot(ap);
     if(d1 <= 0 && d2 <= 0)
       return ap.length();
-    const Vector3 bp = p - b;
+    const Vector_3d bp = p - b;
     const double d3 = ab.dot(bp), d4 = ac.dot(bp);
     if(d3 >= 0 && d4 <= d3)
       return bp.length();
     const double vc = d1 * d4 - d3 * d2;
     if(vc <= 0 && d1 >= 0 && d3 <= 0)
       return (p - (a + ab * (d1 / (d1 - d3)))).length();
-    const Vector3 cp = p - c;
+    const Vector_3d cp = p - c;
     const double d5 = ab.dot(cp), d6 = ac.dot(cp);
     if(d6 >= 0 && d5 <= d6)
       return cp.length();
@@ -333,16 +333,16 @@ private:
     if(va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
       return (p - (b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6))))).length();
     const double denominator = 1.0 / (va + vb + vc);
-    const Vector3 closest = a + ab * (vb * denominator) + ac * (vc * denominator);
+    const Vector_3d closest = a + ab * (vb * denominator) + ac * (vc * denominator);
     return (p - closest).length();
   }
 
   const Fill_state<GT>& s_;
-  Vector3 a_, b_, c_, ideal_;
+  Vector_3d a_, b_, c_, ideal_;
   int attempt_ = 0;
   Local_vertex neighbour_[3] = {Local_vertex(-1), Local_vertex(-1), Local_vertex(-1)};
   Local_vertex sharp_neighbour_[3] = {Local_vertex(-1), Local_vertex(-1), Local_vertex(-1)};
-  Vector3 edge_origin_[3], edge_direction_[3], neighbour_direction_[3];
+  Vector_3d edge_origin_[3], edge_direction_[3], neighbour_direction_[3];
   std::vector<std::uint32_t> mark_;
   std::uint32_t stamp_ = 0;
 };

@@ -18,7 +18,7 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_CANDIDATE_VALIDATION_H
 
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Fill_state.h>
-#include <CGAL/Semistructured_mesh_3/internal/Simplex_contact.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
 
 #include <vector>
 

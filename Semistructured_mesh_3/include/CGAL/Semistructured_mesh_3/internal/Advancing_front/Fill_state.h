@@ -18,7 +18,7 @@
 
 #include <CGAL/Semistructured_mesh_3/Fill_report.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Front.h>
-#include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Sizing_field.h>
+#include <CGAL/Semistructured_mesh_3/internal/Sizing/Sizing_field.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Tetrahedron_store.h>
 
 #include <array>

@@ -41,8 +41,8 @@ public:
 
   double quality(const Tet& t) const
   {
-    return shape_quality(measure_, Vector3::of(s_.points[t[0]]), Vector3::of(s_.points[t[1]]),
-                         Vector3::of(s_.points[t[2]]), Vector3::of(s_.points[t[3]]));
+    return shape_quality(measure_, Vector_3d::from_point(s_.points[t[0]]), Vector_3d::from_point(s_.points[t[1]]),
+                         Vector_3d::from_point(s_.points[t[2]]), Vector_3d::from_point(s_.points[t[3]]));
   }
 
   /// 2-3 flip of local face `k` of tetrahedron `t`, if it raises the worst quality.
@@ -207,8 +207,8 @@ private:
     for(It it = begin; it != end; ++it) {
       const Tet& t = *it;
       if(measure_ != Shape_measure::mean_ratio &&
-         !(mean_ratio(Vector3::of(s_.points[t[0]]), Vector3::of(s_.points[t[1]]), Vector3::of(s_.points[t[2]]),
-                      Vector3::of(s_.points[t[3]])) >= numerically_flat_quality))
+         !(mean_ratio(Vector_3d::from_point(s_.points[t[0]]), Vector_3d::from_point(s_.points[t[1]]), Vector_3d::from_point(s_.points[t[2]]),
+                      Vector_3d::from_point(s_.points[t[3]])) >= numerically_flat_quality))
         return false;
       if(CGAL::orientation(s_.points[t[0]], s_.points[t[1]], s_.points[t[2]], s_.points[t[3]]) != CGAL::POSITIVE)
         return false;

@@ -16,7 +16,7 @@
 
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Open_hash_map.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Tetrahedron_quality.h>
-#include <CGAL/Semistructured_mesh_3/internal/Dynamic_box_octree.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Dynamic_box_octree.h>
 
 #include <algorithm>
 #include <array>
@@ -85,15 +85,15 @@ inline bool same_cyclic_order(const std::array<Local_vertex, 3>& t, Local_vertex
 /// (x, y, z) and a face through (y, x) whose third vertex is w, if it is below 120
 /// degrees; 2 pi (a stand-in for "not sharp") otherwise. The empty side of a front
 /// face is its negative one: the wedge is pi for a flat front, small for a sharp fold.
-inline double sharp_wedge_angle(const Vector3& x, const Vector3& y, const Vector3& z, const Vector3& w)
+inline double sharp_wedge_angle(const Vector_3d& x, const Vector_3d& y, const Vector_3d& z, const Vector_3d& w)
 {
   const double pi = 3.14159265358979323846;
-  Vector3 e = y - x;
+  Vector_3d e = y - x;
   const double el = e.length();
   if(!(el > 0))
     return 2 * pi;
   e = e * (1.0 / el);
-  Vector3 u = (z - x) - e * (z - x).dot(e), v = (w - x) - e * (w - x).dot(e);
+  Vector_3d u = (z - x) - e * (z - x).dot(e), v = (w - x) - e * (w - x).dot(e);
   const double ul = u.length(), vl = v.length();
   if(!(ul > 0) || !(vl > 0))
     return 0;
@@ -161,7 +161,7 @@ public:
     Face& face = faces_[f];
     face.v = {{a, b, c}};
     face.box = Box_3::around({&points_[a], &points_[b], &points_[c]});
-    const Vector3 pa = Vector3::of(points_[a]), pb = Vector3::of(points_[b]), pc = Vector3::of(points_[c]);
+    const Vector_3d pa = Vector_3d::from_point(points_[a]), pb = Vector_3d::from_point(points_[b]), pc = Vector_3d::from_point(points_[c]);
     const double area = 0.5 * (pb - pa).cross(pc - pa).length();
     const double sum_squares = (pb - pa).squared_length() + (pc - pb).squared_length() + (pa - pc).squared_length();
     face.size = std::sqrt(area * 4.0 / std::sqrt(3.0));
@@ -188,8 +188,8 @@ public:
       const auto& w = faces_[g].v;
       const Local_vertex x = v[k], y = v[(k + 1) % 3], z = v[(k + 2) % 3];
       const Local_vertex opposite = w[0] != x && w[0] != y ? w[0] : (w[1] != x && w[1] != y ? w[1] : w[2]);
-      if(sharp_wedge_angle(Vector3::of(points_[x]), Vector3::of(points_[y]), Vector3::of(points_[z]),
-                           Vector3::of(points_[opposite])) < sharp_fold) {
+      if(sharp_wedge_angle(Vector_3d::from_point(points_[x]), Vector_3d::from_point(points_[y]), Vector_3d::from_point(points_[z]),
+                           Vector_3d::from_point(points_[opposite])) < sharp_fold) {
         face.urgent = true;
         if(!faces_[g].urgent) {
           faces_[g].urgent = true;

@@ -16,7 +16,7 @@
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Front.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Tetrahedron_quality.h>
-#include <CGAL/Semistructured_mesh_3/internal/Simplex_contact.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
 
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Interval_nt.h>

@@ -29,12 +29,12 @@ namespace internal {
 struct Kernel_point
 {
   bool found = false; // the LP was solved
-  Vector3 point;
+  Vector_3d point;
   double depth = 0; // t: the distance from `point` to the nearest face plane (negative: empty kernel)
 };
 
 /// `normals[i]` (unit, outward) and `offsets[i]` = normals[i] . (a point of face i).
-inline Kernel_point deepest_kernel_point(const std::vector<Vector3>& normals, const std::vector<double>& offsets)
+inline Kernel_point deepest_kernel_point(const std::vector<Vector_3d>& normals, const std::vector<double>& offsets)
 {
   Kernel_point result;
   const int m = int(normals.size());
@@ -147,7 +147,7 @@ inline Kernel_point deepest_kernel_point(const std::vector<Vector3>& normals, co
           a[r][k] -= f * a[c][k];
       }
   }
-  result.point = Vector3(a[0][4] / a[0][0], a[1][4] / a[1][1], a[2][4] / a[2][2]);
+  result.point = Vector_3d(a[0][4] / a[0][0], a[1][4] / a[1][1], a[2][4] / a[2][2]);
   result.depth = a[3][4] / a[3][3];
   result.found = std::isfinite(result.point.x) && std::isfinite(result.point.y) && std::isfinite(result.point.z);
   return result;

@@ -79,16 +79,16 @@ std::vector<std::vector<Face_id>> front_components(const Fill_state<GT>& s, bool
 template <class GT>
 Kernel_point pocket_kernel_point(const Fill_state<GT>& s, const std::vector<std::array<Local_vertex, 3>>& triangles)
 {
-  Vector3 centre;
+  Vector_3d centre;
   for(const auto& v : triangles)
-    centre = centre + Vector3::of(s.points[v[0]]);
+    centre = centre + Vector_3d::from_point(s.points[v[0]]);
   centre = centre * (1.0 / double(triangles.size()));
-  std::vector<Vector3> normals;
+  std::vector<Vector_3d> normals;
   std::vector<double> offsets;
   for(const auto& v : triangles) {
-    const Vector3 a = Vector3::of(s.points[v[0]]) - centre, b = Vector3::of(s.points[v[1]]) - centre,
-                  c = Vector3::of(s.points[v[2]]) - centre;
-    Vector3 n = (b - a).cross(c - a);
+    const Vector_3d a = Vector_3d::from_point(s.points[v[0]]) - centre, b = Vector_3d::from_point(s.points[v[1]]) - centre,
+                  c = Vector_3d::from_point(s.points[v[2]]) - centre;
+    Vector_3d n = (b - a).cross(c - a);
     const double length = n.length();
     if(!(length > 0))
       return Kernel_point();
@@ -118,7 +118,7 @@ bool fill_pocket_from_star_point(Fill_state<GT>& s, const std::vector<Face_id>& 
   const Kernel_point kernel = pocket_kernel_point(s, triangles);
   if(!kernel.found || !(kernel.depth > 0))
     return false;
-  const Vector3 x = kernel.point;
+  const Vector_3d x = kernel.point;
   const Point_3 star(x.x, x.y, x.z);
   for(const auto& v : triangles)
     if(CGAL::orientation(s.points[v[0]], s.points[v[1]], s.points[v[2]], star) != CGAL::NEGATIVE)
@@ -196,28 +196,28 @@ bool fill_pocket_exhaustively(Fill_state<GT>& s, const std::vector<Face_id>& poc
     for(Face_id f : faces) {
       const auto& v = s.front.face(f).v;
       const Point_3 &pa = s.points[v[0]], &pb = s.points[v[1]], &pc = s.points[v[2]];
-      const Vector3 a = Vector3::of(pa), b = Vector3::of(pb), c = Vector3::of(pc);
+      const Vector_3d a = Vector_3d::from_point(pa), b = Vector_3d::from_point(pb), c = Vector_3d::from_point(pc);
       struct Option
       {
         double quality;
         bool is_new;
         Local_vertex vertex;
-        Vector3 point;
+        Vector_3d point;
       };
       std::vector<Option> options;
       // An existing vertex scores one point per front face its tetrahedron closes besides
       // the base, on top of its quality: shrinking the pocket comes first.
       for(Local_vertex u : vertices)
         if(u != v[0] && u != v[1] && u != v[2] && CGAL::orientation(pa, pb, pc, s.points[u]) == CGAL::NEGATIVE) {
-          const double q = mean_ratio(a, c, b, Vector3::of(s.points[u]));
+          const double q = mean_ratio(a, c, b, Vector_3d::from_point(s.points[u]));
           if(!(q > numerically_flat_quality))
             continue;
           const int closes = int(s.front.find_oriented(v[0], v[2], u) != no_face) +
                              int(s.front.find_oriented(v[2], v[1], u) != no_face) +
                              int(s.front.find_oriented(v[0], u, v[1]) != no_face);
-          options.push_back(Option{q + closes, false, u, Vector3()});
+          options.push_back(Option{q + closes, false, u, Vector_3d()});
         }
-      const Vector3 normal = (b - a).cross(c - a);
+      const Vector_3d normal = (b - a).cross(c - a);
       const double length = normal.length();
       const double edge = ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0;
       if(!kernel_used) {
@@ -227,7 +227,7 @@ bool fill_pocket_exhaustively(Fill_state<GT>& s, const std::vector<Face_id>& poc
       }
       if(length > 0)
         for(double height : {0.8, 0.5, 0.3, 0.15, 0.06, 0.02}) {
-          const Vector3 p = (a + b + c) * (1.0 / 3.0) + normal * (-height * edge / length);
+          const Vector_3d p = (a + b + c) * (1.0 / 3.0) + normal * (-height * edge / length);
           // Scaled down: a new point is worth less than an existing vertex of the same quality.
           const double q = mean_ratio(a, c, b, p);
           if(q > 0)
@@ -261,8 +261,8 @@ bool fill_pocket_exhaustively(Fill_state<GT>& s, const std::vector<Face_id>& poc
       apex = s.add_vertex(best_point);
       in_pocket.push_back(1);
       vertices.push_back(apex);
-      if(!kernel_used && Vector3::of(best_point).x == kernel.point.x && Vector3::of(best_point).y == kernel.point.y &&
-         Vector3::of(best_point).z == kernel.point.z)
+      if(!kernel_used && Vector_3d::from_point(best_point).x == kernel.point.x && Vector_3d::from_point(best_point).y == kernel.point.y &&
+         Vector_3d::from_point(best_point).z == kernel.point.z)
         kernel_used = true;
     }
     added.push_back(s.add_tetrahedron({{v[0], v[2], v[1], apex}}));

@@ -43,8 +43,8 @@ public:
     const auto& star = s_.tetrahedra.around(v);
     if(star.empty())
       return false;
-    const Vector3 p = Vector3::of(s_.points[v]);
-    Vector3 ideal_sum, neighbour_sum;
+    const Vector_3d p = Vector_3d::from_point(s_.points[v]);
+    Vector_3d ideal_sum, neighbour_sum;
     std::size_t neighbours = 0;
     const double before = worst_with(v, p);
     for(Tetrahedron_id t : star) {
@@ -54,9 +54,9 @@ public:
         ++k;
       // The face opposite v, oriented with v on its positive side.
       const auto& f = Tetrahedron_store::face[opposite_face(k)];
-      const Vector3 a = Vector3::of(s_.points[tv[std::size_t(f[0])]]), b = Vector3::of(s_.points[tv[std::size_t(f[2])]]),
-                    c = Vector3::of(s_.points[tv[std::size_t(f[1])]]);
-      const Vector3 n = (b - a).cross(c - a);
+      const Vector_3d a = Vector_3d::from_point(s_.points[tv[std::size_t(f[0])]]), b = Vector_3d::from_point(s_.points[tv[std::size_t(f[2])]]),
+                    c = Vector_3d::from_point(s_.points[tv[std::size_t(f[1])]]);
+      const Vector_3d n = (b - a).cross(c - a);
       const double length = n.length();
       const double edge = ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0;
       if(length > 0)
@@ -64,12 +64,12 @@ public:
       neighbour_sum = neighbour_sum + a + b + c;
       neighbours += 3;
     }
-    const Vector3 targets[2] = {ideal_sum * (1.0 / double(star.size())), neighbour_sum * (1.0 / double(neighbours))};
+    const Vector_3d targets[2] = {ideal_sum * (1.0 / double(star.size())), neighbour_sum * (1.0 / double(neighbours))};
     if(measure_ == Shape_measure::min_dihedral_angle)
       return move_to_best(v, p, before, targets[0], targets[1]);
-    for(const Vector3& target : targets)
+    for(const Vector_3d& target : targets)
       for(double step : {1.0, 0.5, 0.25}) {
-        const Vector3 q = p + (target - p) * step;
+        const Vector_3d q = p + (target - p) * step;
         if(!(worst_with(v, q) > before * 1.0001 + 1e-12))
           continue;
         const Point_3 moved(q.x, q.y, q.z);
@@ -86,37 +86,37 @@ private:
   // By the least dihedral angle, the best of several moves: towards the two targets and
   // towards the ideal apex over the face opposite `v` in the worst tetrahedron of its star
   // (the one that decides), at four step lengths.
-  bool move_to_best(Local_vertex v, const Vector3& p, double before, const Vector3& ideal, const Vector3& mean)
+  bool move_to_best(Local_vertex v, const Vector_3d& p, double before, const Vector_3d& ideal, const Vector_3d& mean)
   {
-    Vector3 worst_apex = ideal;
+    Vector_3d worst_apex = ideal;
     double worst = std::numeric_limits<double>::infinity();
     for(Tetrahedron_id t : s_.tetrahedra.around(v)) {
       const auto& tv = s_.tetrahedra[t].v;
-      const double q = min_dihedral_angle(Vector3::of(s_.points[tv[0]]), Vector3::of(s_.points[tv[1]]),
-                                          Vector3::of(s_.points[tv[2]]), Vector3::of(s_.points[tv[3]]));
+      const double q = min_dihedral_angle(Vector_3d::from_point(s_.points[tv[0]]), Vector_3d::from_point(s_.points[tv[1]]),
+                                          Vector_3d::from_point(s_.points[tv[2]]), Vector_3d::from_point(s_.points[tv[3]]));
       if(q < worst) {
         worst = q;
         int k = 0;
         while(tv[std::size_t(k)] != v)
           ++k;
         const auto& f = Tetrahedron_store::face[opposite_face(k)];
-        const Vector3 a = Vector3::of(s_.points[tv[std::size_t(f[0])]]),
-                      b = Vector3::of(s_.points[tv[std::size_t(f[2])]]),
-                      c = Vector3::of(s_.points[tv[std::size_t(f[1])]]);
-        const Vector3 n = (b - a).cross(c - a);
+        const Vector_3d a = Vector_3d::from_point(s_.points[tv[std::size_t(f[0])]]),
+                      b = Vector_3d::from_point(s_.points[tv[std::size_t(f[2])]]),
+                      c = Vector_3d::from_point(s_.points[tv[std::size_t(f[1])]]);
+        const Vector_3d n = (b - a).cross(c - a);
         const double length = n.length();
         const double edge = ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0;
         if(length > 0)
           worst_apex = (a + b + c) * (1.0 / 3.0) + n * (std::sqrt(2.0 / 3.0) * edge / length);
       }
     }
-    const Vector3 targets[3] = {worst_apex, ideal, mean};
+    const Vector_3d targets[3] = {worst_apex, ideal, mean};
     double best = before * 1.0001 + 1e-12;
-    Vector3 chosen;
+    Vector_3d chosen;
     bool found = false;
-    for(const Vector3& target : targets)
+    for(const Vector_3d& target : targets)
       for(double step : {1.0, 0.5, 0.25, 0.125}) {
-        const Vector3 q = p + (target - p) * step;
+        const Vector_3d q = p + (target - p) * step;
         const double quality = worst_with(v, q);
         if(!(quality > best) || !all_positive_with(v, Point_3(q.x, q.y, q.z)))
           continue;
@@ -138,14 +138,14 @@ private:
     return face_without[k];
   }
 
-  double worst_with(Local_vertex v, const Vector3& q) const
+  double worst_with(Local_vertex v, const Vector_3d& q) const
   {
     double worst = std::numeric_limits<double>::infinity();
     for(Tetrahedron_id t : s_.tetrahedra.around(v)) {
       const auto& tv = s_.tetrahedra[t].v;
-      Vector3 p[4];
+      Vector_3d p[4];
       for(int i = 0; i < 4; ++i)
-        p[i] = tv[std::size_t(i)] == v ? q : Vector3::of(s_.points[tv[std::size_t(i)]]);
+        p[i] = tv[std::size_t(i)] == v ? q : Vector_3d::from_point(s_.points[tv[std::size_t(i)]]);
       worst = (std::min)(worst, shape_quality(measure_, p[0], p[1], p[2], p[3]));
     }
     return worst;

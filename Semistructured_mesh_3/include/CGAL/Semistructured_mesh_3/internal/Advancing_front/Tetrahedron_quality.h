@@ -8,6 +8,8 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_TETRAHEDRON_QUALITY_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_ADVANCING_FRONT_TETRAHEDRON_QUALITY_H
 
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Vector_3d.h>
+
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -18,31 +20,12 @@ namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 
-struct Vector3
-{
-  double x = 0, y = 0, z = 0;
-  Vector3() = default;
-  Vector3(double a, double b, double c) : x(a), y(b), z(c) {}
-  template <class Point>
-  static Vector3 of(const Point& p)
-  {
-    return Vector3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-  }
-  Vector3 operator+(const Vector3& o) const { return {x + o.x, y + o.y, z + o.z}; }
-  Vector3 operator-(const Vector3& o) const { return {x - o.x, y - o.y, z - o.z}; }
-  Vector3 operator*(double s) const { return {x * s, y * s, z * s}; }
-  double dot(const Vector3& o) const { return x * o.x + y * o.y + z * o.z; }
-  Vector3 cross(const Vector3& o) const { return {y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x}; }
-  double squared_length() const { return dot(*this); }
-  double length() const { return std::sqrt(squared_length()); }
-};
-
 /// Mean ratio 12 (3V)^(2/3) / sum of squared edge lengths: 1 for the regular
 /// tetrahedron, tending to 0 for every degenerate shape (slivers included);
 /// negative for an inverted one.
-inline double mean_ratio(const Vector3& p0, const Vector3& p1, const Vector3& p2, const Vector3& p3)
+inline double mean_ratio(const Vector_3d& p0, const Vector_3d& p1, const Vector_3d& p2, const Vector_3d& p3)
 {
-  const Vector3 e1 = p1 - p0, e2 = p2 - p0, e3 = p3 - p0;
+  const Vector_3d e1 = p1 - p0, e2 = p2 - p0, e3 = p3 - p0;
   const double six_volume = e1.dot(e2.cross(e3));
   const double sum = e1.squared_length() + e2.squared_length() + e3.squared_length() +
                      (p2 - p1).squared_length() + (p3 - p1).squared_length() + (p3 - p2).squared_length();
@@ -54,16 +37,16 @@ inline double mean_ratio(const Vector3& p0, const Vector3& p1, const Vector3& p2
 }
 
 /// The six dihedral angles, in degrees, at edges 01, 02, 03, 12, 13, 23.
-inline std::array<double, 6> dihedral_angles(const Vector3& p0, const Vector3& p1, const Vector3& p2,
-                                             const Vector3& p3)
+inline std::array<double, 6> dihedral_angles(const Vector_3d& p0, const Vector_3d& p1, const Vector_3d& p2,
+                                             const Vector_3d& p3)
 {
-  const Vector3* p[4] = {&p0, &p1, &p2, &p3};
+  const Vector_3d* p[4] = {&p0, &p1, &p2, &p3};
   static const int edge[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
   std::array<double, 6> angles{};
   for(int e = 0; e < 6; ++e) {
-    const Vector3 axis = *p[edge[e][1]] - *p[edge[e][0]];
-    const Vector3 n1 = axis.cross(*p[edge[e][2]] - *p[edge[e][0]]);
-    const Vector3 n2 = axis.cross(*p[edge[e][3]] - *p[edge[e][0]]);
+    const Vector_3d axis = *p[edge[e][1]] - *p[edge[e][0]];
+    const Vector_3d n1 = axis.cross(*p[edge[e][2]] - *p[edge[e][0]]);
+    const Vector_3d n2 = axis.cross(*p[edge[e][3]] - *p[edge[e][0]]);
     const double d = std::sqrt(n1.squared_length() * n2.squared_length());
     const double c = d > 0 ? (std::max)(-1.0, (std::min)(1.0, n1.dot(n2) / d)) : 1.0;
     angles[std::size_t(e)] = std::acos(c) * (180.0 / 3.14159265358979323846);
@@ -73,7 +56,7 @@ inline std::array<double, 6> dihedral_angles(const Vector3& p0, const Vector3& p
 
 /// The smallest of the six dihedral angles, in degrees; negative for an
 /// inverted or flat tetrahedron, so that it ranks below every valid shape.
-inline double min_dihedral_angle(const Vector3& p0, const Vector3& p1, const Vector3& p2, const Vector3& p3)
+inline double min_dihedral_angle(const Vector_3d& p0, const Vector_3d& p1, const Vector_3d& p2, const Vector_3d& p3)
 {
   const double six_volume = (p1 - p0).dot((p2 - p0).cross(p3 - p0));
   if(!(six_volume > 0))
@@ -87,7 +70,7 @@ inline double min_dihedral_angle(const Vector3& p0, const Vector3& p1, const Vec
 /// ranks fair enough).
 enum class Shape_measure { mean_ratio, min_dihedral_angle };
 
-inline double shape_quality(Shape_measure m, const Vector3& p0, const Vector3& p1, const Vector3& p2, const Vector3& p3)
+inline double shape_quality(Shape_measure m, const Vector_3d& p0, const Vector_3d& p1, const Vector_3d& p2, const Vector_3d& p3)
 {
   return m == Shape_measure::mean_ratio ? mean_ratio(p0, p1, p2, p3) : min_dihedral_angle(p0, p1, p2, p3);
 }

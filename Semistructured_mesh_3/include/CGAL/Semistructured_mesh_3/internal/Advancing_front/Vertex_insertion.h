@@ -101,11 +101,11 @@ private:
     // Candidate positions: the mean of the ideal apexes of the boundary faces (the apex of
     // the regular tetrahedron on each, inside), the centroid of the cavity's vertices, the
     // centroid of `t`.
-    Vector3 ideal, centroid, middle;
+    Vector_3d ideal, centroid, middle;
     for(const auto& base : bases) {
-      const Vector3 a = Vector3::of(s_.points[base[0]]), b = Vector3::of(s_.points[base[1]]),
-                    c = Vector3::of(s_.points[base[2]]);
-      const Vector3 n = (b - a).cross(c - a);
+      const Vector_3d a = Vector_3d::from_point(s_.points[base[0]]), b = Vector_3d::from_point(s_.points[base[1]]),
+                    c = Vector_3d::from_point(s_.points[base[2]]);
+      const Vector_3d n = (b - a).cross(c - a);
       const double length = n.length();
       const double edge = ((b - a).length() + (c - b).length() + (a - c).length()) / 3.0;
       ideal = ideal + (a + b + c) * (1.0 / 3.0);
@@ -114,12 +114,12 @@ private:
     }
     ideal = ideal * (1.0 / double(bases.size()));
     for(Local_vertex u : corners)
-      centroid = centroid + Vector3::of(s_.points[u]);
+      centroid = centroid + Vector_3d::from_point(s_.points[u]);
     centroid = centroid * (1.0 / double(corners.size()));
     for(Local_vertex u : v)
-      middle = middle + Vector3::of(s_.points[u]) * 0.25;
+      middle = middle + Vector_3d::from_point(s_.points[u]) * 0.25;
 
-    Vector3 candidates[4] = {ideal, centroid, middle, middle};
+    Vector_3d candidates[4] = {ideal, centroid, middle, middle};
     // The fourth: a pattern search from the best of the three, by the least dihedral angle of the star (a
     // cavity across a thin slab, its faces on both sides, rarely has its best point at a centroid).
     {
@@ -132,17 +132,17 @@ private:
           start = i;
         }
       }
-      Vector3 at = candidates[start];
+      Vector_3d at = candidates[start];
       double step = 0;
       for(int i = 0; i < 4; ++i)
         for(int j = i + 1; j < 4; ++j)
-          step += (Vector3::of(s_.points[v[std::size_t(i)]]) - Vector3::of(s_.points[v[std::size_t(j)]])).length();
+          step += (Vector_3d::from_point(s_.points[v[std::size_t(i)]]) - Vector_3d::from_point(s_.points[v[std::size_t(j)]])).length();
       step *= 0.25 / 6.0;
       for(int round = 0; round < 40 && step > 0; ++round) {
         bool moved = false;
         for(int axis = 0; axis < 3 && !moved; ++axis)
           for(double sign : {1.0, -1.0}) {
-            const Vector3 q = at + Vector3{axis == 0 ? sign * step : 0.0, axis == 1 ? sign * step : 0.0,
+            const Vector_3d q = at + Vector_3d{axis == 0 ? sign * step : 0.0, axis == 1 ? sign * step : 0.0,
                                            axis == 2 ? sign * step : 0.0};
             const double w = signed_worst_with(bases, q);
             if(w > value) {
@@ -171,7 +171,7 @@ private:
 
     for(Tetrahedron_id u : cavity)
       s_.tetrahedra.remove(u);
-    const Vector3& p = candidates[chosen];
+    const Vector_3d& p = candidates[chosen];
     const Local_vertex apex = s_.add_vertex(Point_3(p.x, p.y, p.z));
     for(const auto& base : bases)
       s_.tetrahedra.add({{base[0], base[1], base[2], apex}});
@@ -184,29 +184,29 @@ private:
 
   double quality(const Tet& t) const
   {
-    return min_dihedral_angle(Vector3::of(s_.points[t[0]]), Vector3::of(s_.points[t[1]]), Vector3::of(s_.points[t[2]]),
-                              Vector3::of(s_.points[t[3]]));
+    return min_dihedral_angle(Vector_3d::from_point(s_.points[t[0]]), Vector_3d::from_point(s_.points[t[1]]), Vector_3d::from_point(s_.points[t[2]]),
+                              Vector_3d::from_point(s_.points[t[3]]));
   }
 
-  double worst_with(const std::vector<std::array<Local_vertex, 3>>& bases, const Vector3& p) const
+  double worst_with(const std::vector<std::array<Local_vertex, 3>>& bases, const Vector_3d& p) const
   {
     double worst = std::numeric_limits<double>::infinity();
     for(const auto& base : bases)
-      worst = (std::min)(worst, min_dihedral_angle(Vector3::of(s_.points[base[0]]), Vector3::of(s_.points[base[1]]),
-                                                   Vector3::of(s_.points[base[2]]), p));
+      worst = (std::min)(worst, min_dihedral_angle(Vector_3d::from_point(s_.points[base[0]]), Vector_3d::from_point(s_.points[base[1]]),
+                                                   Vector_3d::from_point(s_.points[base[2]]), p));
     return worst;
   }
 
   // The least dihedral angle of the star of `p` over `bases` if all its tetrahedra are positive, else (below
   // any angle) the least signed distance of `p` from the planes of the bases, over their size: a search can
   // climb out of the points that do not see every base (in floating point: the exact test is valid_with()).
-  double signed_worst_with(const std::vector<std::array<Local_vertex, 3>>& bases, const Vector3& p) const
+  double signed_worst_with(const std::vector<std::array<Local_vertex, 3>>& bases, const Vector_3d& p) const
   {
     double least = std::numeric_limits<double>::infinity();
     for(const auto& base : bases) {
-      const Vector3 a = Vector3::of(s_.points[base[0]]), b = Vector3::of(s_.points[base[1]]),
-                    c = Vector3::of(s_.points[base[2]]);
-      const Vector3 n = (b - a).cross(c - a);
+      const Vector_3d a = Vector_3d::from_point(s_.points[base[0]]), b = Vector_3d::from_point(s_.points[base[1]]),
+                    c = Vector_3d::from_point(s_.points[base[2]]);
+      const Vector_3d n = (b - a).cross(c - a);
       const double area2 = n.length();
       if(!(area2 > 0))
         return -std::numeric_limits<double>::infinity();
@@ -217,15 +217,15 @@ private:
   }
 
   // Every new tetrahedron positive by the exact predicate, none flat to the precision of its coordinates.
-  bool valid_with(const std::vector<std::array<Local_vertex, 3>>& bases, const Vector3& p) const
+  bool valid_with(const std::vector<std::array<Local_vertex, 3>>& bases, const Vector_3d& p) const
   {
     const Point_3 q(p.x, p.y, p.z);
-    const Vector3 rounded = Vector3::of(q);
+    const Vector_3d rounded = Vector_3d::from_point(q);
     for(const auto& base : bases) {
       if(CGAL::orientation(s_.points[base[0]], s_.points[base[1]], s_.points[base[2]], q) != CGAL::POSITIVE)
         return false;
-      if(!(mean_ratio(Vector3::of(s_.points[base[0]]), Vector3::of(s_.points[base[1]]),
-                      Vector3::of(s_.points[base[2]]), rounded) >= numerically_flat_quality))
+      if(!(mean_ratio(Vector_3d::from_point(s_.points[base[0]]), Vector_3d::from_point(s_.points[base[1]]),
+                      Vector_3d::from_point(s_.points[base[2]]), rounded) >= numerically_flat_quality))
         return false;
     }
     return true;

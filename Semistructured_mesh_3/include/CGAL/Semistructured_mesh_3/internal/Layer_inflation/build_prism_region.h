@@ -14,7 +14,8 @@
 
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
-#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/side_faces.h>
 
 #include <array>
 #include <vector>
@@ -23,51 +24,6 @@ namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 namespace Layer_inflation {
-
-/// A side face of a column on a patch that is not inflated (or the open rim),
-/// in the uniform numbering `k * number_of_nodes() + i`.
-struct Side_face
-{
-  std::array<Vertex_index, 4> vertices;
-  Patch_id patch;
-};
-
-/// The side quadrilaterals of every layer of the columns, oriented out of
-/// the layer region, in the uniform numbering (before any collapse). The
-/// patch `"layer_rim"` is added to `stack.mesh` at the first open rim edge
-/// (`rim_patch`, -1 before).
-template <class K>
-std::vector<Side_face> side_quadrilaterals(const Classified_surface_mesh<K>& surface, const std::vector<bool>& viscous,
-                                           Layer_stack<K>& stack, Patch_id& rim_patch)
-{
-  const auto& mesh = surface.mesh();
-  const std::size_t n = stack.number_of_nodes();
-  const auto uniform = [&](typename Classified_surface_mesh<K>::vertex_descriptor v, int k) {
-    return Vertex_index(std::size_t(k) * n + std::size_t(stack.node_of_surface_vertex[std::size_t(v)]));
-  };
-  std::vector<Side_face> sides;
-  for(auto f : mesh.faces()) {
-    if(!viscous[std::size_t(surface.patch(f))])
-      continue;
-    for(auto g : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-      const auto opposite = mesh.opposite(g);
-      Patch_id side_patch;
-      if(mesh.is_border(opposite)) {
-        if(rim_patch < 0)
-          rim_patch = stack.mesh.add_patch("layer_rim");
-        side_patch = rim_patch;
-      } else {
-        side_patch = surface.patch(mesh.face(opposite));
-        if(viscous[std::size_t(side_patch)])
-          continue; // an inner edge of the viscous region: two columns share the faces
-      }
-      const auto s = mesh.source(g), t = mesh.target(g);
-      for(int k = 1; k <= stack.number_of_layers; ++k)
-        sides.push_back(Side_face{{{uniform(t, k - 1), uniform(s, k - 1), uniform(s, k), uniform(t, k)}}, side_patch});
-    }
-  }
-  return sides;
-}
 
 /// Adds the cells and boundary faces to `stack.mesh`, whose points are
 /// already placed (`stack.vertex()` and `stack.node_layers` set); `viscous`
@@ -89,7 +45,7 @@ void build_prism_region(const Classified_surface_mesh<K>& surface, const std::ve
     return std::size_t(stack.node_of_surface_vertex[std::size_t(v)]);
   };
   // the collapse works in the uniform numbering k * n + i; `at` maps it to the mesh's vertices
-  const Prism_checks::Stack_numbering numbering{n, &stack.node_layers};
+  const Stack_numbering numbering{n, &stack.node_layers};
   const auto at = [&](Vertex_index uniform) {
     return stack.vertex(std::size_t(uniform) % n, int(std::size_t(uniform) / n));
   };
@@ -99,9 +55,9 @@ void build_prism_region(const Classified_surface_mesh<K>& surface, const std::ve
     const auto h = mesh.halfedge(f);
     // the face (a, b, c) is oriented out of the domain: the prism bottom is (a, c, b)
     const std::size_t a = node(mesh.source(h)), b = node(mesh.target(h)), c = node(mesh.target(mesh.next(h)));
-    const Prism_checks::Column column{{{a, c, b}}};
+    const Column column{{{a, c, b}}};
     for(int k = 1; k <= layers; ++k) {
-      const Prism_checks::Layer_cell cell =
+      const Layer_cell cell =
         collapsed_cell(column, std::uint32_t(stack.surface_face_of_column.size()), k, numbering);
       const auto& v = cell.vertices;
       if(cell.size == 6)

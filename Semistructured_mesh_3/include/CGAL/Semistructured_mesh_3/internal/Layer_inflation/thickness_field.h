@@ -11,6 +11,8 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_LAYER_INFLATION_THICKNESS_FIELD_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_LAYER_INFLATION_THICKNESS_FIELD_H
 
+#include <CGAL/Semistructured_mesh_3/Layer_stack.h>
+
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -33,7 +35,7 @@ struct Thickness_settings
   /// Each layer's triangle keeps at least this fraction of its area and of its height along the normals.
   double min_layer_face_ratio = 0.3;
   /// The stack fills at most this fraction of the free distance along the normal.
-  double gap_fraction = 0.4;
+  double gap_fraction = Layer_defaults::gap_fraction;
   /// The thickness changes by at most this much per unit of distance between neighbours.
   double max_thickness_gradient = 0.2;
   /// A column with an invalid prism is thinned by this factor per round, at most this many rounds.

@@ -13,9 +13,9 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_LAYER_INFLATION_THIN_INVALID_COLUMNS_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_LAYER_INFLATION_THIN_INVALID_COLUMNS_H
 
-#include <CGAL/Semistructured_mesh_3/internal/Cell_splits.h>
-#include <CGAL/Semistructured_mesh_3/internal/Cell_validity.h>
-#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Cell_splits.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/classify_cell.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/thickness_field.h>
 
 #include <algorithm>
@@ -39,12 +39,12 @@ int first_invalid_layer(const std::vector<std::vector<typename K::Point_3>>& col
 {
   const std::size_t n = columns.size();
   const int layers = int(columns[bottom[0]].size()) - 1;
-  const Prism_checks::Stack_numbering numbering{n, &node_layers};
+  const Stack_numbering numbering{n, &node_layers};
   const auto point = [&](Vertex_index v) -> const typename K::Point_3& {
     return columns[std::size_t(v) % n][std::size_t(v) / n];
   };
   for(int k = 1; k <= layers; ++k) {
-    const Prism_checks::Layer_cell cell = collapsed_cell(Prism_checks::Column{bottom}, 0, k, numbering);
+    const Layer_cell cell = collapsed_cell(Column{bottom}, 0, k, numbering);
     if(cell.size == 0)
       break; // above the column
     // the check's own verdict (classify_cell): every tetrahedron of every admissible split positive

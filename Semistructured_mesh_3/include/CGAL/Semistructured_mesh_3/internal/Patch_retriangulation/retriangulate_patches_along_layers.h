@@ -15,13 +15,14 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PATCH_RETRIANGULATION_RETRIANGULATE_PATCHES_ALONG_LAYERS_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PATCH_RETRIANGULATION_RETRIANGULATE_PATCHES_ALONG_LAYERS_H
 
+#include <CGAL/Semistructured_mesh_3/Patch_triangles.h>
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
 #include <CGAL/Semistructured_mesh_3/Patch_retriangulation_report.h>
 #include <CGAL/Semistructured_mesh_3/internal/Patch_retriangulation/Region_chart.h>
-#include <CGAL/Semistructured_mesh_3/internal/describe_point.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/describe_point.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -55,15 +56,8 @@ namespace Patch_retriangulation {
 /// The triangles of all the patches that are not inflated, over the points
 /// of the layer stack's mesh (points appended as needed), oriented out of the
 /// domain, with their patch.
-struct Non_viscous_triangles
-{
-  std::vector<std::array<Vertex_index, 3>> triangles;
-  std::vector<Patch_id> patches;
-  std::vector<Patch_retriangulation_report> reports;
-  /// The wall faces of the columns left with no cell, on their (viscous) patch.
-  std::vector<std::array<Vertex_index, 3>> bare_wall_triangles;
-  std::vector<Patch_id> bare_wall_patches;
-};
+/// What the re-triangulation gives (public: Patch_triangles.h).
+using Non_viscous_triangles = Semistructured_mesh_3::Patch_triangles;
 
 template <class K>
 double smallest_angle_degrees(const typename K::Point_3& a, const typename K::Point_3& b,

@@ -11,7 +11,7 @@
 
 #include <CGAL/Hybrid_mesh_3.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
-#include <CGAL/Semistructured_mesh_3/internal/describe_point.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/describe_point.h>
 
 #include <algorithm>
 #include <array>

@@ -17,15 +17,13 @@
 #include <CGAL/Semistructured_mesh_3/check_mesh.h>
 #include <CGAL/Semistructured_mesh_3/fill_with_tetrahedra.h>
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
-#include <CGAL/Semistructured_mesh_3/internal/Patch_retriangulation/retriangulate_patches_along_layers.h>
+#include <CGAL/Semistructured_mesh_3/interior_front.h>
 #include <CGAL/Semistructured_mesh_3/internal/Pipeline/check_boundary_patches.h>
-#include <CGAL/Semistructured_mesh_3/internal/Pipeline/check_interior_front.h>
-#include <CGAL/Semistructured_mesh_3/internal/pipeline_named_parameters.h>
-#include <CGAL/Semistructured_mesh_3/internal/prism_check_named_parameters.h>
-#include <CGAL/Semistructured_mesh_3/internal/sizing_parameters.h>
-#include <CGAL/Semistructured_mesh_3/internal/visitor_parameter.h>
+#include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
+#include <CGAL/Semistructured_mesh_3/internal/Sizing/sizing_parameters.h>
 #include <CGAL/Semistructured_mesh_3/mesh_surface.h>
 #include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
+#include <CGAL/Semistructured_mesh_3/retriangulate_patches.h>
 #include <CGAL/Semistructured_mesh_3/snap_to_exact_geometry.h>
 #include <CGAL/Semistructured_mesh_3/split_into_tetrahedra.h>
 
@@ -56,17 +54,6 @@ inline std::string first_defects(const Mesh_check_report& report, std::size_t co
   for(std::size_t i = 0; i < report.defects.size() && i < count; ++i)
     text += std::string(i == 0 ? "" : "; ") + to_string(report.defects[i].kind) + ": " + report.defects[i].message;
   return text;
-}
-
-// Removes the patch `id` (which no face uses any more) and renumbers the others.
-template <class GT>
-void erase_patch(Hybrid_mesh_3<GT>& mesh, Patch_id id)
-{
-  mesh.patch_names().erase(mesh.patch_names().begin() + id);
-  for(auto& t : mesh.boundary_triangles())
-    t.patch -= t.patch > id;
-  for(auto& q : mesh.boundary_quadrilaterals())
-    q.patch -= q.patch > id;
 }
 
 /// The ratio of the last layer's height to the mean edge length of the
@@ -145,7 +132,7 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
 
   Semistructured_mesh_result<K> result;
   result.viscous_patches = choose_parameter(get_parameter(np, internal_np::viscous_patches), std::vector<std::string>());
-  const int layers = choose_parameter(get_parameter(np, internal_np::number_of_layers), 10);
+  const int layers = choose_parameter(get_parameter(np, internal_np::number_of_layers), Layer_defaults::number_of_layers);
   const bool tetrahedra_only = choose_parameter(get_parameter(np, internal_np::tetrahedra_only), false);
   if(layers < 0 || layers > 1000)
     throw Input_error("make_semistructured_mesh_3: number_of_layers must lie in [0, 1000], not " +
@@ -167,8 +154,9 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
     // the layer options are checked before the surface is meshed, so a typo fails fast
     Layer_spec spec;
     spec.first_layer_height =
-      choose_parameter(get_parameter(np, internal_np::first_layer_height), 1e-3 * brep.bbox_diagonal());
-    spec.growth_ratio = choose_parameter(get_parameter(np, internal_np::growth_ratio), 1.2);
+      choose_parameter(get_parameter(np, internal_np::first_layer_height),
+                       Layer_defaults::first_layer_height_fraction * brep.bbox_diagonal());
+    spec.growth_ratio = choose_parameter(get_parameter(np, internal_np::growth_ratio), Layer_defaults::growth_ratio);
     Layer_inflation::check_layer_spec(spec, "");
     const auto per_patch =
       choose_parameter(get_parameter(np, internal_np::patch_layer_specs), std::map<std::string, Layer_spec>());
@@ -251,19 +239,7 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
     if(!with_layers) {
       // tetrahedra alone: the surface mesh is the front
       std::vector<std::array<Vertex_index, 3>> front;
-      stage("front", [&] {
-        mesh.patch_names() = surface.patch_names();
-        for(auto v : surface.mesh().vertices())
-          mesh.add_vertex(surface.mesh().point(v));
-        for(auto f : surface.mesh().faces()) {
-          std::array<Vertex_index, 3> t;
-          std::size_t k = 0;
-          for(auto v : CGAL::vertices_around_face(surface.mesh().halfedge(f), surface.mesh()))
-            t[k++] = Vertex_index(std::size_t(v));
-          front.push_back(t);
-          mesh.add_boundary_triangle(t[0], t[1], t[2], surface.patch(f));
-        }
-      });
+      stage("front", [&] { front = surface_front(surface, mesh); });
       stage("fill", [&] { result.fill = fill(mesh, front); });
     } else {
       Layer_stack<K> stack;
@@ -287,49 +263,18 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
                               "' has no wall face: no layer cell stands on it and no bare wall triangle is left of it");
       }
 
-      std::vector<bool> is_viscous(surface.patch_names().size(), false);
-      for(std::size_t p = 0; p < surface.patch_names().size(); ++p)
-        for(const std::string& name : result.viscous_patches)
-          is_viscous[p] = is_viscous[p] || surface.patch_names()[p] == name;
-      Patch_retriangulation::Non_viscous_triangles plain;
-      stage("patches", [&] {
-        plain = Patch_retriangulation::retriangulate_patches_along_layers(
-          brep, surface, is_viscous, stack, result.layers.new_vertex_index, result.layers.removed_columns);
-      });
+      Patch_triangles plain;
+      stage("patches", [&] { plain = retriangulate_patches(brep, surface, result.viscous_patches, stack, result.layers); });
       result.retriangulated_patches = plain.reports;
 
       std::vector<std::array<Vertex_index, 3>> front;
-      stage("front", [&] {
-        // the tops face into the layers seen from the interior: reversed, they point out of the region to fill
-        for(const auto& t : stack.top_triangles)
-          front.push_back({{t[0], t[2], t[1]}});
-        const std::size_t tops = front.size();
-        // the wall triangles no layer cell stands on (columns removed whole) face the interior directly
-        front.insert(front.end(), plain.bare_wall_triangles.begin(), plain.bare_wall_triangles.end());
-        const std::size_t walls = front.size();
-        front.insert(front.end(), plain.triangles.begin(), plain.triangles.end());
-        check_interior_front(stack.mesh, front, [&](std::size_t t) {
-          return t < tops    ? std::string("top of the layers")
-                 : t < walls ? std::string("wall of a removed column")
-                             : "patch " + surface.patch_names()[std::size_t(plain.patches[t - walls])];
-        });
-      });
+      stage("front", [&] { front = interior_front(stack, plain, surface.patch_names()); });
       mesh = std::move(stack.mesh);
       const std::size_t tetrahedra_before_fill = mesh.tetrahedra().size();
       stage("fill", [&] { result.fill = fill(mesh, front); });
       result.layer_transition = layer_transition(mesh, stack.top_triangles, tetrahedra_before_fill);
       // the tops are inside now; the patches that are not inflated get their triangles
-      auto& triangles = mesh.boundary_triangles();
-      triangles.erase(std::remove_if(triangles.begin(), triangles.end(),
-                                     [&](const auto& t) { return t.patch == stack.top_patch; }),
-                      triangles.end());
-      for(std::size_t t = 0; t < plain.triangles.size(); ++t)
-        mesh.add_boundary_triangle(plain.triangles[t][0], plain.triangles[t][1], plain.triangles[t][2],
-                                   plain.patches[t]);
-      for(std::size_t t = 0; t < plain.bare_wall_triangles.size(); ++t)
-        mesh.add_boundary_triangle(plain.bare_wall_triangles[t][0], plain.bare_wall_triangles[t][1],
-                                   plain.bare_wall_triangles[t][2], plain.bare_wall_patches[t]);
-      erase_patch(mesh, stack.top_patch);
+      replace_layer_tops(mesh, stack.top_patch, plain);
     }
 
     if(tetrahedra_only)

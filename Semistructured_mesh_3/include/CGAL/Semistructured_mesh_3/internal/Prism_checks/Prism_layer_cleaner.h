@@ -17,8 +17,8 @@
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
 #include <CGAL/Semistructured_mesh_3/Prism_layer_report.h>
-#include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/uniform_numbering.h>
-#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/uniform_numbering.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/crossing_search.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/face_skewness.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/grow_tags.h>
@@ -205,7 +205,7 @@ private:
     };
     if(stack_.node_of_surface_vertex.size() != surface_.number_of_vertices())
       fail("it was inflated on another surface mesh");
-    Layer_inflation::to_uniform_numbering(stack_, surface_);
+    to_uniform_numbering(stack_, surface_);
     const auto& mesh = stack_.mesh;
     const auto& surface_mesh = surface_.mesh();
     const std::size_t n = stack_.number_of_nodes();

@@ -13,10 +13,10 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_CELL_TESTS_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_CELL_TESTS_H
 
-#include <CGAL/Semistructured_mesh_3/internal/Cell_splits.h>
-#include <CGAL/Semistructured_mesh_3/internal/Cell_validity.h>
-#include <CGAL/Semistructured_mesh_3/internal/Finite_volume_geometry.h>
-#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Cell_splits.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/classify_cell.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Finite_volume_geometry.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 
 #include <algorithm>
 #include <array>

@@ -28,11 +28,11 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_CROSSING_SEARCH_H
 
 #include <CGAL/Hybrid_mesh_3.h>
-#include <CGAL/Semistructured_mesh_3/internal/Certified_separation.h>
-#include <CGAL/Semistructured_mesh_3/internal/Dynamic_box_octree.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Certified_separation.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Dynamic_box_octree.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/cell_tests.h>
-#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
-#include <CGAL/Semistructured_mesh_3/internal/Simplex_contact.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>

@@ -25,8 +25,8 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_FACE_SKEWNESS_H
 
 #include <CGAL/Hybrid_mesh_3.h>
-#include <CGAL/Semistructured_mesh_3/internal/Finite_volume_geometry.h>
-#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Finite_volume_geometry.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 
 #include <algorithm>
 #include <array>

@@ -10,7 +10,7 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_GROW_TAGS_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_GROW_TAGS_H
 
-#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 
 #include <algorithm>
 #include <limits>

@@ -13,9 +13,9 @@
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
 #include <CGAL/Semistructured_mesh_3/Prism_layer_report.h>
-#include <CGAL/Semistructured_mesh_3/internal/Finite_volume_geometry.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Finite_volume_geometry.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/cell_tests.h>
-#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/write_layer_region.h>
 
 #include <algorithm>

@@ -28,9 +28,9 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_STEPPED_FRONT_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_PRISM_CHECKS_STEPPED_FRONT_H
 
-#include <CGAL/Semistructured_mesh_3/internal/Finite_volume_geometry.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Finite_volume_geometry.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/cell_tests.h>
-#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 
 #include <algorithm>
 #include <array>

@@ -15,7 +15,7 @@
 
 #include <CGAL/Hybrid_mesh_3.h>
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
-#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 
 #include <array>
 #include <cstdint>

@@ -9,11 +9,12 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_QUASINORMALS_VISCOUS_NODES_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_QUASINORMALS_VISCOUS_NODES_H
 
-#include <CGAL/Semistructured_mesh_3/internal/describe_point.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/describe_point.h>
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
-#include <CGAL/Semistructured_mesh_3/internal/improve_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/internal/Brep/brep_edge_of_segment.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/viscous_patch_flags.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,24 +35,7 @@ Vector_3 normalized(const Vector_3& v)
   return length > 0 ? v / length : v;
 }
 
-/// Patch flags from names; every name must be a patch of `names`.
-inline std::vector<bool> viscous_patch_flags(const std::vector<std::string>& names,
-                                             const std::vector<std::string>& viscous, const char* function)
-{
-  std::vector<bool> flags(names.size(), false);
-  for(const std::string& v : viscous) {
-    const auto found = std::find(names.begin(), names.end(), v);
-    if(found == names.end()) {
-      std::string known;
-      for(const std::string& n : names)
-        known += (known.empty() ? "" : ", ") + n;
-      throw Input_error(std::string(function) + ": viscous patch '" + v + "' does not exist (patches: " + known +
-                        ")");
-    }
-    flags[std::size_t(found - names.begin())] = true;
-  }
-  return flags;
-}
+using internal::viscous_patch_flags; // Layer_stack/viscous_patch_flags.h
 
 /// The geometry shared by the normal stages.
 template <class K>

@@ -1,0 +1,107 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The boundary surface must not intersect itself. Boundary faces that share
+// vertices touch there legally; anything more is a crossing (see
+// Triangle_crossing.h). Candidate pairs come from box_self_intersection_d.
+//
+// A quadrilateral is tested as its two triangles cut along the fixed diagonal
+// 0-2. The two halves share that diagonal, so they are tested against each
+// other like two adjacent faces: a folded (bow-tie) quadrilateral is caught.
+// For a non-planar quadrilateral this is one of its two possible surfaces;
+// a face passing between the two would go unnoticed.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_BOUNDARY_SELF_INTERSECTION_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_BOUNDARY_SELF_INTERSECTION_H
+
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Defect_collector.h>
+#include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
+#include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Triangle_crossing.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <tuple>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+
+template <class Mesh>
+void check_boundary_self_intersection(const Mesh& mesh, const Element_status& status, Defect_collector& defects)
+{
+  using GT = typename Mesh::Geom_traits;
+  using Point = typename GT::Point_3;
+  const GT gt;
+
+  struct Boundary_triangle_part
+  {
+    std::array<Vertex_index, 3> vertices;
+    std::uint32_t face; // boundary face index
+    std::uint8_t size;  // 3: a boundary triangle, 4: half of a boundary quadrilateral
+  };
+  std::vector<Boundary_triangle_part> parts;
+  parts.reserve(mesh.boundary_triangles().size() + 2 * mesh.boundary_quadrilaterals().size());
+  const auto collinear = gt.collinear_3_object();
+  auto add = [&](const std::array<Vertex_index, 3>& v, std::size_t face, int size) {
+    // A flat triangle belongs to a flat cell or to no cell: already a defect, and no
+    // argument for the exact triangle predicates.
+    if(!collinear(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2])))
+      parts.push_back(Boundary_triangle_part{v, std::uint32_t(face), std::uint8_t(size)});
+  };
+  for(std::size_t i = 0; i < mesh.boundary_triangles().size(); ++i)
+    if(status.boundary_measurable(3, i))
+      add(mesh.boundary_triangles()[i].vertices, i, 3);
+  for(std::size_t i = 0; i < mesh.boundary_quadrilaterals().size(); ++i)
+    if(status.boundary_measurable(4, i)) {
+      const auto& q = mesh.boundary_quadrilaterals()[i].vertices;
+      add({{q[0], q[1], q[2]}}, i, 4);
+      add({{q[0], q[2], q[3]}}, i, 4);
+    }
+
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
+  std::vector<Box> boxes;
+  boxes.reserve(parts.size());
+  for(std::size_t i = 0; i < parts.size(); ++i) {
+    const auto& v = parts[i].vertices;
+    boxes.push_back(Box(mesh.point(v[0]).bbox() + mesh.point(v[1]).bbox() + mesh.point(v[2]).bbox(),
+                        std::uint32_t(i)));
+  }
+
+  // Crossing pairs of boundary faces (size, index), each listed once.
+  std::vector<std::tuple<int, std::uint32_t, int, std::uint32_t>> crossings;
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
+    const auto& pa = parts[a.info()];
+    const auto& pb = parts[b.info()];
+    const std::array<Point, 3> points_a{
+      {mesh.point(pa.vertices[0]), mesh.point(pa.vertices[1]), mesh.point(pa.vertices[2])}};
+    const std::array<Point, 3> points_b{
+      {mesh.point(pb.vertices[0]), mesh.point(pb.vertices[1]), mesh.point(pb.vertices[2])}};
+    if(!do_triangles_cross<GT>(pa.vertices, points_a, pb.vertices, points_b, gt))
+      return;
+    auto first = std::make_pair(int(pa.size), pa.face), second = std::make_pair(int(pb.size), pb.face);
+    if(second < first)
+      std::swap(first, second);
+    crossings.emplace_back(first.first, first.second, second.first, second.second);
+  });
+  std::sort(crossings.begin(), crossings.end());
+  crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
+  for(const auto& [size_a, face_a, size_b, face_b] : crossings)
+    defects.add(Defect_kind::boundary_self_intersection, [&, size_a = size_a, face_a = face_a, size_b = size_b,
+                                                          face_b = face_b] {
+      if(size_a == size_b && face_a == face_b)
+        return describe_boundary_face(mesh, size_a, face_a) + " is folded: its two halves overlap";
+      return describe_boundary_face(mesh, size_a, face_a) + " and " + describe_boundary_face(mesh, size_b, face_b) +
+             " intersect other than in their shared vertices";
+    });
+}
+
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_BOUNDARY_SELF_INTERSECTION_H

@@ -1,0 +1,359 @@
+// Copyright (c) 2026 The Semistructured_mesh_3 authors.
+// This file is part of Semistructured_mesh_3, a package built on CGAL (www.cgal.org).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Face conformity, decided on vertex indices alone: every cell face is shared
+// by exactly two cells (triangle with triangle, quadrilateral with the same
+// quadrilateral, in opposite orientations), or by one cell and one boundary
+// face. All faces are sorted by their vertex sets, so the check is
+// O(n log n) and finds every face a given face could be paired with.
+// Its by-product, the face adjacency, feeds the quality figures.
+
+#ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_FACE_CONFORMITY_H
+#define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_FACE_CONFORMITY_H
+
+#include <CGAL/Hybrid_mesh_3.h>
+#include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Defect_collector.h>
+#include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
+#include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Semistructured_mesh_3 {
+namespace internal {
+
+/// A face shared by two cells; the owner is the cell of lower number.
+struct Interior_face
+{
+  std::uint32_t owner, neighbour;
+  std::uint8_t owner_face, neighbour_face; // local face indices (Cell_faces)
+};
+
+/// A boundary face lying on a cell face.
+struct Boundary_face_on_cell
+{
+  std::uint32_t cell;
+  std::uint8_t cell_face;
+  std::uint8_t number_of_vertices;
+  std::uint32_t boundary_face; // index among the boundary triangles or quadrilaterals
+};
+
+struct Face_adjacency
+{
+  std::vector<Interior_face> interior;
+  std::vector<Boundary_face_on_cell> boundary;
+  /// Whether each boundary face ([0] triangles, [1] quadrilaterals) runs
+  /// opposite to the cell face it lies on, i.e. points into the domain.
+  std::vector<char> inward[2];
+};
+
+constexpr Vertex_index no_vertex = (std::numeric_limits<Vertex_index>::max)();
+
+/// One face of a cell or one boundary face, keyed by its sorted vertices.
+struct Face_record
+{
+  std::array<Vertex_index, 4> key; // sorted; a triangle ends with no_vertex
+  std::uint32_t element;           // cell number, or boundary face index
+  std::uint8_t local_face;         // local face of the cell (0 for a boundary face)
+  std::uint8_t source;             // 0 cell face, 3 boundary triangle, 4 boundary quadrilateral
+  std::uint8_t size;               // 3 or 4
+
+  bool is_boundary() const { return source != 0; }
+  friend bool operator<(const Face_record& a, const Face_record& b)
+  {
+    if(a.key != b.key)
+      return a.key < b.key;
+    if(a.source != b.source)
+      return a.source < b.source;
+    if(a.element != b.element)
+      return a.element < b.element;
+    return a.local_face < b.local_face;
+  }
+};
+
+/// The vertices of local face `f` of cell `c`, in the outward order of Cell_faces.
+template <int N>
+int cell_face_vertices(const Cell<N>& c, int f, std::array<Vertex_index, 4>& out)
+{
+  using Faces = Cell_faces<N>;
+  const int n = Faces::face[f][3] < 0 ? 3 : 4;
+  for(int k = 0; k < n; ++k)
+    out[k] = c.vertices[Faces::face[f][k]];
+  if(n == 3)
+    out[3] = no_vertex;
+  return n;
+}
+
+template <class Mesh>
+class Face_conformity_checker
+{
+public:
+  Face_conformity_checker(const Mesh& mesh, const Element_status& status)
+    : mesh_(mesh), status_(status), numbering_(mesh)
+  {
+  }
+
+  Face_adjacency run(Defect_collector& defects, std::vector<std::string>& warnings)
+  {
+    collect_records();
+    std::sort(records_.begin(), records_.end());
+    group_begin_.clear();
+    for(std::size_t i = 0; i < records_.size(); ++i)
+      if(i == 0 || records_[i].key != records_[i - 1].key)
+        group_begin_.push_back(i);
+    group_begin_.push_back(records_.size());
+    handled_.assign(group_begin_.size() - 1, 0);
+
+    find_triangles_on_half_quadrilaterals(defects);
+    return match_groups(defects, warnings);
+  }
+
+  /// "face 2 of prism 7 (vertices 1 2 5 4)" or "boundary triangle 3 (vertices 0 2 1)".
+  std::string describe(const Face_record& r) const
+  {
+    if(r.is_boundary())
+      return describe_boundary_face(mesh_, r.size, r.element);
+    std::array<Vertex_index, 4> v;
+    oriented_vertices(r, v);
+    std::ostringstream out;
+    out << "face " << int(r.local_face) << ' ';
+    write_vertices(out, v, r.size);
+    out << " of " << describe_cell(mesh_, numbering_.type(r.element), numbering_.index(r.element));
+    return out.str();
+  }
+
+private:
+  void add_record(const std::array<Vertex_index, 4>& oriented, int n, std::uint32_t element, int local_face,
+                  int source)
+  {
+    Face_record r;
+    r.key = oriented;
+    std::sort(r.key.begin(), r.key.begin() + n);
+    r.element = element;
+    r.local_face = std::uint8_t(local_face);
+    r.source = std::uint8_t(source);
+    r.size = std::uint8_t(n);
+    records_.push_back(r);
+  }
+
+  void collect_records()
+  {
+    std::size_t total = mesh_.number_of_boundary_faces();
+    total += 4 * mesh_.tetrahedra().size() + 5 * mesh_.pyramids().size() + 5 * mesh_.prisms().size();
+    records_.clear();
+    records_.reserve(total);
+    for_each_cell_type([&](auto n) {
+      constexpr int N = decltype(n)::value;
+      const auto& cells = mesh_.template cells<N>();
+      for(std::size_t i = 0; i < cells.size(); ++i) {
+        const std::size_t id = numbering_.template id<N>(i);
+        if(!status_.cell_ok(id))
+          continue;
+        for(int f = 0; f < Cell_faces<N>::number_of_faces; ++f) {
+          std::array<Vertex_index, 4> v;
+          const int size = cell_face_vertices(cells[i], f, v);
+          add_record(v, size, std::uint32_t(id), f, 0);
+        }
+      }
+    });
+    auto boundary = [&](const auto& faces, int n) {
+      for(std::size_t i = 0; i < faces.size(); ++i) {
+        if(!status_.boundary_ok(n, i))
+          continue;
+        std::array<Vertex_index, 4> v{{no_vertex, no_vertex, no_vertex, no_vertex}};
+        for(int k = 0; k < n; ++k)
+          v[k] = faces[i].vertices[k];
+        add_record(v, n, std::uint32_t(i), 0, n);
+      }
+    };
+    boundary(mesh_.boundary_triangles(), 3);
+    boundary(mesh_.boundary_quadrilaterals(), 4);
+  }
+
+  void oriented_vertices(const Face_record& r, std::array<Vertex_index, 4>& v) const
+  {
+    v = {{no_vertex, no_vertex, no_vertex, no_vertex}};
+    if(r.source == 3) {
+      const auto& f = mesh_.boundary_triangles()[r.element].vertices;
+      std::copy(f.begin(), f.end(), v.begin());
+      return;
+    }
+    if(r.source == 4) {
+      v = mesh_.boundary_quadrilaterals()[r.element].vertices;
+      return;
+    }
+    const std::size_t index = numbering_.index(r.element);
+    switch(numbering_.type(r.element)) {
+    case Cell_type::tetrahedron: cell_face_vertices(mesh_.tetrahedra()[index], r.local_face, v); break;
+    case Cell_type::pyramid: cell_face_vertices(mesh_.pyramids()[index], r.local_face, v); break;
+    default: cell_face_vertices(mesh_.prisms()[index], r.local_face, v); break;
+    }
+  }
+
+  enum class Relative_orientation { same, opposite, different_polygon };
+
+  // Two cycles over the same vertex set: the same cycle, the reversed cycle,
+  // or (quadrilaterals only) another polygon on the same four vertices.
+  Relative_orientation compare(const Face_record& a, const Face_record& b) const
+  {
+    std::array<Vertex_index, 4> va, vb;
+    oriented_vertices(a, va);
+    oriented_vertices(b, vb);
+    const int n = a.size;
+    int shift = 0;
+    while(shift < n && vb[shift] != va[0])
+      ++shift;
+    bool same = true, opposite = true;
+    for(int k = 0; k < n; ++k) {
+      same = same && vb[(shift + k) % n] == va[k];
+      opposite = opposite && vb[(shift - k + n) % n] == va[k];
+    }
+    return same ? Relative_orientation::same
+                : (opposite ? Relative_orientation::opposite : Relative_orientation::different_polygon);
+  }
+
+  std::size_t find_group(const std::array<Vertex_index, 4>& key) const
+  {
+    auto it = std::lower_bound(records_.begin(), records_.end(), key,
+                               [](const Face_record& r, const std::array<Vertex_index, 4>& k) { return r.key < k; });
+    if(it == records_.end() || it->key != key)
+      return std::size_t(-1);
+    const std::size_t position = std::size_t(it - records_.begin());
+    return std::size_t(std::upper_bound(group_begin_.begin(), group_begin_.end(), position) - group_begin_.begin()) -
+           1;
+  }
+
+  // A triangle whose three vertices are three of a quadrilateral's four
+  // covers half of it: the quadrilateral's other half is hanging. Both
+  // groups are then reported here and not again as open faces.
+  void find_triangles_on_half_quadrilaterals(Defect_collector& defects)
+  {
+    for(std::size_t g = 0; g + 1 < group_begin_.size(); ++g) {
+      const Face_record& quad = records_[group_begin_[g]];
+      if(quad.size != 4)
+        continue;
+      for(int skip = 0; skip < 4; ++skip) {
+        std::array<Vertex_index, 4> key{{no_vertex, no_vertex, no_vertex, no_vertex}};
+        for(int k = 0, j = 0; k < 4; ++k)
+          if(k != skip)
+            key[j++] = quad.key[k];
+        const std::size_t t = find_group(key);
+        if(t == std::size_t(-1))
+          continue;
+        const Face_record& triangle = records_[group_begin_[t]];
+        defects.add(Defect_kind::nonconforming_face, [&] {
+          return describe(triangle) + " lies on half of " + describe(quad) + " (a triangle against a quadrilateral)";
+        });
+        handled_[g] = 1;
+        handled_[t] = 1;
+      }
+    }
+  }
+
+  Face_adjacency match_groups(Defect_collector& defects, std::vector<std::string>& warnings)
+  {
+    Face_adjacency adjacency;
+    adjacency.inward[0].assign(mesh_.boundary_triangles().size(), 0);
+    adjacency.inward[1].assign(mesh_.boundary_quadrilaterals().size(), 0);
+    std::size_t number_inward = 0;
+    std::string first_inward;
+
+    for(std::size_t g = 0; g + 1 < group_begin_.size(); ++g) {
+      if(handled_[g])
+        continue;
+      const std::size_t begin = group_begin_[g], end = group_begin_[g + 1];
+      std::size_t number_of_cells = 0;
+      while(begin + number_of_cells < end && !records_[begin + number_of_cells].is_boundary())
+        ++number_of_cells;
+      const std::size_t number_of_boundary = end - begin - number_of_cells;
+      const Face_record& first = records_[begin];
+
+      if(number_of_cells == 0) {
+        for(std::size_t i = begin; i < end; ++i)
+          defects.add(Defect_kind::orphan_boundary_face,
+                      [&] { return describe(records_[i]) + " is no face of any cell"; });
+        continue;
+      }
+      if(number_of_cells == 1 && number_of_boundary == 0) {
+        defects.add(Defect_kind::open_face, [&] {
+          return describe(first) + " is shared by no other cell and has no boundary face on it";
+        });
+        continue;
+      }
+      if(number_of_cells + number_of_boundary == 2) {
+        const Face_record& second = records_[begin + 1];
+        const Relative_orientation relative = compare(first, second);
+        if(number_of_cells == 2) {
+          if(relative == Relative_orientation::opposite) {
+            adjacency.interior.push_back(
+              Interior_face{first.element, second.element, first.local_face, second.local_face});
+            continue;
+          }
+          defects.add(Defect_kind::nonconforming_face, [&] {
+            return describe(first) + " and " + describe(second) +
+                   (relative == Relative_orientation::same
+                      ? " have the same orientation: both cells lie on the same side of the face"
+                      : " are different quadrilaterals on the same four vertices");
+          });
+          continue;
+        }
+        // one cell face and one boundary face
+        if(relative == Relative_orientation::different_polygon) {
+          defects.add(Defect_kind::nonconforming_face, [&] {
+            return describe(second) + " and " + describe(first) +
+                   " are different quadrilaterals on the same four vertices";
+          });
+          continue;
+        }
+        adjacency.boundary.push_back(Boundary_face_on_cell{first.element, first.local_face, second.size, second.element});
+        if(relative == Relative_orientation::opposite) {
+          adjacency.inward[second.size - 3][second.element] = 1;
+          if(number_inward++ == 0)
+            first_inward = describe(second);
+        }
+        continue;
+      }
+      defects.add(Defect_kind::nonconforming_face, [&] {
+        std::ostringstream out;
+        out << describe(first) << " is shared by " << number_of_cells << " cell faces and " << number_of_boundary
+            << " boundary faces (expected 2 cells, or 1 cell and 1 boundary face); another is "
+            << describe(records_[begin + 1]);
+        return out.str();
+      });
+    }
+    if(number_inward > 0)
+      warnings.push_back(std::to_string(number_inward) +
+                         " boundary faces are oriented into the domain (opposite to their cell's face), e.g. " +
+                         first_inward);
+    return adjacency;
+  }
+
+  const Mesh& mesh_;
+  const Element_status& status_;
+  Cell_numbering numbering_;
+  std::vector<Face_record> records_;
+  std::vector<std::size_t> group_begin_;
+  std::vector<char> handled_;
+};
+
+/// Checks face conformity and returns the face adjacency.
+template <class Mesh>
+Face_adjacency check_face_conformity(const Mesh& mesh, const Element_status& status, Defect_collector& defects,
+                                     std::vector<std::string>& warnings)
+{
+  Face_conformity_checker<Mesh> checker(mesh, status);
+  return checker.run(defects, warnings);
+}
+
+} // namespace internal
+} // namespace Semistructured_mesh_3
+} // namespace CGAL
+
+#endif // CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_FACE_CONFORMITY_H
