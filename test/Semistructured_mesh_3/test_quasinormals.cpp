@@ -248,9 +248,11 @@ TEST(Quasinormals, FlatJunctionSlidesUpstreamOnTheSymmetryPlane)
   EXPECT_GE(leading_edge_nodes, 1u);
   EXPECT_EQ(leading_edge_corners, 2u); // on the front and back faces
   // away from the leading edge the plate's junctions are concave: no slide direction
-  for(auto v : mesh.vertices())
-    if(field.is_node[std::size_t(v)] && mesh.point(v).x() > 0.2)
+  for(auto v : mesh.vertices()) {
+    if(field.is_node[std::size_t(v)] && mesh.point(v).x() > 0.2) {
       EXPECT_EQ(field.constraints[std::size_t(v)].slide_direction[0], 0);
+    }
+  }
   // exactly the leading-edge nodes' normals lie in the plane of their faces
   // (the first layer there is flat; the prism checks remove it): no other
   EXPECT_EQ(field.number_of_invisible_normals, leading_edge_nodes + leading_edge_corners);

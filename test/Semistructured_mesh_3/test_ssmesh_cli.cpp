@@ -91,6 +91,30 @@ TEST(SsmeshCli, HelpAndUsageErrors)
   EXPECT_TRUE(contains(unknown.output, "unknown command 'frobnicate'")) << unknown.output;
 }
 
+// Every command reads its arguments with the one reader: an unknown option, an
+// option without its value and a second input are refused alike, named, with
+// exit code 2, before any work.
+TEST(SsmeshCli, EveryCommandNamesABadArgument)
+{
+  const auto expect_refused = [](const std::string& command, const std::string& message) {
+    const Cli_run run = ssmesh(command);
+    EXPECT_EQ(run.exit_code, 2) << command << "\n" << run.output;
+    EXPECT_TRUE(contains(run.output, message)) << command << "\n" << run.output;
+  };
+  expect_refused("mesh gallery:box_cylinder -o x.vtu --frobnicate", "unknown option '--frobnicate' (mesh takes");
+  expect_refused("mesh gallery:box_cylinder -o x.vtu --layers", "option --layers needs a value");
+  expect_refused("mesh a.stl b.stl -o x.vtu", "more than one input given: 'a.stl' and 'b.stl'");
+  expect_refused("surface gallery:box_cylinder -o x.vtp --size", "option --size needs a value");
+  expect_refused("surface gallery:box_cylinder -o x.vtp --frobnicate", "unknown option '--frobnicate' (surface takes");
+  expect_refused("check a.msh b.msh", "more than one mesh file given: 'a.msh' and 'b.msh'");
+  expect_refused("check a.msh --fast", "unknown option '--fast' (check takes");
+  expect_refused("gallery box_cylinder leaned_cylinder", "more than one case given: 'box_cylinder' and 'leaned_cylinder'");
+  expect_refused("gallery box_cylinder -o", "option -o needs a value");
+  expect_refused("demo extra", "unexpected argument 'extra' (demo takes");
+  expect_refused("demo --layers", "option --layers needs a value");
+  expect_refused("demo --growth fast", "option --growth: 'fast' is not a number");
+}
+
 TEST(SsmeshCli, DemoWritesEveryFormatAndTheCheckAcceptsIt)
 {
   std::vector<std::string> extensions{".vtu", ".msh", ".su2", ".mesh"};

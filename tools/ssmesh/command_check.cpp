@@ -1,5 +1,6 @@
 // ssmesh check: exact validity check and quality report of a mesh file, ours
 // or any other mesher's (Gmsh .msh 2.2 or 4.1).
+#include "arguments.h"
 #include "commands.h"
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
@@ -19,16 +20,13 @@ int run_check(const Arguments& args)
 {
   std::string input;
   SSM::Check_options options;
-  for(const std::string& arg : args) {
-    if(arg == "--no-overlap-test")
-      options.check_overlaps = false;
-    else if(!arg.empty() && arg[0] == '-')
-      throw SSM::Input_error("unknown option '" + arg + "' (check takes MESH.msh [--no-overlap-test])");
-    else if(input.empty())
-      input = arg;
-    else
-      throw SSM::Input_error("check takes one mesh file; got '" + input + "' and '" + arg + "'");
-  }
+  read_arguments(args, "check takes MESH.msh [--no-overlap-test]", &input, "mesh file",
+                 [&](const std::string& a, std::size_t&, const auto&) {
+                   if(a != "--no-overlap-test")
+                     return false;
+                   options.check_overlaps = false;
+                   return true;
+                 });
   if(input.empty())
     throw SSM::Input_error("check needs a mesh file (Gmsh .msh 2.2 or 4.1)");
 

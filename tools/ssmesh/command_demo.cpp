@@ -1,4 +1,5 @@
 // ssmesh demo: the layered box made in code, checked exactly and written.
+#include "arguments.h"
 #include "commands.h"
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
@@ -14,11 +15,8 @@ namespace {
 
 namespace SSM = CGAL::Semistructured_mesh_3;
 
-double number_option(const Arguments& args, std::size_t& i)
+double number_value(const std::string& option, const std::string& text)
 {
-  if(i + 1 >= args.size())
-    throw SSM::Input_error("option " + args[i] + " needs a value");
-  const std::string& text = args[++i];
   try {
     std::size_t used = 0;
     const double value = std::stod(text, &used);
@@ -26,31 +24,30 @@ double number_option(const Arguments& args, std::size_t& i)
       return value;
   } catch(const std::exception&) {
   }
-  throw SSM::Input_error("option " + args[i - 1] + ": '" + text + "' is not a number");
+  throw SSM::Input_error("option " + option + ": '" + text + "' is not a number");
 }
 
 int run_demo(const Arguments& args)
 {
   std::string output = "layered_box.vtu";
   SSM::Layered_box_options box;
-  for(std::size_t i = 0; i < args.size(); ++i) {
-    if(args[i] == "-o" || args[i] == "--output") {
-      if(i + 1 >= args.size())
-        throw SSM::Input_error("option " + args[i] + " needs a file name");
-      output = args[++i];
-    } else if(args[i] == "--layers") {
-      const double n = number_option(args, i);
-      if(n != int(n) || n < 0 || n > 100)
-        throw SSM::Input_error("option --layers: must be a whole number in [0, 100]");
-      box.layers = int(n);
-    } else if(args[i] == "--first-height") {
-      box.first_layer_height = number_option(args, i);
-    } else if(args[i] == "--growth") {
-      box.growth_ratio = number_option(args, i);
-    } else {
-      throw SSM::Input_error("unknown option '" + args[i] + "' (demo takes -o OUT, --layers N, --first-height H, --growth R)");
-    }
-  }
+  read_arguments(args, "demo takes -o OUT, --layers N, --first-height H, --growth R", nullptr, nullptr,
+                 [&](const std::string& a, std::size_t& i, const auto& value_of) {
+                   if(a == "-o" || a == "--output")
+                     output = value_of(i);
+                   else if(a == "--layers") {
+                     const double n = number_value(a, value_of(i));
+                     if(n != int(n) || n < 0 || n > 100)
+                       throw SSM::Input_error("option --layers: must be a whole number in [0, 100]");
+                     box.layers = int(n);
+                   } else if(a == "--first-height")
+                     box.first_layer_height = number_value(a, value_of(i));
+                   else if(a == "--growth")
+                     box.growth_ratio = number_value(a, value_of(i));
+                   else
+                     return false;
+                   return true;
+                 });
   const auto mesh = SSM::make_layered_box_mesh(box);
   // Never write a mesh that fails the exact check.
   const SSM::Mesh_check_report report = SSM::check_mesh(mesh);

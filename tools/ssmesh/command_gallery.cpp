@@ -1,5 +1,6 @@
 // ssmesh gallery: lists the built-in geometries, describes one, or writes its
 // reference surface as a multi-solid STL (one solid per patch).
+#include "arguments.h"
 #include "commands.h"
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
@@ -56,19 +57,13 @@ void print_case(const SSM::Gallery_case& c, std::ostream& out)
 int run_gallery(const Arguments& args)
 {
   std::string spec, output;
-  for(std::size_t i = 0; i < args.size(); ++i) {
-    if(args[i] == "-o" || args[i] == "--output") {
-      if(i + 1 >= args.size())
-        throw SSM::Input_error("option " + args[i] + " needs a file name");
-      output = args[++i];
-    } else if(!args[i].empty() && args[i][0] == '-') {
-      throw SSM::Input_error("unknown option '" + args[i] + "' (gallery takes -o FILE.stl or -o FILE.step)");
-    } else if(spec.empty()) {
-      spec = args[i];
-    } else {
-      throw SSM::Input_error("more than one case given: '" + spec + "' and '" + args[i] + "'");
-    }
-  }
+  read_arguments(args, "gallery takes [NAME] [-o FILE.stl or -o FILE.step]", &spec, "case",
+                 [&](const std::string& a, std::size_t& i, const auto& value_of) {
+                   if(a != "-o" && a != "--output")
+                     return false;
+                   output = value_of(i);
+                   return true;
+                 });
 
   if(spec.empty()) {
     if(!output.empty())

@@ -4,6 +4,7 @@
 // mesh; --stop-after layers the prism layers as .vtu with the normals and
 // thickness as point data. Options come from the command line and from a JSON
 // config (global and per-patch layer settings); the command line wins.
+#include "arguments.h"
 #include "commands.h"
 #include "options.h"
 
@@ -540,95 +541,87 @@ int run_mesh(const Arguments& args)
   SSM::IO::Write_options write_options; // --vtu ascii|binary|compressed
   // the command-line options, applied over the config
   std::vector<std::function<void(Settings&)>> overrides;
-  auto value_of = [&](std::size_t& i) -> const std::string& {
-    if(i + 1 >= args.size())
-      throw SSM::Input_error("option " + args[i] + " needs a value");
-    return args[++i];
-  };
-  for(std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if(a == "-o" || a == "--output")
-      output = value_of(i);
-    else if(a == "--vtu") {
-      const std::string encoding = value_of(i);
-      if(encoding != "ascii" && encoding != "binary" && encoding != "compressed")
-        throw SSM::Input_error("option --vtu needs ascii, binary or compressed, not '" + encoding + "'");
-      write_options.vtu_encoding = encoding == "ascii"    ? SSM::IO::VTU_encoding::ascii
-                                   : encoding == "binary" ? SSM::IO::VTU_encoding::binary
-                                                          : SSM::IO::VTU_encoding::compressed;
-    } else if(a == "--viscous") {
-      const auto names = split_names(value_of(i));
-      overrides.push_back([names](Settings& s) { s.viscous = names; });
-    } else if(a == "--layers") {
-      const int n = whole_number_of_layers("option --layers", number(a, value_of(i)));
-      overrides.push_back([n](Settings& s) { s.layers = n; });
-    } else if(a == "--first-height") {
-      const double h = positive("option --first-height", number(a, value_of(i)));
-      overrides.push_back([h](Settings& s) { s.first_height = h; });
-    } else if(a == "--growth") {
-      const double r = ratio("option --growth", number(a, value_of(i)));
-      overrides.push_back([r](Settings& s) {
-        s.growth = r;
-        s.growth_given = true;
-      });
-    } else if(a == "--grading" || a == "--grading-from" || a == "--refine" || a == "--gap-cells" ||
-              a == "--max-cells") {
-      Sizing_options given;
-      given.parse(a, i, value_of);
-      overrides.push_back([a, given](Settings& s) {
-        if(a == "--grading") {
-          s.sizing.grading = given.grading;
-          s.sizing.grading_given = true;
-        } else if(a == "--grading-from")
-          s.sizing.grading_from = given.grading_from;
-        else if(a == "--refine") {
-          s.sizing.refinements.insert(s.sizing.refinements.end(), given.refinements.begin(), given.refinements.end());
-          s.sizing.refinements_given = true;
-        } else if(a == "--gap-cells")
-          s.sizing.gap_cells = given.gap_cells;
-        else
-          s.sizing.max_cells = given.max_cells;
-      });
-    } else if(a == "--transition-ratio") {
-      const double q = number(a, value_of(i));
-      if(!(q == 0 || (q >= 0.05 && q <= 10)))
-        throw SSM::Input_error("option --transition-ratio needs 0 (off) or a ratio in [0.05, 10], not " +
-                               std::to_string(q));
-      overrides.push_back([q](Settings& s) { s.transition = q; });
-    } else if(a == "--size") {
-      const double h = positive("option --size", number(a, value_of(i)));
-      overrides.push_back([h](Settings& s) { s.size = h; });
-    } else if(a == "--patch-size") {
-      const auto size = parse_patch_size(value_of(i));
-      overrides.push_back([size](Settings& s) { s.patch_sizes[size.first] = size.second; });
-    } else if(a == "--gap-fraction") {
-      const double f = fraction("option --gap-fraction", number(a, value_of(i)));
-      overrides.push_back([f](Settings& s) { s.gap_fraction = f; });
-    } else if(a == "--tets-only")
-      overrides.push_back([](Settings& s) { s.tets_only = true; });
-    else if(SSM::IO::CAD_options given; parse_cad_option(a, i, value_of, given))
-      overrides.push_back([given, a](Settings& s) {
-        if(a == "--patch")
-          for(const auto& [patch, ids] : given.patches)
-            s.cad.patches[patch].insert(s.cad.patches[patch].end(), ids.begin(), ids.end());
-        else if(a == "--chord-tolerance")
-          s.cad.chord_tolerance = given.chord_tolerance;
-        else if(a == "--angular-tolerance")
-          s.cad.angular_tolerance = given.angular_tolerance;
-        else
-          s.cad.length_unit = given.length_unit;
-      });
-    else if(a == "--config")
-      config = value_of(i);
-    else if(a == "--stop-after")
-      stop_after = value_of(i);
-    else if(!a.empty() && a[0] == '-')
-      throw SSM::Input_error("unknown option '" + a + "'");
-    else if(input.empty())
-      input = a;
-    else
-      throw SSM::Input_error("more than one input given: '" + input + "' and '" + a + "'");
-  }
+  read_arguments(args, "mesh takes INPUT -o OUT [options]; see ssmesh --help", &input, "input",
+                 [&](const std::string& a, std::size_t& i, const auto& value_of) {
+      if(a == "-o" || a == "--output")
+        output = value_of(i);
+      else if(a == "--vtu") {
+        const std::string encoding = value_of(i);
+        if(encoding != "ascii" && encoding != "binary" && encoding != "compressed")
+          throw SSM::Input_error("option --vtu needs ascii, binary or compressed, not '" + encoding + "'");
+        write_options.vtu_encoding = encoding == "ascii"    ? SSM::IO::VTU_encoding::ascii
+                                     : encoding == "binary" ? SSM::IO::VTU_encoding::binary
+                                                            : SSM::IO::VTU_encoding::compressed;
+      } else if(a == "--viscous") {
+        const auto names = split_names(value_of(i));
+        overrides.push_back([names](Settings& s) { s.viscous = names; });
+      } else if(a == "--layers") {
+        const int n = whole_number_of_layers("option --layers", number(a, value_of(i)));
+        overrides.push_back([n](Settings& s) { s.layers = n; });
+      } else if(a == "--first-height") {
+        const double h = positive("option --first-height", number(a, value_of(i)));
+        overrides.push_back([h](Settings& s) { s.first_height = h; });
+      } else if(a == "--growth") {
+        const double r = ratio("option --growth", number(a, value_of(i)));
+        overrides.push_back([r](Settings& s) {
+          s.growth = r;
+          s.growth_given = true;
+        });
+      } else if(a == "--grading" || a == "--grading-from" || a == "--refine" || a == "--gap-cells" ||
+                a == "--max-cells") {
+        Sizing_options given;
+        given.parse(a, i, value_of);
+        overrides.push_back([a, given](Settings& s) {
+          if(a == "--grading") {
+            s.sizing.grading = given.grading;
+            s.sizing.grading_given = true;
+          } else if(a == "--grading-from")
+            s.sizing.grading_from = given.grading_from;
+          else if(a == "--refine") {
+            s.sizing.refinements.insert(s.sizing.refinements.end(), given.refinements.begin(), given.refinements.end());
+            s.sizing.refinements_given = true;
+          } else if(a == "--gap-cells")
+            s.sizing.gap_cells = given.gap_cells;
+          else
+            s.sizing.max_cells = given.max_cells;
+        });
+      } else if(a == "--transition-ratio") {
+        const double q = number(a, value_of(i));
+        if(!(q == 0 || (q >= 0.05 && q <= 10)))
+          throw SSM::Input_error("option --transition-ratio needs 0 (off) or a ratio in [0.05, 10], not " +
+                                 std::to_string(q));
+        overrides.push_back([q](Settings& s) { s.transition = q; });
+      } else if(a == "--size") {
+        const double h = positive("option --size", number(a, value_of(i)));
+        overrides.push_back([h](Settings& s) { s.size = h; });
+      } else if(a == "--patch-size") {
+        const auto size = parse_patch_size(value_of(i));
+        overrides.push_back([size](Settings& s) { s.patch_sizes[size.first] = size.second; });
+      } else if(a == "--gap-fraction") {
+        const double f = fraction("option --gap-fraction", number(a, value_of(i)));
+        overrides.push_back([f](Settings& s) { s.gap_fraction = f; });
+      } else if(a == "--tets-only")
+        overrides.push_back([](Settings& s) { s.tets_only = true; });
+      else if(SSM::IO::CAD_options given; parse_cad_option(a, i, value_of, given))
+        overrides.push_back([given, a](Settings& s) {
+          if(a == "--patch")
+            for(const auto& [patch, ids] : given.patches)
+              s.cad.patches[patch].insert(s.cad.patches[patch].end(), ids.begin(), ids.end());
+          else if(a == "--chord-tolerance")
+            s.cad.chord_tolerance = given.chord_tolerance;
+          else if(a == "--angular-tolerance")
+            s.cad.angular_tolerance = given.angular_tolerance;
+          else
+            s.cad.length_unit = given.length_unit;
+        });
+      else if(a == "--config")
+        config = value_of(i);
+      else if(a == "--stop-after")
+        stop_after = value_of(i);
+      else
+        return false;
+      return true;
+    });
   if(input.empty())
     throw SSM::Input_error(std::string("no input: give ") + input_formats());
   if(output.empty())

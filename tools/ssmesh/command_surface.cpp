@@ -2,6 +2,7 @@
 // conforming surface mesh of all its patches, written as .vtp, .stl or .msh,
 // and a summary table (patches, edges, corners, triangles, angles, distance
 // to the reference).
+#include "arguments.h"
 #include "commands.h"
 #include "options.h"
 
@@ -39,46 +40,38 @@ int run_surface(const Arguments& args)
   Sizing_options sizing;
   std::vector<std::string> viscous;
   bool viscous_given = false;
-  auto value_of = [&](std::size_t& i) -> const std::string& {
-    if(i + 1 >= args.size())
-      throw SSM::Input_error("option " + args[i] + " needs a value");
-    return args[++i];
-  };
-  for(std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if(a == "-o" || a == "--output")
-      output = value_of(i);
-    else if(a == "--size")
-      size = positive_number(a, value_of(i));
-    else if(a == "--patch-size") {
-      const auto [patch, length] = parse_patch_size(value_of(i));
-      patch_sizes[patch] = length;
-    } else if(a == "--viscous") {
-      viscous = name_list(a, value_of(i));
-      viscous_given = true;
-    } else if(sizing.parse(a, i, value_of)) {
-      // a sizing option, taken
-    } else if(a == "--curvature-tolerance")
-      curvature_tolerance = positive_number(a, value_of(i));
-    else if(a == "--sharp-angle")
-      brep_options.sharp_angle = positive_number(a, value_of(i));
-    else if(a == "--corner-angle")
-      brep_options.corner_angle = positive_number(a, value_of(i));
-    else if(a == "--split-angle")
-      requirements.sharp_angle_for_untagged_input = positive_number(a, value_of(i));
-    else if(parse_cad_option(a, i, value_of, cad)) {
-      // a CAD input option, taken
-    } else if(a == "--mesher") {
-      mesher = value_of(i);
-      if(mesher != "mesh3" && mesher != "remesh")
-        throw SSM::Input_error("option --mesher takes 'mesh3' or 'remesh', not '" + mesher + "'");
-    } else if(!a.empty() && a[0] == '-')
-      throw SSM::Input_error("unknown option '" + a + "'");
-    else if(input.empty())
-      input = a;
-    else
-      throw SSM::Input_error("more than one input given: '" + input + "' and '" + a + "'");
-  }
+  read_arguments(args, "surface takes INPUT -o OUT.vtp|.stl|.msh [options]; see ssmesh --help", &input, "input",
+                 [&](const std::string& a, std::size_t& i, const auto& value_of) {
+      if(a == "-o" || a == "--output")
+        output = value_of(i);
+      else if(a == "--size")
+        size = positive_number(a, value_of(i));
+      else if(a == "--patch-size") {
+        const auto [patch, length] = parse_patch_size(value_of(i));
+        patch_sizes[patch] = length;
+      } else if(a == "--viscous") {
+        viscous = name_list(a, value_of(i));
+        viscous_given = true;
+      } else if(sizing.parse(a, i, value_of)) {
+        // a sizing option, taken
+      } else if(a == "--curvature-tolerance")
+        curvature_tolerance = positive_number(a, value_of(i));
+      else if(a == "--sharp-angle")
+        brep_options.sharp_angle = positive_number(a, value_of(i));
+      else if(a == "--corner-angle")
+        brep_options.corner_angle = positive_number(a, value_of(i));
+      else if(a == "--split-angle")
+        requirements.sharp_angle_for_untagged_input = positive_number(a, value_of(i));
+      else if(parse_cad_option(a, i, value_of, cad)) {
+        // a CAD input option, taken
+      } else if(a == "--mesher") {
+        mesher = value_of(i);
+        if(mesher != "mesh3" && mesher != "remesh")
+          throw SSM::Input_error("option --mesher takes 'mesh3' or 'remesh', not '" + mesher + "'");
+      } else
+        return false;
+      return true;
+    });
   if(input.empty())
     throw SSM::Input_error(std::string("no input: give ") + input_formats());
   if(output.empty())

@@ -13,7 +13,7 @@
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
-#include <CGAL/Semistructured_mesh_3/internal/Brep/brep_corner_normals.h>
+#include <CGAL/Semistructured_mesh_3/internal/Brep/Brep_builder.h>
 #include <CGAL/Semistructured_mesh_3/internal/Brep/build_brep_topology.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -81,6 +81,8 @@ struct Brep_options
 template <class GeomTraits = Exact_predicates_inexact_constructions_kernel>
 class Brep
 {
+  friend class internal::Brep_builder<GeomTraits>;
+
 public:
   using Geom_traits = GeomTraits;
   using FT = typename GeomTraits::FT;
@@ -427,221 +429,7 @@ private:
 
   void build(const std::vector<std::string>& patch_names, const Patch_map& patches)
   {
-    const Reference_mesh& mesh = *reference_;
-    topology_ = internal::build_brep_topology<GeomTraits>(mesh, patches, options_.sharp_angle, options_.corner_angle);
-    bbox_ = CGAL::Bbox_3();
-    for(auto v : mesh.vertices())
-      bbox_ += mesh.point(v).bbox();
-
-    surfaces_.resize(patch_names.size());
-    for(std::size_t i = 0; i < patch_names.size(); ++i)
-      surfaces_[i].name = patch_names[i];
-    for(auto f : mesh.faces()) {
-      Surface& s = surfaces_[std::size_t(get(patches, f))];
-      s.faces.push_back(f);
-      s.area += CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, mesh));
-    }
-    // Curvature estimate on the inner edges of each surface: the change of the
-    // smooth normal along the edge over its length (exact 1/r on a cylinder's
-    // circumferential edges; flat facets give 0).
-    corner_normals_ = internal::corner_normals<GeomTraits>(mesh, topology_.edge_of_mesh_edge);
-    std::vector<double> face_curvature(mesh.number_of_faces(), 0.);
-    for(auto e : mesh.edges()) {
-      if(topology_.edge_of_mesh_edge[std::size_t(e)] >= 0)
-        continue;
-      const auto h = mesh.halfedge(e);
-      const Vector_3 change = corner_normals_[std::size_t(h)] - corner_normals_[std::size_t(mesh.prev(h))];
-      const double edge_length =
-        std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)))));
-      Surface& s = surfaces_[std::size_t(get(patches, mesh.face(h)))];
-      const double curvature = std::sqrt(CGAL::to_double(change.squared_length())) / edge_length;
-      s.max_curvature = (std::max)(s.max_curvature, curvature);
-      for(auto g : {mesh.face(h), mesh.face(mesh.opposite(h))})
-        if(g != Reference_mesh::null_face())
-          face_curvature[std::size_t(g)] = (std::max)(face_curvature[std::size_t(g)], curvature);
-    }
-
-    vertices_.clear();
-    for(auto v : topology_.corner_vertices)
-      vertices_.push_back(Vertex{mesh.point(v), v, {}});
-
-    edges_.clear();
-    for(std::size_t i = 0; i < topology_.edges.size(); ++i) {
-      const auto& chain = topology_.edges[i];
-      Edge edge;
-      edge.surfaces = chain.surfaces;
-      edge.start_vertex = chain.start_vertex;
-      edge.end_vertex = chain.end_vertex;
-      edge.closed = chain.closed;
-      edge.reference_vertices.push_back(mesh.source(chain.halfedges.front()));
-      for(auto h : chain.halfedges)
-        edge.reference_vertices.push_back(mesh.target(h));
-      for(auto v : edge.reference_vertices)
-        edge.points.push_back(mesh.point(v));
-      bool any_convex = false, any_concave = false;
-      double max_deviation = 0;
-      for(auto h : chain.halfedges) {
-        edge.length += std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(mesh.source(h)),
-                                                                        mesh.point(mesh.target(h)))));
-        if(mesh.is_border(h) || mesh.is_border(mesh.opposite(h))) {
-          edge.dihedral_angles.push_back(0);
-          continue;
-        }
-        const double angle = internal::domain_dihedral_angle_in_degrees<GeomTraits>(mesh, h);
-        edge.dihedral_angles.push_back(angle);
-        max_deviation = (std::max)(max_deviation, internal::normal_deviation_in_degrees<GeomTraits>(mesh, h));
-        any_convex = any_convex || angle > 180;
-        any_concave = any_concave || angle < 180;
-      }
-      edge.min_dihedral_angle = *std::min_element(edge.dihedral_angles.begin(), edge.dihedral_angles.end());
-      edge.max_dihedral_angle = *std::max_element(edge.dihedral_angles.begin(), edge.dihedral_angles.end());
-      edge.sharp = max_deviation > options_.sharp_angle;
-      edge.convexity = any_convex && any_concave ? Edge_convexity::mixed
-                       : any_convex              ? Edge_convexity::convex
-                       : any_concave             ? Edge_convexity::concave
-                                                 : Edge_convexity::flat;
-      for(Patch_id s : edge.surfaces)
-        if(s >= 0 && std::find(surfaces_[std::size_t(s)].edges.begin(), surfaces_[std::size_t(s)].edges.end(), i) ==
-                       surfaces_[std::size_t(s)].edges.end())
-          surfaces_[std::size_t(s)].edges.push_back(i);
-      if(edge.start_vertex >= 0)
-        vertices_[std::size_t(edge.start_vertex)].edges.push_back(i);
-      if(edge.end_vertex >= 0)
-        vertices_[std::size_t(edge.end_vertex)].edges.push_back(i);
-      edges_.push_back(std::move(edge));
-    }
-
-    // Polyline data for the edge queries: segments, arc lengths, vertex tangents, curvature.
-    edge_segments_.assign(edges_.size(), {});
-    arc_lengths_.assign(edges_.size(), {});
-    vertex_tangents_.assign(edges_.size(), {});
-    for(std::size_t i = 0; i < edges_.size(); ++i) {
-      Edge& edge = edges_[i];
-      const auto& pts = edge.points;
-      std::vector<Vector_3> directions;
-      arc_lengths_[i].push_back(0);
-      for(std::size_t k = 0; k + 1 < pts.size(); ++k) {
-        edge_segments_[i].emplace_back(pts[k], pts[k + 1]);
-        const Vector_3 d = pts[k + 1] - pts[k];
-        const double l = std::sqrt(CGAL::to_double(d.squared_length()));
-        arc_lengths_[i].push_back(arc_lengths_[i].back() + l);
-        directions.push_back(d / l);
-      }
-      const std::size_t n = directions.size();
-      for(std::size_t k = 0; k <= n; ++k) {
-        const bool has_before = k > 0 || edge.closed, has_after = k < n || edge.closed;
-        const Vector_3 before = has_before ? directions[(k + n - 1) % n] : Vector_3(0, 0, 0);
-        const Vector_3 after = has_after ? directions[k % n] : Vector_3(0, 0, 0);
-        vertex_tangents_[i].push_back(before + after);
-        if(has_before && has_after) {
-          const double c = (std::max)(-1.0, (std::min)(1.0, CGAL::to_double(before * after)));
-          const double mean_length =
-            0.5 * (arc_lengths_[i][k == 0 ? n : k] - arc_lengths_[i][k == 0 ? n - 1 : k - 1] +
-                   arc_lengths_[i][k == n ? 1 : k + 1] - arc_lengths_[i][k == n ? 0 : k]);
-          if(mean_length > 0)
-            edge.max_curvature = (std::max)(edge.max_curvature, std::acos(c) / mean_length);
-        }
-      }
-    }
-
-    // Sheets: faces connected across mesh edges that are on no B-rep edge.
-    sheet_of_face_.assign(mesh.number_of_faces(), std::size_t(-1));
-    sheet_surface_.clear();
-    std::vector<std::vector<face_descriptor>> sheet_faces;
-    for(auto seed : mesh.faces()) {
-      if(sheet_of_face_[std::size_t(seed)] != std::size_t(-1))
-        continue;
-      const std::size_t k = sheet_surface_.size();
-      sheet_surface_.push_back(std::size_t(get(patches, seed)));
-      sheet_faces.emplace_back();
-      std::vector<face_descriptor> stack{seed};
-      sheet_of_face_[std::size_t(seed)] = k;
-      while(!stack.empty()) {
-        const face_descriptor f = stack.back();
-        stack.pop_back();
-        sheet_faces[k].push_back(f);
-        for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-          if(topology_.edge_of_mesh_edge[std::size_t(mesh.edge(h))] >= 0 || mesh.is_border(mesh.opposite(h)))
-            continue;
-          const face_descriptor g = mesh.face(mesh.opposite(h));
-          if(sheet_of_face_[std::size_t(g)] == std::size_t(-1)) {
-            sheet_of_face_[std::size_t(g)] = k;
-            stack.push_back(g);
-          }
-        }
-      }
-    }
-    sheet_areas_.assign(sheet_faces.size(), 0.);
-    for(std::size_t k = 0; k < sheet_faces.size(); ++k)
-      for(face_descriptor f : sheet_faces[k])
-        sheet_areas_[k] += CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(f, mesh));
-    std::vector<std::size_t> sheets_of_surface(surfaces_.size(), 0);
-    for(std::size_t s : sheet_surface_)
-      ++sheets_of_surface[s];
-    sheet_trees_.clear();
-    for(std::size_t k = 0; k < sheet_surface_.size(); ++k) {
-      sheet_trees_.emplace_back();
-      if(sheets_of_surface[sheet_surface_[k]] < 2)
-        continue; // the surface's tree serves
-      sheet_trees_.back() = std::make_unique<Face_tree>(sheet_faces[k].begin(), sheet_faces[k].end(), mesh);
-      sheet_trees_.back()->build();
-      sheet_trees_.back()->accelerate_distance_queries();
-    }
-    sheet_faces_ = std::move(sheet_faces);
-
-    // Search trees, built now so that the const queries never build anything.
-    surface_trees_.clear();
-    for(const Surface& s : surfaces_) {
-      if(s.faces.empty()) {
-        surface_trees_.emplace_back();
-        continue;
-      }
-      surface_trees_.push_back(std::make_unique<Face_tree>(s.faces.begin(), s.faces.end(), mesh));
-      surface_trees_.back()->build();
-      surface_trees_.back()->accelerate_distance_queries();
-    }
-    all_faces_tree_ = std::make_unique<Face_tree>(mesh.faces_begin(), mesh.faces_end(), mesh);
-    all_faces_tree_->build();
-    all_faces_tree_->accelerate_distance_queries();
-    edge_trees_.clear();
-    for(std::size_t i = 0; i < edges_.size(); ++i) {
-      edge_trees_.push_back(std::make_unique<Segment_tree>(edge_segments_[i].begin(), edge_segments_[i].end()));
-      edge_trees_.back()->build();
-      edge_trees_.back()->accelerate_distance_queries();
-    }
-    measure_thin_walls(face_curvature);
-  }
-
-  void measure_thin_walls(const std::vector<double>& face_curvature)
-  {
-    using Ray_3 = typename GeomTraits::Ray_3;
-    const Reference_mesh& mesh = *reference_;
-    for(std::size_t s = 0; s < surfaces_.size(); ++s) {
-      Surface& surface = surfaces_[s];
-      for(face_descriptor f : surface.faces) {
-        if(!(face_curvature[std::size_t(f)] > 0))
-          continue; // flat: chords have no sag
-        const auto h = mesh.halfedge(f);
-        const Point_3 centre = CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
-                                              mesh.point(mesh.target(mesh.next(h))));
-        const Vector_3 n = face_normal(f); // out of the domain: into the wall
-        const auto hit = surface_tree(s).first_intersection(Ray_3(centre, n), [&](face_descriptor g) { return g == f; });
-        if(!hit)
-          continue;
-        const face_descriptor g = hit->second;
-        const Point_3* point = boost::get<Point_3>(&hit->first);
-        if(point == nullptr || !(face_normal(g) * n < -0.5)) // not the opposite side of a wall
-          continue;
-        const double thickness = std::sqrt(CGAL::to_double(CGAL::squared_distance(centre, *point)));
-        double to_edges = std::numeric_limits<double>::infinity();
-        for(std::size_t e : surface.edges)
-          to_edges = (std::min)(to_edges, std::sqrt(CGAL::to_double(edge_tree(e).squared_distance(centre))));
-        if(!(thickness < 0.25 * to_edges))
-          continue; // the wedge along a sharp edge
-        const double kappa = (std::max)(face_curvature[std::size_t(f)], face_curvature[std::size_t(g)]);
-        surface.thin_wall_edge_length = (std::min)(surface.thin_wall_edge_length, std::sqrt(4 * thickness / kappa));
-      }
-    }
+    internal::Brep_builder<GeomTraits>(*this).run(patch_names, patches);
   }
 
   Brep_options options_;

@@ -16,6 +16,7 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_BOUNDARY_SELF_INTERSECTION_H
 
 #include <CGAL/box_intersection_d.h>
+#include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Boundary_face_parts.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Defect_collector.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
@@ -38,30 +39,7 @@ void check_boundary_self_intersection(const Mesh& mesh, const Element_status& st
   using Point = typename GT::Point_3;
   const GT gt;
 
-  struct Boundary_triangle_part
-  {
-    std::array<Vertex_index, 3> vertices;
-    std::uint32_t face; // boundary face index
-    std::uint8_t size;  // 3: a boundary triangle, 4: half of a boundary quadrilateral
-  };
-  std::vector<Boundary_triangle_part> parts;
-  parts.reserve(mesh.boundary_triangles().size() + 2 * mesh.boundary_quadrilaterals().size());
-  const auto collinear = gt.collinear_3_object();
-  auto add = [&](const std::array<Vertex_index, 3>& v, std::size_t face, int size) {
-    // A flat triangle belongs to a flat cell or to no cell: already a defect, and no
-    // argument for the exact triangle predicates.
-    if(!collinear(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2])))
-      parts.push_back(Boundary_triangle_part{v, std::uint32_t(face), std::uint8_t(size)});
-  };
-  for(std::size_t i = 0; i < mesh.boundary_triangles().size(); ++i)
-    if(status.boundary_measurable(3, i))
-      add(mesh.boundary_triangles()[i].vertices, i, 3);
-  for(std::size_t i = 0; i < mesh.boundary_quadrilaterals().size(); ++i)
-    if(status.boundary_measurable(4, i)) {
-      const auto& q = mesh.boundary_quadrilaterals()[i].vertices;
-      add({{q[0], q[1], q[2]}}, i, 4);
-      add({{q[0], q[2], q[3]}}, i, 4);
-    }
+  const std::vector<Boundary_face_part> parts = boundary_face_parts(mesh, status, gt);
 
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
   std::vector<Box> boxes;

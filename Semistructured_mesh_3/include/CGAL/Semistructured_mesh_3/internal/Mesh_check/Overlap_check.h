@@ -35,6 +35,7 @@
 #include <CGAL/Intersections_3/Tetrahedron_3_Tetrahedron_3.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Cell_splits.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Certified_separation.h>
+#include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Boundary_face_parts.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Cell_validity.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Defect_collector.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
@@ -119,22 +120,9 @@ private:
     for(const Boundary_face_on_cell& link : adjacency_.boundary)
       own_cell[link.number_of_vertices - 3][link.boundary_face] = link.cell;
 
-    const auto collinear = gt_.collinear_3_object();
     std::vector<Face_part> parts;
-    auto add = [&](const std::array<Vertex_index, 3>& v, std::size_t face, int size) {
-      // A flat triangle belongs to a flat cell or to no cell: already a defect.
-      if(!collinear(mesh_.point(v[0]), mesh_.point(v[1]), mesh_.point(v[2])))
-        parts.push_back(Face_part{v, std::uint32_t(face), std::uint8_t(size), own_cell[size - 3][face]});
-    };
-    for(std::size_t i = 0; i < mesh_.boundary_triangles().size(); ++i)
-      if(status_.boundary_measurable(3, i))
-        add(mesh_.boundary_triangles()[i].vertices, i, 3);
-    for(std::size_t i = 0; i < mesh_.boundary_quadrilaterals().size(); ++i)
-      if(status_.boundary_measurable(4, i)) {
-        const auto& q = mesh_.boundary_quadrilaterals()[i].vertices;
-        add({{q[0], q[1], q[2]}}, i, 4);
-        add({{q[0], q[2], q[3]}}, i, 4);
-      }
+    for(const Boundary_face_part& p : boundary_face_parts(mesh_, status_, gt_))
+      parts.push_back(Face_part{p.vertices, p.face, p.size, own_cell[p.size - 3][p.face]});
     std::vector<Box> face_boxes;
     face_boxes.reserve(parts.size());
     for(std::size_t i = 0; i < parts.size(); ++i) {
