@@ -198,18 +198,11 @@ void split_at_sharp_edges(Tagged_surface_mesh<K>& surface, double angle_in_degre
     surface.add_patch(n == 1 ? base_name : base_name + "_" + std::to_string(i));
 }
 
-/// Turns a soup read from a file into a validated tagged surface (see the file comment).
-template <class K>
-Tagged_surface_mesh<K> make_validated_tagged_surface(Tagged_triangle_soup<typename K::Point_3>& soup,
-                                                     const Tagged_surface_requirements& requirements,
-                                                     Tagged_surface_repairs* repairs_out = nullptr)
+/// Merges the points with identical coordinates (STL repeats them per facet):
+/// the triangles then use each point's representative, which is returned.
+template <class Point_3>
+std::vector<std::size_t> merge_duplicate_points(Tagged_triangle_soup<Point_3>& soup, Tagged_surface_repairs& repairs)
 {
-  Tagged_surface_repairs repairs;
-  const std::string& source = soup.source;
-  if(soup.triangles.empty())
-    throw Input_error(source + ": no triangles in the file (empty or only vertices)");
-
-  // Merge points with identical coordinates (STL repeats them per facet).
   std::vector<std::size_t> order(soup.points.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -225,155 +218,206 @@ Tagged_surface_mesh<K> make_validated_tagged_surface(Tagged_triangle_soup<typena
     for(auto& v : t)
       v = representative[v];
 
-  // Degenerate triangles: repeated vertices or collinear points (exact test).
-  {
-    std::vector<std::string> faults;
-    for(std::size_t t = 0; t < soup.triangles.size(); ++t) {
-      const auto& tri = soup.triangles[t];
-      if(tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
-        faults.push_back(soup.describe_triangle(t) + " has a repeated vertex " +
-                         describe_point(soup.points[tri[0] == tri[1] || tri[0] == tri[2] ? tri[0] : tri[1]]));
-      else if(CGAL::collinear(soup.points[tri[0]], soup.points[tri[1]], soup.points[tri[2]]))
-        faults.push_back(soup.describe_triangle(t) + " has collinear vertices " + describe_point(soup.points[tri[0]]) +
-                         " " + describe_point(soup.points[tri[1]]) + " " + describe_point(soup.points[tri[2]]));
-    }
-    if(!faults.empty())
-      throw Input_error(source + ": degenerate input: " + list_and_count(faults, "degenerate triangles"));
-  }
+  return representative;
+}
 
-  // Duplicate triangles (same three vertices).
-  {
-    std::vector<std::pair<std::array<std::size_t, 3>, std::size_t>> sorted;
-    for(std::size_t t = 0; t < soup.triangles.size(); ++t) {
-      auto key = soup.triangles[t];
-      std::sort(key.begin(), key.end());
-      sorted.emplace_back(key, t);
-    }
-    std::sort(sorted.begin(), sorted.end());
-    std::vector<std::string> faults;
-    for(std::size_t i = 1; i < sorted.size(); ++i)
-      if(sorted[i].first == sorted[i - 1].first)
-        faults.push_back(soup.describe_triangle(sorted[i - 1].second) + " and " +
-                         soup.describe_triangle(sorted[i].second));
-    if(!faults.empty())
-      throw Input_error(source + ": non-manifold input: " + list_and_count(faults, "pairs of duplicate triangles"));
+/// Refuses the triangles with a repeated vertex or collinear points (exact test).
+template <class Point_3>
+void refuse_degenerate_triangles(const Tagged_triangle_soup<Point_3>& soup)
+{
+  const std::string& source = soup.source;
+  std::vector<std::string> faults;
+  for(std::size_t t = 0; t < soup.triangles.size(); ++t) {
+    const auto& tri = soup.triangles[t];
+    if(tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+      faults.push_back(soup.describe_triangle(t) + " has a repeated vertex " +
+                       describe_point(soup.points[tri[0] == tri[1] || tri[0] == tri[2] ? tri[0] : tri[1]]));
+    else if(CGAL::collinear(soup.points[tri[0]], soup.points[tri[1]], soup.points[tri[2]]))
+      faults.push_back(soup.describe_triangle(t) + " has collinear vertices " + describe_point(soup.points[tri[0]]) +
+                       " " + describe_point(soup.points[tri[1]]) + " " + describe_point(soup.points[tri[2]]));
   }
+  if(!faults.empty())
+    throw Input_error(source + ": degenerate input: " + list_and_count(faults, "degenerate triangles"));
+}
 
-  // Edges: non-manifold (more than two triangles) and boundary (one) edges.
-  const auto edges = soup_edges(soup.triangles);
+/// Refuses two triangles with the same three vertices.
+template <class Point_3>
+void refuse_duplicate_triangles(const Tagged_triangle_soup<Point_3>& soup)
+{
+  const std::string& source = soup.source;
+  std::vector<std::pair<std::array<std::size_t, 3>, std::size_t>> sorted;
+  for(std::size_t t = 0; t < soup.triangles.size(); ++t) {
+    auto key = soup.triangles[t];
+    std::sort(key.begin(), key.end());
+    sorted.emplace_back(key, t);
+  }
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::string> faults;
+  for(std::size_t i = 1; i < sorted.size(); ++i)
+    if(sorted[i].first == sorted[i - 1].first)
+      faults.push_back(soup.describe_triangle(sorted[i - 1].second) + " and " +
+                       soup.describe_triangle(sorted[i].second));
+  if(!faults.empty())
+    throw Input_error(source + ": non-manifold input: " + list_and_count(faults, "pairs of duplicate triangles"));
+}
+
+/// The edges of a soup shared by two triangles (a, b, t1, t2) and the
+/// descriptions of those on one triangle only; refuses an edge shared by more.
+struct Soup_edges
+{
   std::vector<std::array<std::size_t, 4>> manifold_edges; // a, b, t1, t2
   std::vector<std::string> boundary_edges;
-  {
-    std::vector<std::string> non_manifold, boundary;
-    for(std::size_t i = 0; i < edges.size();) {
-      std::size_t j = i;
-      while(j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1])
-        ++j;
-      const std::string edge =
-        "edge " + describe_point(soup.points[edges[i][0]]) + " - " + describe_point(soup.points[edges[i][1]]);
-      if(j - i == 1)
-        boundary.push_back(edge + " of " + soup.describe_triangle(edges[i][2]));
-      else if(j - i == 2)
-        manifold_edges.push_back({edges[i][0], edges[i][1], edges[i][2], edges[i + 1][2]});
-      else {
-        std::string s = edge + " shared by";
-        for(std::size_t k = i; k < j && k < i + 4; ++k)
-          s += " " + soup.describe_triangle(edges[k][2]);
-        non_manifold.push_back(s + (j - i > 4 ? " ..." : ""));
-      }
-      i = j;
-    }
-    if(!non_manifold.empty())
-      throw Input_error(source + ": non-manifold input: " +
-                        list_and_count(non_manifold, "edges shared by more than two triangles"));
-    boundary_edges = std::move(boundary);
-  }
+};
 
-  // Non-manifold vertices: the triangles around a vertex must form one fan.
-  {
-    const std::size_t n = soup.points.size();
-    std::vector<std::size_t> first(n + 1, 0);
-    for(const auto& t : soup.triangles)
-      for(std::size_t v : t)
-        ++first[v + 1];
-    for(std::size_t v = 0; v < n; ++v)
-      first[v + 1] += first[v];
-    std::vector<std::size_t> incident(first[n]), fill(first.begin(), first.end() - 1);
-    for(std::size_t t = 0; t < soup.triangles.size(); ++t)
-      for(std::size_t v : soup.triangles[t])
-        incident[fill[v]++] = t;
-    std::vector<std::size_t> parent(incident.size());
-    std::iota(parent.begin(), parent.end(), std::size_t(0));
-    auto local = [&](std::size_t v, std::size_t t) {
-      for(std::size_t k = first[v]; k < first[v + 1]; ++k)
-        if(incident[k] == t)
-          return k;
-      return first[v];
-    };
-    for(const auto& e : manifold_edges)
-      for(int end = 0; end < 2; ++end) {
-        const std::size_t v = e[end];
-        const std::size_t a = find_root(parent, local(v, e[2])), b = find_root(parent, local(v, e[3]));
-        parent[a] = b;
-      }
-    std::vector<std::string> faults;
-    for(std::size_t v = 0; v < n; ++v) {
-      std::size_t fans = 0;
-      for(std::size_t k = first[v]; k < first[v + 1]; ++k)
-        fans += find_root(parent, k) == k ? 1 : 0;
-      if(fans > 1)
-        faults.push_back("vertex " + describe_point(soup.points[v]) + " joins " + std::to_string(fans) +
-                         " separate fans of triangles, one of them " + soup.describe_triangle(incident[first[v]]));
+template <class Point_3>
+Soup_edges classify_soup_edges(const Tagged_triangle_soup<Point_3>& soup)
+{
+  const std::string& source = soup.source;
+  Soup_edges result;
+  std::vector<std::array<std::size_t, 4>>& manifold_edges = result.manifold_edges;
+  std::vector<std::string>& boundary_edges = result.boundary_edges;
+  const auto edges = soup_edges(soup.triangles);
+  std::vector<std::string> non_manifold, boundary;
+  for(std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i;
+    while(j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1])
+      ++j;
+    const std::string edge =
+      "edge " + describe_point(soup.points[edges[i][0]]) + " - " + describe_point(soup.points[edges[i][1]]);
+    if(j - i == 1)
+      boundary.push_back(edge + " of " + soup.describe_triangle(edges[i][2]));
+    else if(j - i == 2)
+      manifold_edges.push_back({edges[i][0], edges[i][1], edges[i][2], edges[i + 1][2]});
+    else {
+      std::string s = edge + " shared by";
+      for(std::size_t k = i; k < j && k < i + 4; ++k)
+        s += " " + soup.describe_triangle(edges[k][2]);
+      non_manifold.push_back(s + (j - i > 4 ? " ..." : ""));
     }
-    if(!faults.empty())
-      throw Input_error(source + ": non-manifold input: " + list_and_count(faults, "non-manifold vertices"));
+    i = j;
   }
+  if(!non_manifold.empty())
+    throw Input_error(source + ": non-manifold input: " +
+                      list_and_count(non_manifold, "edges shared by more than two triangles"));
+  boundary_edges = std::move(boundary);
+  return result;
+}
 
-  // Consistent orientation: neighbours across an edge must run along it in
-  // opposite directions. A breadth-first walk decides which triangles to flip;
-  // a contradiction means the surface is not orientable (a Moebius-like twist).
+/// Refuses a vertex whose triangles form more than one fan.
+template <class Point_3>
+void refuse_non_manifold_vertices(const Tagged_triangle_soup<Point_3>& soup,
+                                  const std::vector<std::array<std::size_t, 4>>& manifold_edges)
+{
+  const std::string& source = soup.source;
+  const std::size_t n = soup.points.size();
+  std::vector<std::size_t> first(n + 1, 0);
+  for(const auto& t : soup.triangles)
+    for(std::size_t v : t)
+      ++first[v + 1];
+  for(std::size_t v = 0; v < n; ++v)
+    first[v + 1] += first[v];
+  std::vector<std::size_t> incident(first[n]), fill(first.begin(), first.end() - 1);
+  for(std::size_t t = 0; t < soup.triangles.size(); ++t)
+    for(std::size_t v : soup.triangles[t])
+      incident[fill[v]++] = t;
+  std::vector<std::size_t> parent(incident.size());
+  std::iota(parent.begin(), parent.end(), std::size_t(0));
+  auto local = [&](std::size_t v, std::size_t t) {
+    for(std::size_t k = first[v]; k < first[v + 1]; ++k)
+      if(incident[k] == t)
+        return k;
+    return first[v];
+  };
+  for(const auto& e : manifold_edges)
+    for(int end = 0; end < 2; ++end) {
+      const std::size_t v = e[end];
+      const std::size_t a = find_root(parent, local(v, e[2])), b = find_root(parent, local(v, e[3]));
+      parent[a] = b;
+    }
+  std::vector<std::string> faults;
+  for(std::size_t v = 0; v < n; ++v) {
+    std::size_t fans = 0;
+    for(std::size_t k = first[v]; k < first[v + 1]; ++k)
+      fans += find_root(parent, k) == k ? 1 : 0;
+    if(fans > 1)
+      faults.push_back("vertex " + describe_point(soup.points[v]) + " joins " + std::to_string(fans) +
+                       " separate fans of triangles, one of them " + soup.describe_triangle(incident[first[v]]));
+  }
+  if(!faults.empty())
+    throw Input_error(source + ": non-manifold input: " + list_and_count(faults, "non-manifold vertices"));
+}
+
+/// Which triangles to flip (1) for a consistent orientation, each connected
+/// component keeping the orientation most of its triangles have; refuses a
+/// surface that cannot be oriented.
+template <class Point_3>
+std::vector<int> consistent_flips(const Tagged_triangle_soup<Point_3>& soup,
+                                  const std::vector<std::array<std::size_t, 4>>& manifold_edges)
+{
+  const std::string& source = soup.source;
   std::vector<int> flip(soup.triangles.size(), -1);
-  {
-    std::vector<std::vector<std::pair<std::size_t, bool>>> neighbours(soup.triangles.size());
-    for(const auto& e : manifold_edges) {
-      const bool same_direction =
-        runs_from_to(soup.triangles[e[2]], e[0], e[1]) == runs_from_to(soup.triangles[e[3]], e[0], e[1]);
-      neighbours[e[2]].emplace_back(e[3], same_direction);
-      neighbours[e[3]].emplace_back(e[2], same_direction);
-    }
-    std::vector<std::size_t> component, queue;
-    for(std::size_t seed = 0; seed < soup.triangles.size(); ++seed) {
-      if(flip[seed] >= 0)
-        continue;
-      component.clear();
-      queue.assign(1, seed);
-      flip[seed] = 0;
-      while(!queue.empty()) {
-        const std::size_t t = queue.back();
-        queue.pop_back();
-        component.push_back(t);
-        for(const auto& [u, same_direction] : neighbours[t]) {
-          const int wanted = flip[t] ^ (same_direction ? 1 : 0);
-          if(flip[u] < 0) {
-            flip[u] = wanted;
-            queue.push_back(u);
-          } else if(flip[u] != wanted) {
-            throw Input_error(source + ": the surface cannot be oriented consistently (non-orientable, like a Moebius "
-                                       "strip): the orientations of " +
-                              soup.describe_triangle(t) + " and " + soup.describe_triangle(u) +
-                              " contradict each other along their shared edge");
-          }
+  std::vector<std::vector<std::pair<std::size_t, bool>>> neighbours(soup.triangles.size());
+  for(const auto& e : manifold_edges) {
+    const bool same_direction =
+      runs_from_to(soup.triangles[e[2]], e[0], e[1]) == runs_from_to(soup.triangles[e[3]], e[0], e[1]);
+    neighbours[e[2]].emplace_back(e[3], same_direction);
+    neighbours[e[3]].emplace_back(e[2], same_direction);
+  }
+  std::vector<std::size_t> component, queue;
+  for(std::size_t seed = 0; seed < soup.triangles.size(); ++seed) {
+    if(flip[seed] >= 0)
+      continue;
+    component.clear();
+    queue.assign(1, seed);
+    flip[seed] = 0;
+    while(!queue.empty()) {
+      const std::size_t t = queue.back();
+      queue.pop_back();
+      component.push_back(t);
+      for(const auto& [u, same_direction] : neighbours[t]) {
+        const int wanted = flip[t] ^ (same_direction ? 1 : 0);
+        if(flip[u] < 0) {
+          flip[u] = wanted;
+          queue.push_back(u);
+        } else if(flip[u] != wanted) {
+          throw Input_error(source + ": the surface cannot be oriented consistently (non-orientable, like a Moebius "
+                                     "strip): the orientations of " +
+                            soup.describe_triangle(t) + " and " + soup.describe_triangle(u) +
+                            " contradict each other along their shared edge");
         }
       }
-      // Keep the orientation most of the component's triangles already have.
-      std::size_t flipped = 0;
-      for(std::size_t t : component)
-        flipped += std::size_t(flip[t]);
-      if(2 * flipped > component.size())
-        for(std::size_t t : component)
-          flip[t] ^= 1;
     }
+    // Keep the orientation most of the component's triangles already have.
+    std::size_t flipped = 0;
+    for(std::size_t t : component)
+      flipped += std::size_t(flip[t]);
+    if(2 * flipped > component.size())
+      for(std::size_t t : component)
+        flip[t] ^= 1;
   }
+  return flip;
+}
+
+/// Turns a soup read from a file into a validated tagged surface (see the file comment).
+template <class K>
+Tagged_surface_mesh<K> make_validated_tagged_surface(Tagged_triangle_soup<typename K::Point_3>& soup,
+                                                     const Tagged_surface_requirements& requirements,
+                                                     Tagged_surface_repairs* repairs_out = nullptr)
+{
+  Tagged_surface_repairs repairs;
+  const std::string& source = soup.source;
+  if(soup.triangles.empty())
+    throw Input_error(source + ": no triangles in the file (empty or only vertices)");
+
+  const std::vector<std::size_t> representative = merge_duplicate_points(soup, repairs);
+  refuse_degenerate_triangles(soup);
+  refuse_duplicate_triangles(soup);
+  const Soup_edges soup_edges_found = classify_soup_edges(soup);
+  const std::vector<std::array<std::size_t, 4>>& manifold_edges = soup_edges_found.manifold_edges;
+  const std::vector<std::string>& boundary_edges = soup_edges_found.boundary_edges;
+  refuse_non_manifold_vertices(soup, manifold_edges);
+  // Consistent orientation: neighbours across an edge run along it in opposite directions.
+  std::vector<int> flip = consistent_flips(soup, manifold_edges);
   // Refused after orientability: a twisted strip is first of all non-orientable.
   if(requirements.require_closed && !boundary_edges.empty())
     throw Input_error(source + ": the surface is open (the domain must be closed): " +
