@@ -4,7 +4,7 @@
 #include <CGAL/Semistructured_mesh_3/check_mesh.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Cell_splits.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Certified_separation.h>
-#include <CGAL/Semistructured_mesh_3/internal/Geometry/Triangle_crossing.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
 #include <CGAL/Semistructured_mesh_3/make_layered_box_mesh.h>
 
 #include <gtest/gtest.h>
@@ -307,59 +307,97 @@ TEST(CellSplits, PyramidSplitsTileASquarePyramid)
   }
 }
 
-TEST(TriangleCrossing, TrianglesTouchingOnlyWhereTheyShareAreLegal)
+// The legal-contact predicate of check_mesh(), the fill and the prism checks:
+// two simplices cross iff they meet anywhere but in the face their shared
+// vertices span.
+template <std::size_t M, std::size_t N>
+bool simplices_cross(const std::array<int, M>& ia, const std::array<Point, M>& pa, const std::array<int, N>& ib,
+           const std::array<Point, N>& pb)
 {
-  using SSM::internal::do_triangles_cross;
+  using Contact = SSM::internal::Simplex_contact<K>;
+  const bool ab = Contact::meet_properly(Contact::simplex(ia, pa), Contact::simplex(ib, pb));
+  const bool ba = Contact::meet_properly(Contact::simplex(ib, pb), Contact::simplex(ia, pa));
+  EXPECT_EQ(ab, ba) << "the verdict depends on the order of the two simplices";
+  return !ab;
+}
+
+TEST(SimplexContact, TrianglesTouchingOnlyWhereTheyShareAreLegal)
+{
   using Ids = std::array<int, 3>;
   using Points = std::array<Point, 3>;
   const Points base{{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0)}};
   // no shared vertex
-  EXPECT_FALSE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{3, 4, 5}},
+  EXPECT_FALSE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{3, 4, 5}},
                                      Points{{Point(0, 0, 1), Point(1, 0, 1), Point(0, 1, 1)}}));
-  EXPECT_TRUE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{3, 4, 5}},
+  EXPECT_TRUE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{3, 4, 5}},
                                     Points{{Point(0.2, 0.2, -1), Point(0.2, 0.2, 1), Point(2, 2, 0)}}));
   // vertex-disjoint but touching at a point: a crossing (distinct vertices at one place)
-  EXPECT_TRUE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{3, 4, 5}},
+  EXPECT_TRUE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{3, 4, 5}},
                                     Points{{Point(0, 0, 0), Point(-1, 0, 1), Point(0, -1, 1)}}));
   // one shared vertex (index 0)
-  EXPECT_FALSE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{0, 4, 5}},
+  EXPECT_FALSE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{0, 4, 5}},
                                      Points{{Point(0, 0, 0), Point(-1, 0, 1), Point(0, -1, 1)}}));
-  EXPECT_TRUE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{0, 4, 5}},
+  EXPECT_TRUE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{0, 4, 5}},
                                     Points{{Point(0, 0, 0), Point(0.3, 0.3, -1), Point(0.3, 0.3, 1)}}));
-  EXPECT_TRUE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{0, 4, 5}}, // coplanar, overlapping
+  EXPECT_TRUE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{0, 4, 5}}, // coplanar, overlapping
                                     Points{{Point(0, 0, 0), Point(0.5, 0.1, 0), Point(0.1, 0.5, 0)}}));
-  EXPECT_FALSE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{0, 4, 5}}, // coplanar, apart
+  EXPECT_FALSE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{0, 4, 5}}, // coplanar, apart
                                      Points{{Point(0, 0, 0), Point(-1, 0, 0), Point(0, -1, 0)}}));
   // a shared edge (0,1)
-  EXPECT_FALSE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{1, 0, 5}},
+  EXPECT_FALSE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{1, 0, 5}},
                                      Points{{Point(1, 0, 0), Point(0, 0, 0), Point(0.5, -1, 0)}}));
-  EXPECT_TRUE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{1, 0, 5}},
+  EXPECT_TRUE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{1, 0, 5}},
                                     Points{{Point(1, 0, 0), Point(0, 0, 0), Point(0.5, 0.2, 0)}}));
-  EXPECT_FALSE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{1, 0, 5}},
+  EXPECT_FALSE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{1, 0, 5}},
                                      Points{{Point(1, 0, 0), Point(0, 0, 0), Point(0.5, 0.2, 0.1)}}));
   // the same face
-  EXPECT_FALSE(do_triangles_cross<K>(Ids{{0, 1, 2}}, base, Ids{{2, 1, 0}}, Points{{base[2], base[1], base[0]}}));
+  EXPECT_FALSE(simplices_cross(Ids{{0, 1, 2}}, base, Ids{{2, 1, 0}}, Points{{base[2], base[1], base[0]}}));
 }
 
-TEST(TriangleCrossing, SegmentsTouchingOnlyWhereTheyShareAreLegal)
+TEST(SimplexContact, SegmentsTouchingOnlyWhereTheyShareAreLegal)
 {
-  using SSM::internal::does_segment_cross_triangle;
   using Ids2 = std::array<int, 2>;
   using Ids3 = std::array<int, 3>;
   using Segment = std::array<Point, 2>;
   const std::array<Point, 3> t{{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0)}};
   const Ids3 it{{0, 1, 2}};
-  EXPECT_FALSE(does_segment_cross_triangle<K>(Ids2{{7, 8}}, Segment{{Point(0, 0, 1), Point(1, 1, 1)}}, it, t));
-  EXPECT_TRUE(does_segment_cross_triangle<K>(Ids2{{7, 8}}, Segment{{Point(0.2, 0.2, -1), Point(0.2, 0.2, 1)}}, it, t));
+  EXPECT_FALSE(simplices_cross(Ids2{{7, 8}}, Segment{{Point(0, 0, 1), Point(1, 1, 1)}}, it, t));
+  EXPECT_TRUE(simplices_cross(Ids2{{7, 8}}, Segment{{Point(0.2, 0.2, -1), Point(0.2, 0.2, 1)}}, it, t));
   // shared vertex 0
-  EXPECT_FALSE(does_segment_cross_triangle<K>(Ids2{{0, 8}}, Segment{{t[0], Point(0.2, 0.2, 1)}}, it, t));
-  EXPECT_TRUE(does_segment_cross_triangle<K>(Ids2{{0, 8}}, Segment{{t[0], Point(0.2, 0.2, 0)}}, it, t));
-  EXPECT_TRUE(does_segment_cross_triangle<K>(Ids2{{8, 0}}, Segment{{Point(2, 2, 0), t[0]}}, it, t));
-  EXPECT_TRUE(does_segment_cross_triangle<K>(Ids2{{0, 8}}, Segment{{t[0], Point(0.5, 0, 0)}}, it, t)); // along an edge
-  EXPECT_FALSE(does_segment_cross_triangle<K>(Ids2{{0, 8}}, Segment{{t[0], Point(-1, 0, 0)}}, it, t));
-  EXPECT_FALSE(does_segment_cross_triangle<K>(Ids2{{0, 8}}, Segment{{t[0], Point(-1, -1, 0)}}, it, t));
+  EXPECT_FALSE(simplices_cross(Ids2{{0, 8}}, Segment{{t[0], Point(0.2, 0.2, 1)}}, it, t));
+  EXPECT_TRUE(simplices_cross(Ids2{{0, 8}}, Segment{{t[0], Point(0.2, 0.2, 0)}}, it, t));
+  EXPECT_TRUE(simplices_cross(Ids2{{8, 0}}, Segment{{Point(2, 2, 0), t[0]}}, it, t));
+  EXPECT_TRUE(simplices_cross(Ids2{{0, 8}}, Segment{{t[0], Point(0.5, 0, 0)}}, it, t)); // along an edge
+  EXPECT_FALSE(simplices_cross(Ids2{{0, 8}}, Segment{{t[0], Point(-1, 0, 0)}}, it, t));
+  EXPECT_FALSE(simplices_cross(Ids2{{0, 8}}, Segment{{t[0], Point(-1, -1, 0)}}, it, t));
   // an edge of the triangle
-  EXPECT_FALSE(does_segment_cross_triangle<K>(Ids2{{1, 2}}, Segment{{t[1], t[2]}}, it, t));
+  EXPECT_FALSE(simplices_cross(Ids2{{1, 2}}, Segment{{t[1], t[2]}}, it, t));
+}
+
+TEST(SimplexContact, TrianglesAgainstATetrahedronMeetOnlyWhereTheyShare)
+{
+  using Ids3 = std::array<int, 3>;
+  using Ids4 = std::array<int, 4>;
+  using Points3 = std::array<Point, 3>;
+  const std::array<Point, 4> tet{{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1)}};
+  const Ids4 it{{0, 1, 2, 3}};
+  // apart, and vertex-disjoint but through the interior
+  EXPECT_FALSE(simplices_cross(Ids3{{5, 6, 7}}, Points3{{Point(2, 0, 0), Point(3, 0, 0), Point(2, 1, 0)}}, it, tet));
+  EXPECT_TRUE(simplices_cross(Ids3{{5, 6, 7}}, Points3{{Point(-1, -1, 0.2), Point(3, -1, 0.2), Point(-1, 3, 0.2)}}, it, tet));
+  // a vertex strictly inside, the rest outside
+  EXPECT_TRUE(simplices_cross(Ids3{{5, 6, 7}}, Points3{{Point(0.1, 0.1, 0.1), Point(3, 3, 3), Point(3, 2, 4)}}, it, tet));
+  // one of its faces, and a face of a neighbour across that face
+  EXPECT_FALSE(simplices_cross(Ids3{{0, 1, 2}}, Points3{{tet[0], tet[1], tet[2]}}, it, tet));
+  EXPECT_FALSE(simplices_cross(Ids3{{0, 1, 9}}, Points3{{tet[0], tet[1], Point(0.3, 0.3, -1)}}, it, tet));
+  // sharing an edge and folding into the tetrahedron
+  EXPECT_TRUE(simplices_cross(Ids3{{0, 1, 9}}, Points3{{tet[0], tet[1], Point(0.2, 0.2, 0.2)}}, it, tet));
+  // sharing a vertex: off to the side, then through the opposite face
+  EXPECT_FALSE(simplices_cross(Ids3{{0, 8, 9}}, Points3{{tet[0], Point(-1, 0, 0), Point(0, -1, 0)}}, it, tet));
+  EXPECT_TRUE(simplices_cross(Ids3{{0, 8, 9}}, Points3{{tet[0], Point(1, 1, 1), Point(1, 1, 2)}}, it, tet));
+  // sharing a vertex and lying in a face plane, overlapping that face
+  EXPECT_TRUE(simplices_cross(Ids3{{0, 8, 9}}, Points3{{tet[0], Point(0.5, 0.1, 0), Point(0.1, 0.5, 0)}}, it, tet));
+  // a distinct vertex at the place of a tetrahedron's vertex touches it
+  EXPECT_TRUE(simplices_cross(Ids3{{7, 8, 9}}, Points3{{tet[0], Point(-1, 0, 0), Point(0, -1, 0)}}, it, tet));
 }
 
 TEST(CertifiedSeparation, RoundingErrorsDoNotFoolTheFilter)

@@ -1,15 +1,19 @@
 // The hand-written containers and solvers under the engines, against plain
 // references: Open_hash_map (the front's face and edge tables) against
 // std::unordered_map, Dynamic_box_octree (the front's overlap search) against
-// a brute-force scan, and deepest_kernel_point() (the pocket fill's linear
-// program) on shapes whose answer is known.
+// a brute-force scan, deepest_kernel_point() (the pocket fill's linear
+// program) on shapes whose answer is known, and the soup topology (edge uses
+// and fans, asked by the input validation, the fronts and check_mesh()) on
+// surfaces whose defects are known.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Kernel_point.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Open_hash_map.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Dynamic_box_octree.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Soup_topology.h>
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -249,4 +253,90 @@ TEST(KernelPoint, AnEmptyKernelHasANegativeDepthAndTooFewFacesNoAnswer)
   normals.resize(3);
   offsets.resize(3);
   EXPECT_FALSE(I::deepest_kernel_point(normals, offsets).found) << "three planes bound no pocket";
+}
+
+namespace {
+
+using Triangles = std::vector<std::array<std::uint32_t, 3>>;
+
+// The boundary of a tetrahedron on vertices a..a+3, oriented consistently.
+void add_tetrahedron(Triangles& t, std::uint32_t a)
+{
+  t.push_back({{a + 1, a + 2, a + 3}});
+  t.push_back({{a, a + 3, a + 2}});
+  t.push_back({{a, a + 1, a + 3}});
+  t.push_back({{a, a + 2, a + 1}});
+}
+
+struct Edge_counts
+{
+  std::size_t edges = 0, twice_opposite = 0, twice_same = 0, once = 0, more = 0;
+};
+
+Edge_counts count_edges(const I::Soup_edge_uses<std::uint32_t>& uses)
+{
+  Edge_counts c;
+  uses.for_each_edge([&](const auto* use, const auto* end) {
+    ++c.edges;
+    EXPECT_LT(use->low, use->high);
+    for(const auto* u = use + 1; u < end; ++u)
+      EXPECT_TRUE(u->low == use->low && u->high == use->high && u[-1].face < u->face);
+    if(end - use == 1)
+      ++c.once;
+    else if(end - use > 2)
+      ++c.more;
+    else if(use[0].forward == use[1].forward)
+      ++c.twice_same;
+    else
+      ++c.twice_opposite;
+  });
+  return c;
+}
+
+} // namespace
+
+TEST(SoupTopology, AClosedSurfaceUsesEveryEdgeTwiceInOppositeDirections)
+{
+  Triangles t;
+  add_tetrahedron(t, 0);
+  const I::Soup_edge_uses<std::uint32_t> uses(t);
+  const Edge_counts c = count_edges(uses);
+  EXPECT_EQ(c.edges, 6u);
+  EXPECT_EQ(c.twice_opposite, 6u);
+  EXPECT_TRUE(I::pinched_vertices(t, uses).empty());
+
+  // One face flipped: its three edges are used twice in the same direction.
+  std::swap(t[0][1], t[0][2]);
+  const Edge_counts flipped = count_edges(I::Soup_edge_uses<std::uint32_t>(t));
+  EXPECT_EQ(flipped.twice_same, 3u);
+  EXPECT_EQ(flipped.twice_opposite, 3u);
+
+  // One face removed: three boundary edges; a fourth triangle on an edge: non-manifold.
+  Triangles open(t.begin() + 1, t.end());
+  EXPECT_EQ(count_edges(I::Soup_edge_uses<std::uint32_t>(open)).once, 3u);
+  Triangles fin = t;
+  fin.push_back({{0, 1, 7}});
+  EXPECT_EQ(count_edges(I::Soup_edge_uses<std::uint32_t>(fin)).more, 1u);
+}
+
+TEST(SoupTopology, TwoClosedSurfacesThroughOneVertexArePinchedThereOnly)
+{
+  // Tetrahedra on 0..3 and 3..6 share vertex 3 only.
+  Triangles t;
+  add_tetrahedron(t, 0);
+  add_tetrahedron(t, 3);
+  const I::Soup_edge_uses<std::uint32_t> uses(t);
+  EXPECT_EQ(count_edges(uses).twice_opposite, 12u);
+  const std::vector<I::Pinched_vertex> pinched = I::pinched_vertices(t, uses);
+  ASSERT_EQ(pinched.size(), 1u);
+  EXPECT_EQ(pinched[0].vertex, 3u);
+  EXPECT_EQ(pinched[0].fans, 2u);
+  EXPECT_EQ(pinched[0].triangle, 0u); // the first triangle at vertex 3
+
+  // Polygons of any size: a cube's six quadrilaterals are closed.
+  const std::vector<std::array<std::uint32_t, 4>> cube{
+    {{0, 3, 2, 1}}, {{4, 5, 6, 7}}, {{0, 1, 5, 4}}, {{1, 2, 6, 5}}, {{2, 3, 7, 6}}, {{3, 0, 4, 7}}};
+  const Edge_counts c = count_edges(I::Soup_edge_uses<std::uint32_t>(cube));
+  EXPECT_EQ(c.edges, 12u);
+  EXPECT_EQ(c.twice_opposite, 12u);
 }

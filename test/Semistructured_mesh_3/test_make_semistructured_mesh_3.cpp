@@ -397,10 +397,11 @@ TEST(MakeSemistructuredMesh3, BadOptionsAreRefusedByName)
                 brep, P::viscous_patches(std::vector<std::string>{"floor"}, P::growth_ratio(7.0)));
             }).find("growth_ratio"),
             std::string::npos);
-  EXPECT_NE(message_of([&] {
-              CGAL::make_semistructured_mesh_3(brep, P::viscous_patches(std::vector<std::string>{"wing"}));
-            }).find("wing"),
-            std::string::npos);
+  const std::string unknown = message_of([&] {
+    CGAL::make_semistructured_mesh_3(brep, P::viscous_patches(std::vector<std::string>{"floor", "wing"}));
+  });
+  EXPECT_NE(unknown.find("'wing' does not exist"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("cylinder"), std::string::npos) << unknown; // the patches there are
   EXPECT_NE(message_of([&] {
               CGAL::make_semistructured_mesh_3(
                 brep, P::viscous_patches(std::vector<std::string>{"floor"}, P::number_of_layers(-1)));

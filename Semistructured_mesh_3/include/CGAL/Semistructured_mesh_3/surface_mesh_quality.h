@@ -166,8 +166,7 @@ Surface_mesh_quality measure_surface_mesh_quality(const Classified_surface_mesh<
     for(int k = 0; k < 3; ++k) {
       const auto& p = mesh.point(v[k]);
       const auto a = mesh.point(v[(k + 1) % 3]) - p, b = mesh.point(v[(k + 2) % 3]) - p;
-      const double angle = std::atan2(std::sqrt(CGAL::to_double(CGAL::cross_product(a, b).squared_length())),
-                                      CGAL::to_double(a * b)) * 180 / CGAL_PI;
+      const double angle = CGAL::to_double(CGAL::approximate_angle(a, b));
       q.min_angle = (std::min)(q.min_angle, angle);
       q.max_angle = (std::max)(q.max_angle, angle);
       if(out.dimension(v[k]) != 0)

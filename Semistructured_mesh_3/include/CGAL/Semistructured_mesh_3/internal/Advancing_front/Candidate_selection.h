@@ -271,7 +271,7 @@ private:
   // Returns a factor in (0, 1] for the score (1 from 30 degrees up), or 0 to reject.
   double fold_factor(Local_vertex apex, const Vector_3d& p) const
   {
-    const double pi = 3.14159265358979323846;
+    const double pi = CGAL_PI;
     static const double reject_below[4] = {12, 6, 0, 0}; // degrees, by attempt
     double smallest = 2 * pi;
     for(int k = 0; k < 3; ++k) {

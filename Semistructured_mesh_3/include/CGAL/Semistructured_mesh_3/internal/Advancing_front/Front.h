@@ -87,7 +87,7 @@ inline bool same_cyclic_order(const std::array<Local_vertex, 3>& t, Local_vertex
 /// face is its negative one: the wedge is pi for a flat front, small for a sharp fold.
 inline double sharp_wedge_angle(const Vector_3d& x, const Vector_3d& y, const Vector_3d& z, const Vector_3d& w)
 {
-  const double pi = 3.14159265358979323846;
+  const double pi = CGAL_PI;
   Vector_3d e = y - x;
   const double el = e.length();
   if(!(el > 0))
@@ -127,7 +127,7 @@ public:
   /// Empty wedges below this angle (radians) make both faces urgent: the tetrahedron on
   /// both closes them well (a regular one has 70.5 degree dihedral angles), and a face
   /// of the wedge given another apex leaves a gap only poor tetrahedra can fill.
-  static constexpr double sharp_fold = 80.0 * 3.14159265358979323846 / 180.0;
+  static constexpr double sharp_fold = 80.0 * CGAL_PI / 180.0;
 
   explicit Front(const std::vector<Point_3>& points) : points_(points) {}
 

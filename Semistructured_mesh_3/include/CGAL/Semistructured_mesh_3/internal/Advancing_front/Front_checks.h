@@ -17,6 +17,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Front.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Tetrahedron_quality.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Soup_topology.h>
 
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Interval_nt.h>
@@ -60,8 +61,7 @@ public:
       throw Input_error("fill_with_tetrahedra: the front is empty");
     number_locally(mesh_points, front, out);
     check_faces_not_degenerate(front, out);
-    check_edges(front, out);
-    check_vertices_manifold(front, out);
+    check_edges_and_vertices(front, out);
     check_distinct_points(out);
     check_no_self_intersection(front, out);
     find_shells(out);
@@ -117,86 +117,32 @@ private:
     }
   }
 
-  // Each edge must carry exactly two faces that run through it in opposite directions.
-  static void check_edges(const std::vector<Input_face>& front, const Checked_front<Point_3>& out)
+  // Each edge must carry exactly two faces that run through it in opposite
+  // directions, and the faces around each vertex must form one fan (no two
+  // cones touching at a point).
+  static void check_edges_and_vertices(const std::vector<Input_face>& front, const Checked_front<Point_3>& out)
   {
-    struct Half_edge
-    {
-      Local_vertex low, high;
-      bool forward; // runs low -> high
-      std::size_t face;
-      bool operator<(const Half_edge& o) const
-      {
-        return low != o.low ? low < o.low : (high != o.high ? high < o.high : face < o.face);
-      }
-    };
-    std::vector<Half_edge> half_edges;
-    half_edges.reserve(3 * out.faces.size());
-    for(std::size_t i = 0; i < out.faces.size(); ++i)
-      for(int k = 0; k < 3; ++k) {
-        const Local_vertex u = out.faces[i][std::size_t(k)], v = out.faces[i][std::size_t((k + 1) % 3)];
-        half_edges.push_back(Half_edge{(std::min)(u, v), (std::max)(u, v), u < v, i});
-      }
-    std::sort(half_edges.begin(), half_edges.end());
-    for(std::size_t k = 0; k < half_edges.size();) {
-      std::size_t end = k;
-      while(end < half_edges.size() && half_edges[end].low == half_edges[k].low &&
-            half_edges[end].high == half_edges[k].high)
-        ++end;
-      const std::string edge = "edge (" + std::to_string(out.mesh_vertex[half_edges[k].low]) + ", " +
-                               std::to_string(out.mesh_vertex[half_edges[k].high]) + ")";
-      if(end - k == 1)
+    const Soup_edge_uses<Local_vertex> edges(out.faces);
+    edges.for_each_edge([&](const auto* use, const auto* end) {
+      const std::string edge =
+        "edge (" + std::to_string(out.mesh_vertex[use->low]) + ", " + std::to_string(out.mesh_vertex[use->high]) + ")";
+      if(end - use == 1)
         throw Input_error("fill_with_tetrahedra: the front is not closed: " + edge + " of " +
-                          face_name(front, half_edges[k].face) + " has no neighbouring face");
-      if(end - k > 2)
+                          face_name(front, use->face) + " has no neighbouring face");
+      if(end - use > 2)
         throw Input_error("fill_with_tetrahedra: the front is not manifold: " + edge + " is shared by " +
-                          std::to_string(end - k) + " faces, among them " + face_name(front, half_edges[k].face));
-      if(half_edges[k].forward == half_edges[k + 1].forward)
+                          std::to_string(end - use) + " faces, among them " + face_name(front, use->face));
+      if(use[0].forward == use[1].forward)
         throw Input_error("fill_with_tetrahedra: the front is not consistently oriented: " +
-                          face_name(front, half_edges[k].face) + " and " +
-                          face_name(front, half_edges[k + 1].face) + " run through " + edge +
-                          " in the same direction");
-      k = end;
-    }
-  }
-
-  // The faces around each vertex must form one fan (no two cones touching at a point).
-  static void check_vertices_manifold(const std::vector<Input_face>& front, const Checked_front<Point_3>& out)
-  {
-    const std::size_t n = out.points.size();
-    std::vector<std::size_t> count(n + 1, 0);
-    for(const auto& f : out.faces)
-      for(Local_vertex v : f)
-        ++count[v + 1];
-    std::partial_sum(count.begin(), count.end(), count.begin());
-    std::vector<std::pair<Local_vertex, Local_vertex>> link(count[n]); // around v: (x -> y) for face (v,x,y)
-    std::vector<std::size_t> fill(count.begin(), count.end() - 1);
-    for(const auto& f : out.faces)
-      for(int k = 0; k < 3; ++k)
-        link[fill[f[std::size_t(k)]]++] = {f[std::size_t((k + 1) % 3)], f[std::size_t((k + 2) % 3)]};
-    for(Local_vertex v = 0; v < n; ++v) {
-      auto begin = link.begin() + std::ptrdiff_t(count[v]), end = link.begin() + std::ptrdiff_t(count[v + 1]);
-      std::sort(begin, end);
-      const std::size_t degree = count[v + 1] - count[v];
-      Local_vertex x = begin->first;
-      std::size_t steps = 0;
-      do {
-        const auto next = std::lower_bound(begin, end, std::make_pair(x, Local_vertex(0)));
-        x = next->second; // the edges are manifold, so x has exactly one successor
-        ++steps;
-      } while(x != begin->first && steps <= degree);
-      if(steps != degree) {
-        std::size_t face = 0;
-        for(std::size_t i = 0; i < out.faces.size(); ++i)
-          if(std::find(out.faces[i].begin(), out.faces[i].end(), v) != out.faces[i].end()) {
-            face = i;
-            break;
-          }
-        throw Input_error("fill_with_tetrahedra: the front is not manifold at vertex " +
-                          std::to_string(out.mesh_vertex[v]) + " (of " + face_name(front, face) +
-                          "): its faces form several fans that touch only there");
-      }
-    }
+                          face_name(front, use[0].face) + " and " + face_name(front, use[1].face) + " run through " +
+                          edge + " in the same direction");
+    });
+    const std::vector<Pinched_vertex> pinched = pinched_vertices(out.faces, edges);
+    if(!pinched.empty())
+      throw Input_error("fill_with_tetrahedra: the front is not manifold at vertex " +
+                        std::to_string(out.mesh_vertex[pinched.front().vertex]) + " (of " +
+                        face_name(front, pinched.front().triangle) +
+                        "): its faces form several fans that touch only there");
   }
 
   static void check_distinct_points(const Checked_front<Point_3>& out)

@@ -47,9 +47,7 @@ inline std::array<double, 6> dihedral_angles(const Vector_3d& p0, const Vector_3
     const Vector_3d axis = *p[edge[e][1]] - *p[edge[e][0]];
     const Vector_3d n1 = axis.cross(*p[edge[e][2]] - *p[edge[e][0]]);
     const Vector_3d n2 = axis.cross(*p[edge[e][3]] - *p[edge[e][0]]);
-    const double d = std::sqrt(n1.squared_length() * n2.squared_length());
-    const double c = d > 0 ? (std::max)(-1.0, (std::min)(1.0, n1.dot(n2) / d)) : 1.0;
-    angles[std::size_t(e)] = std::acos(c) * (180.0 / 3.14159265358979323846);
+    angles[std::size_t(e)] = approximate_angle(n1, n2);
   }
   return angles;
 }

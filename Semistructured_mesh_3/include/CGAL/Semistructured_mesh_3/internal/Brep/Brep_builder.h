@@ -189,12 +189,12 @@ private:
         const Vector_3 after = has_after ? directions[k % n] : Vector_3(0, 0, 0);
         b_.vertex_tangents_[i].push_back(before + after);
         if(has_before && has_after) {
-          const double c = (std::max)(-1.0, (std::min)(1.0, CGAL::to_double(before * after)));
           const double mean_length =
             0.5 * (b_.arc_lengths_[i][k == 0 ? n : k] - b_.arc_lengths_[i][k == 0 ? n - 1 : k - 1] +
                    b_.arc_lengths_[i][k == n ? 1 : k + 1] - b_.arc_lengths_[i][k == n ? 0 : k]);
           if(mean_length > 0)
-            edge.max_curvature = (std::max)(edge.max_curvature, std::acos(c) / mean_length);
+            edge.max_curvature = (std::max)(edge.max_curvature, CGAL::to_double(CGAL::approximate_angle(before, after)) *
+                                                                  (CGAL_PI / 180) / mean_length);
         }
       }
     }

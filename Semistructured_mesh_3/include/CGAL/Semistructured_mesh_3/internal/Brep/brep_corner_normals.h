@@ -37,9 +37,7 @@ std::vector<typename K::Vector_3> corner_normals(const CGAL::Surface_mesh<typena
     const auto& r = mesh.point(mesh.target(mesh.next(h)));
     Vector_3 n = CGAL::cross_product(q - p, r - p);
     const double length = std::sqrt(CGAL::to_double(n.squared_length()));
-    const Vector_3 a = p - q, b = r - q;
-    const double angle = std::atan2(std::sqrt(CGAL::to_double(CGAL::cross_product(a, b).squared_length())),
-                                    CGAL::to_double(a * b));
+    const double angle = CGAL::to_double(CGAL::approximate_angle(p, q, r)) * (CGAL_PI / 180); // at q, in radians
     return length > 0 ? n * (angle / length) : Vector_3(0, 0, 0);
   };
   auto is_feature = [&](halfedge_descriptor h) { return edge_of_mesh_edge[std::size_t(mesh.edge(h))] >= 0; };

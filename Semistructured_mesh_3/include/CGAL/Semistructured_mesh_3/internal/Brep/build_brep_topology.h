@@ -94,8 +94,7 @@ double normal_deviation_in_degrees(const Mesh& mesh, typename Mesh::Halfedge_ind
   const auto& s = mesh.point(mesh.target(mesh.next(ho)));
   const typename K::Vector_3 n1 = CGAL::cross_product(q - p, r - p);
   const typename K::Vector_3 n2 = CGAL::cross_product(p - q, s - q);
-  const double cosine = CGAL::to_double(n1 * n2) / std::sqrt(CGAL::to_double(n1.squared_length() * n2.squared_length()));
-  return std::acos((std::max)(-1.0, (std::min)(1.0, cosine))) * 180.0 / CGAL_PI;
+  return CGAL::to_double(CGAL::approximate_angle(n1, n2));
 }
 
 /// Dihedral angle in degrees measured through the domain along `h` (180 when flat);
@@ -150,8 +149,7 @@ Brep_topology<typename K::Point_3> build_brep_topology(const Mesh& mesh, const P
   auto turn_angle = [&](halfedge_descriptor in, halfedge_descriptor out) {
     const auto d1 = mesh.point(mesh.target(in)) - mesh.point(mesh.source(in));
     const auto d2 = mesh.point(mesh.target(out)) - mesh.point(mesh.source(out));
-    const double c = CGAL::to_double(d1 * d2) / std::sqrt(CGAL::to_double(d1.squared_length() * d2.squared_length()));
-    return std::acos((std::max)(-1.0, (std::min)(1.0, c))) * 180.0 / CGAL_PI;
+    return CGAL::to_double(CGAL::approximate_angle(d1, d2));
   };
 
   topology.vertex_dimension.assign(nv, 2);

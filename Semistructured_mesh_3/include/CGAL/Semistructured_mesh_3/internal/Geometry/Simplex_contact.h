@@ -16,6 +16,11 @@
 // point of A n B leaves one of them first, on A' or on B'. After at most three
 // reductions the question is whether two vertex-disjoint closed simplices
 // intersect at all, which CGAL answers with exact filtered predicates.
+//
+// Used by the advancing front (candidate against front), the prism checks
+// (crossing search) and check_mesh() (boundary self-intersection, boundary
+// faces against cells): one definition of a legal contact for the whole
+// package.
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_GEOMETRY_SIMPLEX_CONTACT_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_GEOMETRY_SIMPLEX_CONTACT_H
@@ -67,6 +72,17 @@ public:
 
     const Point_3& operator[](int i) const { return *point[std::size_t(i)]; }
   };
+
+  /// The simplex of the points `points` (which must outlive it), vertex `i` known by `ids[i]`.
+  template <class Index, std::size_t N>
+  static Simplex simplex(const std::array<Index, N>& ids, const std::array<Point_3, N>& points)
+  {
+    static_assert(N >= 1 && N <= 4, "a simplex has 1 to 4 vertices");
+    Simplex s;
+    for(std::size_t i = 0; i < N; ++i)
+      s.push_back(std::uint32_t(ids[i]), &points[i]);
+    return s;
+  }
 
   /// True iff `a` and `b` intersect exactly in the face spanned by their shared vertices.
   /// Both must be non-degenerate (a triangle not flat, a tetrahedron of non-zero volume).

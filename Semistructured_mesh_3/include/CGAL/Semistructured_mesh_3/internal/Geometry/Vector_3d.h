@@ -9,6 +9,8 @@
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_GEOMETRY_VECTOR_3D_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_GEOMETRY_VECTOR_3D_H
 
+#include <CGAL/Kernel/global_functions_3.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/number_utils.h>
 
 #include <cmath>
@@ -43,6 +45,22 @@ struct Vector_3d
   double squared_length() const { return dot(*this); }
   double length() const { return std::sqrt(squared_length()); }
 };
+
+/// The angle between `u` and `v` in degrees, in [0, 180]: CGAL's
+/// `approximate_angle()`, the package's one angle between vectors (kernel
+/// vectors call it directly); `if_zero` where either vector is zero and the
+/// angle has no meaning (a caller ranking shapes passes the worst value).
+inline double approximate_angle(const Vector_3d& u, const Vector_3d& v, double if_zero = 0)
+{
+  if(!(u.squared_length() > 0) || !(v.squared_length() > 0))
+    return if_zero;
+  using V = CGAL::Simple_cartesian<double>::Vector_3;
+  return CGAL::approximate_angle(V(u.x, u.y, u.z), V(v.x, v.y, v.z));
+}
+
+/// Degrees per radian, for the angles the package computes from signed sines
+/// and cosines (the fill's fold angles).
+constexpr double degrees_per_radian = 180.0 / CGAL_PI;
 
 } // namespace internal
 } // namespace Semistructured_mesh_3

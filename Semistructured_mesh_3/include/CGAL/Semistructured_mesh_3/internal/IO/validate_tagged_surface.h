@@ -18,6 +18,7 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_IO_VALIDATE_TAGGED_SURFACE_H
 
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/describe_point.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Soup_topology.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/internal/IO/Tagged_triangle_soup.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
@@ -76,6 +77,9 @@ namespace IO {
 namespace internal {
 
 using Semistructured_mesh_3::internal::describe_point;
+using Semistructured_mesh_3::internal::Pinched_vertex;
+using Semistructured_mesh_3::internal::pinched_vertices;
+using Semistructured_mesh_3::internal::Soup_edge_uses;
 
 constexpr std::size_t max_listed_faults = 5;
 
@@ -88,27 +92,6 @@ inline std::string list_and_count(const std::vector<std::string>& items, const s
   if(items.size() > max_listed_faults)
     s << "; ...";
   return s.str();
-}
-
-inline std::size_t find_root(std::vector<std::size_t>& parent, std::size_t i)
-{
-  while(parent[i] != i)
-    i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-/// Sorted undirected edges of the soup: (smaller vertex, larger vertex, triangle).
-inline std::vector<std::array<std::size_t, 3>> soup_edges(const std::vector<std::array<std::size_t, 3>>& triangles)
-{
-  std::vector<std::array<std::size_t, 3>> edges;
-  edges.reserve(3 * triangles.size());
-  for(std::size_t t = 0; t < triangles.size(); ++t)
-    for(int k = 0; k < 3; ++k) {
-      const std::size_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-      edges.push_back({(std::min)(a, b), (std::max)(a, b), t});
-    }
-  std::sort(edges.begin(), edges.end());
-  return edges;
 }
 
 /// True if triangle `t` runs along its edge from `a` to `b`.
@@ -265,6 +248,7 @@ void refuse_duplicate_triangles(const Tagged_triangle_soup<Point_3>& soup)
 /// descriptions of those on one triangle only; refuses an edge shared by more.
 struct Soup_edges
 {
+  Soup_edge_uses<std::size_t> uses;
   std::vector<std::array<std::size_t, 4>> manifold_edges; // a, b, t1, t2
   std::vector<std::string> boundary_edges;
 };
@@ -272,79 +256,39 @@ struct Soup_edges
 template <class Point_3>
 Soup_edges classify_soup_edges(const Tagged_triangle_soup<Point_3>& soup)
 {
-  const std::string& source = soup.source;
   Soup_edges result;
-  std::vector<std::array<std::size_t, 4>>& manifold_edges = result.manifold_edges;
-  std::vector<std::string>& boundary_edges = result.boundary_edges;
-  const auto edges = soup_edges(soup.triangles);
-  std::vector<std::string> non_manifold, boundary;
-  for(std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i;
-    while(j < edges.size() && edges[j][0] == edges[i][0] && edges[j][1] == edges[i][1])
-      ++j;
+  result.uses = Soup_edge_uses<std::size_t>(soup.triangles);
+  std::vector<std::string> non_manifold;
+  result.uses.for_each_edge([&](const auto* use, const auto* end) {
     const std::string edge =
-      "edge " + describe_point(soup.points[edges[i][0]]) + " - " + describe_point(soup.points[edges[i][1]]);
-    if(j - i == 1)
-      boundary.push_back(edge + " of " + soup.describe_triangle(edges[i][2]));
-    else if(j - i == 2)
-      manifold_edges.push_back({edges[i][0], edges[i][1], edges[i][2], edges[i + 1][2]});
+      "edge " + describe_point(soup.points[use->low]) + " - " + describe_point(soup.points[use->high]);
+    if(end - use == 1)
+      result.boundary_edges.push_back(edge + " of " + soup.describe_triangle(use->face));
+    else if(end - use == 2)
+      result.manifold_edges.push_back({use[0].low, use[0].high, use[0].face, use[1].face});
     else {
       std::string s = edge + " shared by";
-      for(std::size_t k = i; k < j && k < i + 4; ++k)
-        s += " " + soup.describe_triangle(edges[k][2]);
-      non_manifold.push_back(s + (j - i > 4 ? " ..." : ""));
+      for(const auto* u = use; u < end && u < use + 4; ++u)
+        s += " " + soup.describe_triangle(u->face);
+      non_manifold.push_back(s + (end - use > 4 ? " ..." : ""));
     }
-    i = j;
-  }
+  });
   if(!non_manifold.empty())
-    throw Input_error(source + ": non-manifold input: " +
+    throw Input_error(soup.source + ": non-manifold input: " +
                       list_and_count(non_manifold, "edges shared by more than two triangles"));
-  boundary_edges = std::move(boundary);
   return result;
 }
 
 /// Refuses a vertex whose triangles form more than one fan.
 template <class Point_3>
-void refuse_non_manifold_vertices(const Tagged_triangle_soup<Point_3>& soup,
-                                  const std::vector<std::array<std::size_t, 4>>& manifold_edges)
+void refuse_non_manifold_vertices(const Tagged_triangle_soup<Point_3>& soup, const Soup_edge_uses<std::size_t>& uses)
 {
-  const std::string& source = soup.source;
-  const std::size_t n = soup.points.size();
-  std::vector<std::size_t> first(n + 1, 0);
-  for(const auto& t : soup.triangles)
-    for(std::size_t v : t)
-      ++first[v + 1];
-  for(std::size_t v = 0; v < n; ++v)
-    first[v + 1] += first[v];
-  std::vector<std::size_t> incident(first[n]), fill(first.begin(), first.end() - 1);
-  for(std::size_t t = 0; t < soup.triangles.size(); ++t)
-    for(std::size_t v : soup.triangles[t])
-      incident[fill[v]++] = t;
-  std::vector<std::size_t> parent(incident.size());
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto local = [&](std::size_t v, std::size_t t) {
-    for(std::size_t k = first[v]; k < first[v + 1]; ++k)
-      if(incident[k] == t)
-        return k;
-    return first[v];
-  };
-  for(const auto& e : manifold_edges)
-    for(int end = 0; end < 2; ++end) {
-      const std::size_t v = e[end];
-      const std::size_t a = find_root(parent, local(v, e[2])), b = find_root(parent, local(v, e[3]));
-      parent[a] = b;
-    }
   std::vector<std::string> faults;
-  for(std::size_t v = 0; v < n; ++v) {
-    std::size_t fans = 0;
-    for(std::size_t k = first[v]; k < first[v + 1]; ++k)
-      fans += find_root(parent, k) == k ? 1 : 0;
-    if(fans > 1)
-      faults.push_back("vertex " + describe_point(soup.points[v]) + " joins " + std::to_string(fans) +
-                       " separate fans of triangles, one of them " + soup.describe_triangle(incident[first[v]]));
-  }
+  for(const Pinched_vertex& p : pinched_vertices(soup.triangles, uses))
+    faults.push_back("vertex " + describe_point(soup.points[p.vertex]) + " joins " + std::to_string(p.fans) +
+                     " separate fans of triangles, one of them " + soup.describe_triangle(p.triangle));
   if(!faults.empty())
-    throw Input_error(source + ": non-manifold input: " + list_and_count(faults, "non-manifold vertices"));
+    throw Input_error(soup.source + ": non-manifold input: " + list_and_count(faults, "non-manifold vertices"));
 }
 
 /// Which triangles to flip (1) for a consistent orientation, each connected
@@ -415,7 +359,7 @@ Tagged_surface_mesh<K> make_validated_tagged_surface(Tagged_triangle_soup<typena
   const Soup_edges soup_edges_found = classify_soup_edges(soup);
   const std::vector<std::array<std::size_t, 4>>& manifold_edges = soup_edges_found.manifold_edges;
   const std::vector<std::string>& boundary_edges = soup_edges_found.boundary_edges;
-  refuse_non_manifold_vertices(soup, manifold_edges);
+  refuse_non_manifold_vertices(soup, soup_edges_found.uses);
   // Consistent orientation: neighbours across an edge run along it in opposite directions.
   std::vector<int> flip = consistent_flips(soup, manifold_edges);
   // Refused after orientability: a twisted strip is first of all non-orientable.

@@ -4,11 +4,13 @@
 //
 // The boundary faces form a closed, tagged surface: every boundary edge is
 // used by exactly two boundary faces, and every face names an existing patch.
-// Edges are sorted by their end points, so the check is O(n log n).
+// Edges are sorted by their end points (Geometry/Soup_topology.h), so the
+// check is O(n log n).
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_BOUNDARY_CLOSURE_H
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_BOUNDARY_CLOSURE_H
 
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Soup_topology.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Defect_collector.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
@@ -54,56 +56,41 @@ template <class Mesh>
 void check_boundary_closure(const Mesh& mesh, const Element_status& status, Defect_collector& defects,
                             std::vector<std::string>& warnings)
 {
-  struct Edge_use
-  {
-    Vertex_index low, high;
-    std::uint32_t face;      // boundary face index
-    std::uint8_t size;       // 3 or 4: which boundary face list
-    std::uint8_t ascending;  // the face runs from low to high
-    bool operator<(const Edge_use& o) const
-    {
-      return std::tie(low, high, size, face) < std::tie(o.low, o.high, o.size, o.face);
-    }
+  // One face key for both lists: triangles first, then quadrilaterals.
+  const std::size_t number_of_triangles = mesh.boundary_triangles().size();
+  const auto size_of = [&](std::size_t key) { return key < number_of_triangles ? 3 : 4; };
+  const auto index_of = [&](std::size_t key) {
+    return key < number_of_triangles ? key : key - number_of_triangles;
   };
-  std::vector<Edge_use> uses;
-  uses.reserve(3 * mesh.boundary_triangles().size() + 4 * mesh.boundary_quadrilaterals().size());
-  auto collect = [&](const auto& faces, int n) {
-    for(std::size_t i = 0; i < faces.size(); ++i) {
-      if(!status.boundary_ok(n, i))
-        continue;
-      for(int k = 0; k < n; ++k) {
-        const Vertex_index a = faces[i].vertices[k], b = faces[i].vertices[(k + 1) % n];
-        uses.push_back(Edge_use{(std::min)(a, b), (std::max)(a, b), std::uint32_t(i), std::uint8_t(n),
-                                std::uint8_t(a < b)});
-      }
-    }
+  Soup_edge_uses<Vertex_index> edges;
+  edges.reserve(3 * number_of_triangles + 4 * mesh.boundary_quadrilaterals().size());
+  auto collect = [&](const auto& faces, int n, std::size_t first_key) {
+    for(std::size_t i = 0; i < faces.size(); ++i)
+      if(status.boundary_ok(n, i))
+        edges.add(faces[i].vertices, first_key + i);
   };
-  collect(mesh.boundary_triangles(), 3);
-  collect(mesh.boundary_quadrilaterals(), 4);
-  std::sort(uses.begin(), uses.end());
+  collect(mesh.boundary_triangles(), 3, 0);
+  collect(mesh.boundary_quadrilaterals(), 4, number_of_triangles);
+  edges.sort();
 
   std::size_t number_inconsistent = 0;
   std::string first_inconsistent;
-  for(std::size_t begin = 0, end = 0; begin < uses.size(); begin = end) {
-    end = begin + 1;
-    while(end < uses.size() && uses[end].low == uses[begin].low && uses[end].high == uses[begin].high)
-      ++end;
-    const std::size_t count = end - begin;
+  edges.for_each_edge([&](const auto* use, const auto* end) {
+    const std::size_t count = std::size_t(end - use);
+    const auto face = [&](std::size_t k) { return describe_boundary_face(mesh, size_of(use[k].face), index_of(use[k].face)); };
     if(count == 2) {
-      if(uses[begin].ascending == uses[begin + 1].ascending && number_inconsistent++ == 0)
-        first_inconsistent = "edge " + std::to_string(uses[begin].low) + "-" + std::to_string(uses[begin].high) +
-                             " of " + describe_boundary_face(mesh, uses[begin].size, uses[begin].face) + " and " +
-                             describe_boundary_face(mesh, uses[begin + 1].size, uses[begin + 1].face);
-      continue;
+      if(use[0].forward == use[1].forward && number_inconsistent++ == 0)
+        first_inconsistent =
+          "edge " + std::to_string(use->low) + "-" + std::to_string(use->high) + " of " + face(0) + " and " + face(1);
+      return;
     }
     defects.add(Defect_kind::open_boundary, [&] {
       std::ostringstream out;
-      out << "boundary edge " << uses[begin].low << "-" << uses[begin].high << " is used by " << count
-          << (count == 1 ? " boundary face: " : " boundary faces, e.g. ")
-          << describe_boundary_face(mesh, uses[begin].size, uses[begin].face) << " (expected 2)";
+      out << "boundary edge " << use->low << "-" << use->high << " is used by " << count
+          << (count == 1 ? " boundary face: " : " boundary faces, e.g. ") << face(0) << " (expected 2)";
       return out.str();
     });
-  }
+  });
   if(number_inconsistent > 0)
     warnings.push_back(std::to_string(number_inconsistent) +
                        " boundary edges are used twice in the same direction (inconsistent orientation), e.g. " +

@@ -4,7 +4,7 @@
 //
 // The boundary surface must not intersect itself. Boundary faces that share
 // vertices touch there legally; anything more is a crossing (see
-// Triangle_crossing.h). Candidate pairs come from box_self_intersection_d.
+// Geometry/Simplex_contact.h). Candidate pairs come from box_self_intersection_d.
 //
 // A quadrilateral is tested as its two triangles cut along the fixed diagonal
 // 0-2. The two halves share that diagonal, so they are tested against each
@@ -20,7 +20,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Defect_collector.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
-#include <CGAL/Semistructured_mesh_3/internal/Geometry/Triangle_crossing.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
 
 #include <algorithm>
 #include <array>
@@ -37,6 +37,7 @@ void check_boundary_self_intersection(const Mesh& mesh, const Element_status& st
 {
   using GT = typename Mesh::Geom_traits;
   using Point = typename GT::Point_3;
+  using Contact = Simplex_contact<GT>;
   const GT gt;
 
   const std::vector<Boundary_face_part> parts = boundary_face_parts(mesh, status, gt);
@@ -59,7 +60,7 @@ void check_boundary_self_intersection(const Mesh& mesh, const Element_status& st
       {mesh.point(pa.vertices[0]), mesh.point(pa.vertices[1]), mesh.point(pa.vertices[2])}};
     const std::array<Point, 3> points_b{
       {mesh.point(pb.vertices[0]), mesh.point(pb.vertices[1]), mesh.point(pb.vertices[2])}};
-    if(!do_triangles_cross<GT>(pa.vertices, points_a, pb.vertices, points_b, gt))
+    if(Contact::meet_properly(Contact::simplex(pa.vertices, points_a), Contact::simplex(pb.vertices, points_b)))
       return;
     auto first = std::make_pair(int(pa.size), pa.face), second = std::make_pair(int(pb.size), pb.face);
     if(second < first)

@@ -27,7 +27,6 @@ namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 
-constexpr double degrees_per_radian = 57.295779513082320876798154814105;
 
 /// The edges of a cell of `N` vertices, and the pairs of faces that meet at each.
 template <int N>
@@ -117,7 +116,7 @@ private:
         const Vector_3d& nf = faces[edges.faces[e][0]].area;
         const Vector_3d& ng = faces[edges.faces[e][1]].area;
         // The inner angle at the edge is 180 degrees minus the angle between the outward normals.
-        const double angle = 180.0 - degrees_per_radian * std::atan2(nf.cross(ng).length(), nf.dot(ng));
+        const double angle = 180.0 - approximate_angle(nf, ng);
         quality.dihedral_angle.add(angle);
         if(N == 4) {
           const std::size_t bin =

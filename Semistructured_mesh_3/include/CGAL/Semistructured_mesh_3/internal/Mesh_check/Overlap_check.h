@@ -20,10 +20,11 @@
 //    along the face normals of both elements, for elements sharing no vertex;
 //  - for a face and a cell sharing vertices: the face's plane, with the cell
 //    on one closed side; then the cell meets that plane only in its vertices
-//    on it, which the triangle-crossing predicate compares with the face;
+//    on it, which the legal-contact predicate (Simplex_contact.h) compares
+//    with the face;
 //  - otherwise exact predicates on the tetrahedra of the cell's positive
-//    split: CGAL's do_intersect for two cells, the triangle-crossing
-//    predicate with legal contacts for a face against a cell.
+//    split: CGAL's do_intersect for two cells, the legal-contact predicate
+//    for a face against each tetrahedron.
 // Inverted cells, and cells that cannot be read, are already defects and are
 // left out.
 
@@ -42,7 +43,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Face_conformity.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Finite_volume_geometry.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
-#include <CGAL/Semistructured_mesh_3/internal/Geometry/Triangle_crossing.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
 
 #include <algorithm>
 #include <array>
@@ -61,6 +62,7 @@ class Overlap_checker
   using GT = typename Mesh::Geom_traits;
   using Point = typename GT::Point_3;
   using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
+  using Contact = Simplex_contact<GT>;
 
 public:
   Overlap_checker(const Mesh& mesh, const Element_status& status, const Cell_validity_table& validity,
@@ -359,7 +361,7 @@ private:
     if(number_on_plane == 2) {
       const std::array<Vertex_index, 2> s{{c[on_plane[0]], c[on_plane[1]]}};
       const std::array<Point, 2> sp{{mesh_.point(s[0]), mesh_.point(s[1])}};
-      return does_segment_cross_triangle<GT>(s, sp, f, face_points, gt_) ? 1 : 0;
+      return Contact::meet_properly(Contact::simplex(s, sp), Contact::simplex(f, face_points)) ? 0 : 1;
     }
     // Three or four vertices on the plane: a face of the cell lies in it. Its
     // hull is covered by the triangles on every three of its vertices.
@@ -372,39 +374,23 @@ private:
           const std::array<Point, 3> tp{{mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2])}};
           if(gt_.collinear_3_object()(tp[0], tp[1], tp[2]))
             continue;
-          if(do_triangles_cross<GT>(f, face_points, t, tp, gt_))
+          if(!Contact::meet_properly(Contact::simplex(f, face_points), Contact::simplex(t, tp)))
             return 1;
         }
     return 0;
   }
 
-  // The triangle meets a tetrahedron beyond their shared simplex iff it crosses
-  // one of the tetrahedron's faces so, or one of its vertices lies inside it.
+  // The triangle meets the cell beyond their shared simplex iff it so meets
+  // one of the tetrahedra of the cell's positive split.
   bool face_meets_split_tetrahedra(const std::array<Vertex_index, 3>& f, const std::array<Point, 3>& face_points,
                                    std::size_t cell_id, const Cell_vertices& c)
   {
-    const auto orientation = gt_.orientation_3_object();
     tetrahedra_of(cell_id, c, tetrahedra_a_);
+    const typename Contact::Simplex face = Contact::simplex(f, face_points);
     for(const auto& t : tetrahedra_a_) {
-      for(int k = 0; k < 4; ++k) {
-        const int* face = Cell_faces<4>::face[k];
-        const std::array<Vertex_index, 3> tv{{t[face[0]], t[face[1]], t[face[2]]}};
-        const std::array<Point, 3> tp{{mesh_.point(tv[0]), mesh_.point(tv[1]), mesh_.point(tv[2])}};
-        if(do_triangles_cross<GT>(f, face_points, tv, tp, gt_))
-          return true;
-      }
-      for(int v = 0; v < 3; ++v) {
-        if(f[v] == t[0] || f[v] == t[1] || f[v] == t[2] || f[v] == t[3])
-          continue;
-        bool inside = true;
-        for(int k = 0; k < 4 && inside; ++k) {
-          const int* face = Cell_faces<4>::face[k];
-          inside = orientation(mesh_.point(t[face[0]]), mesh_.point(t[face[1]]), mesh_.point(t[face[2]]),
-                               face_points[v]) == NEGATIVE;
-        }
-        if(inside)
-          return true;
-      }
+      const std::array<Point, 4> tp{{mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2]), mesh_.point(t[3])}};
+      if(!Contact::meet_properly(Contact::simplex(t, tp), face))
+        return true;
     }
     return false;
   }

@@ -23,6 +23,7 @@
 #include <CGAL/Semistructured_mesh_3/Patch_retriangulation_report.h>
 #include <CGAL/Semistructured_mesh_3/internal/Patch_retriangulation/Region_chart.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/describe_point.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/mark_nesting_levels.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -63,19 +64,10 @@ template <class K>
 double smallest_angle_degrees(const typename K::Point_3& a, const typename K::Point_3& b,
                               const typename K::Point_3& c)
 {
-  const std::array<typename K::Point_3, 3> p{{a, b, c}};
-  double smallest = 180;
-  for(int i = 0; i < 3; ++i) {
-    const auto u = p[std::size_t((i + 1) % 3)] - p[std::size_t(i)];
-    const auto v = p[std::size_t((i + 2) % 3)] - p[std::size_t(i)];
-    const double nu = std::sqrt(CGAL::to_double(u.squared_length())),
-                 nv = std::sqrt(CGAL::to_double(v.squared_length()));
-    if(nu == 0 || nv == 0)
-      return 0;
-    const double c_angle = (std::max)(-1.0, (std::min)(1.0, CGAL::to_double(u * v) / (nu * nv)));
-    smallest = (std::min)(smallest, std::acos(c_angle) * 180 / CGAL_PI);
-  }
-  return smallest;
+  if(a == b || b == c || c == a)
+    return 0;
+  return CGAL::to_double((std::min)({CGAL::approximate_angle(b, a, c), CGAL::approximate_angle(c, b, a),
+                                     CGAL::approximate_angle(a, c, b)}));
 }
 
 // Thrown inside one attempt when the region is too small for the strip (the
@@ -455,13 +447,50 @@ private:
     out.reports.push_back(report);
   }
 
+  // The boundaries of a region and of the layer strip in it.
+  struct Region_boundary
+  {
+    std::set<Edge_key> region, strip; // directed edges, both oriented out of the domain
+    std::set<Vertex_index> strip_vertices;
+  };
+
+  // The boundary chain of what is left of a region once the strip is cut out
+  // of it, in the chart.
+  struct Boundary_chain
+  {
+    std::vector<Edge_key> constraints;
+    std::map<Vertex_index, Point_2> flat_of;
+  };
+
+  using Chart = Region_chart<K, Mesh>;
+
+  // Re-triangulates the region of patch `p` on sheet `sheet` minus the layer
+  // strip standing on it: the boundary chain (step 1), a chart (2), the inner
+  // points kept (3), a constrained Delaunay triangulation smoothed (4), and
+  // its triangles put back on the surface (5).
   Piece_triangulation triangulate_region(Patch_id p, std::size_t sheet, const std::vector<face_descriptor>& region,
                                          const std::vector<std::vector<Vertex_index>>& strip)
   {
-    const Mesh& mesh = surface_.mesh();
     Piece_triangulation report;
+    const Region_boundary boundary = boundaries_of(region, strip, report);
+    Boundary_chain chain{constraints_of(p, sheet, region, boundary), {}};
+    const Chart chart = chart_of(region, strip);
+    report.chart = chart.kind();
+    for(const Edge_key& c : chain.constraints)
+      for(Vertex_index v : {c.first, c.second})
+        chain.flat_of.emplace(v, chart_point(chart, v));
+    CDT cdt;
+    triangulate_and_smooth(cdt, chain, inner_points(region, chart, chain, boundary.strip_vertices));
+    lift_triangles(p, sheet, chart, cdt, report);
+    return report;
+  }
 
-    // directed boundary edges of the region and of the strip (both oriented out of the domain)
+  // Step 1: the directed boundary edges of the region and of the strip; the
+  // strip must stand on the region's boundary.
+  Region_boundary boundaries_of(const std::vector<face_descriptor>& region,
+                                const std::vector<std::vector<Vertex_index>>& strip, Piece_triangulation& report)
+  {
+    const Mesh& mesh = surface_.mesh();
     std::set<Edge_key> region_edges, strip_edges;
     for(face_descriptor f : region) {
       std::array<Vertex_index, 3> t;
@@ -485,28 +514,36 @@ private:
           boundary.insert(e);
       return boundary;
     };
-    const std::set<Edge_key> region_boundary = boundary_of(region_edges), strip_boundary = boundary_of(strip_edges);
-    std::set<Vertex_index> strip_vertices;
+    Region_boundary b{boundary_of(region_edges), boundary_of(strip_edges), {}};
     for(const auto& face : strip)
-      strip_vertices.insert(face.begin(), face.end());
+      b.strip_vertices.insert(face.begin(), face.end());
     // the strip must lie in the region: its wall edges are region boundary edges
     std::size_t wall_edges = 0;
-    for(const Edge_key& e : strip_boundary)
-      wall_edges += region_boundary.count(e);
+    for(const Edge_key& e : b.strip)
+      wall_edges += b.region.count(e);
     if(wall_edges == 0)
       throw Region_too_small{"the strip does not stand on the region's boundary"};
+    return b;
+  }
 
+  // Step 1, continued: the constraint edges, a set of closed loops. The
+  // strip's edges that are not on the wall, reversed; the region's boundary
+  // edges off the strip, lifted to the top of a column that runs along a
+  // B-rep edge on the strip's side.
+  std::vector<Edge_key> constraints_of(Patch_id p, std::size_t sheet, const std::vector<face_descriptor>& region,
+                                       const Region_boundary& boundary)
+  {
     // the top of each column on the patch: the highest layer of the node among the strip's vertices
     std::map<std::size_t, int> column_top;
-    for(Vertex_index v : strip_vertices)
+    for(Vertex_index v : boundary.strip_vertices)
       if(is_stack_vertex(v)) {
         int& top = column_top[node_of(v)];
         top = (std::max)(top, layer_of(v));
       }
     std::set<std::size_t> column_ends; // nodes whose column is a side of the strip (it runs along a B-rep edge)
     std::vector<Edge_key> constraints;
-    for(const Edge_key& e : strip_boundary) {
-      if(region_boundary.count(e))
+    for(const Edge_key& e : boundary.strip) {
+      if(boundary.region.count(e))
         continue; // on the wall: the strip and the region share it
       if(is_stack_vertex(e.first) && is_stack_vertex(e.second) && node_of(e.first) == node_of(e.second)) {
         column_ends.insert(node_of(e.first));
@@ -519,8 +556,8 @@ private:
         return stack_vertex(node_of(v), column_top[node_of(v)]);
       return v;
     };
-    for(const Edge_key& e : region_boundary) {
-      if(strip_boundary.count(e))
+    for(const Edge_key& e : boundary.region) {
+      if(boundary.strip.count(e))
         continue;
       const Edge_key c{lifted(e.first), lifted(e.second)};
       if(c.first == c.second)
@@ -528,7 +565,6 @@ private:
       constraints.push_back(c);
     }
     skip_vertices_covered_by_columns(p, sheet, region, column_ends, column_top, constraints);
-    // the boundary is a set of closed loops
     std::map<Vertex_index, int> balance;
     for(const Edge_key& c : constraints) {
       ++balance[c.first];
@@ -537,10 +573,15 @@ private:
     for(const auto& b : balance)
       if(b.second != 0)
         throw Region_too_small{"the boundary of the region minus the strip is not a set of closed loops"};
+    return constraints;
+  }
 
-    // the chart: the region's plane where it is nearly flat, else its conformal
-    // parameterisation; counterclockwise in it is out of the domain in 3D
-    using Chart = Region_chart<K, Mesh>;
+  // Step 2: the chart, the region's plane where it is nearly flat, else its
+  // conformal parameterisation; counterclockwise in it is out of the domain
+  // in 3D, and every layer side face on the region must stay so.
+  Chart chart_of(const std::vector<face_descriptor>& region, const std::vector<std::vector<Vertex_index>>& strip) const
+  {
+    const Mesh& mesh = surface_.mesh();
     const auto strip_fits = [&](const Chart& chart) {
       for(const auto& face : strip)
         for(std::size_t i = 1; i + 1 < face.size(); ++i)
@@ -558,25 +599,30 @@ private:
       if(!strip_fits(*chart))
         throw Region_too_small{"a layer side face flips in the region's chart"};
     }
-    report.chart = chart->kind();
-    // the chart point of a vertex of the boundary: a parameterised chart knows the region's own vertices
-    const auto chart_point = [&](Vertex_index v) {
-      if(chart->kind() == Chart_kind::plane)
-        return (*chart)(position(v));
-      if(v >= first_provisional)
-        return (*chart)(mesh, vertex_descriptor(v - first_provisional));
-      if(is_stack_vertex(v) && layer_of(v) == 0)
-        return (*chart)(mesh, vertex_descriptor(typename Mesh::size_type(stack_.surface_vertex_of_node[node_of(v)])));
-      return (*chart)(position(v));
-    };
-    std::map<Vertex_index, Point_2> flat_of;
-    for(const Edge_key& c : constraints)
-      for(Vertex_index v : {c.first, c.second})
-        flat_of.emplace(v, chart_point(v));
+    return *chart;
+  }
 
-    // the inner points kept: original vertices strictly inside (region minus strip), not too close to the chain
+  // The chart point of a vertex of the boundary: a parameterised chart knows the region's own vertices.
+  Point_2 chart_point(const Chart& chart, Vertex_index v) const
+  {
+    const Mesh& mesh = surface_.mesh();
+    if(chart.kind() == Chart_kind::plane)
+      return chart(position(v));
+    if(v >= first_provisional)
+      return chart(mesh, vertex_descriptor(v - first_provisional));
+    if(is_stack_vertex(v) && layer_of(v) == 0)
+      return chart(mesh, vertex_descriptor(typename Mesh::size_type(stack_.surface_vertex_of_node[node_of(v)])));
+    return chart(position(v));
+  }
+
+  // Step 3: the inner points kept, the original vertices strictly inside
+  // (region minus strip) and not too close to the chain.
+  std::vector<Point_2> inner_points(const std::vector<face_descriptor>& region, const Chart& chart,
+                                    const Boundary_chain& chain, const std::set<Vertex_index>& strip_vertices)
+  {
+    const Mesh& mesh = surface_.mesh();
     CDT boundary_only;
-    insert_constraints(boundary_only, constraints, flat_of);
+    insert_constraints(boundary_only, chain.constraints, chain.flat_of);
     std::vector<Point_2> inner;
     std::set<Vertex_index> seen;
     for(face_descriptor f : region)
@@ -584,7 +630,7 @@ private:
         const Vertex_index h = provisional(v);
         if(h < first_provisional || !seen.insert(h).second)
           continue; // a node, or a vertex of the boundary
-        const Point_2 q = (*chart)(mesh, v);
+        const Point_2 q = chart(mesh, v);
         typename CDT::Locate_type type;
         int li;
         const auto located = boundary_only.locate(q, type, li);
@@ -598,22 +644,27 @@ private:
           ++count;
         }
         spacing /= double(count);
-        if(distance_to_chain(q, constraints, flat_of, strip_vertices) < 0.5 * spacing)
+        if(distance_to_chain(q, chain.constraints, chain.flat_of, strip_vertices) < 0.5 * spacing)
           continue;
         inner.push_back(q);
       }
+    return inner;
+  }
 
-    // Delaunay triangulation of the domain, then a few passes of smoothing of its inner points
-    CDT cdt;
+  // Step 4: the constrained Delaunay triangulation of the chain and the
+  // inner points, then three passes of smoothing of the inner points, each
+  // move kept only if every triangle around stays counterclockwise (exact).
+  void triangulate_and_smooth(CDT& cdt, const Boundary_chain& chain, std::vector<Point_2> inner) const
+  {
     for(int pass = 0;; ++pass) {
       cdt.clear();
-      insert_constraints(cdt, constraints, flat_of);
+      insert_constraints(cdt, chain.constraints, chain.flat_of);
       for(const Point_2& q : inner) {
         const auto v = cdt.insert(q);
         v->info() = free_vertex;
       }
-      if(cdt.number_of_vertices() != flat_of.size() + inner.size() ||
-         number_of_constrained_edges(cdt) != constraints.size())
+      if(cdt.number_of_vertices() != chain.flat_of.size() + inner.size() ||
+         number_of_constrained_edges(cdt) != chain.constraints.size())
         throw Region_too_small{"an inner point falls on the boundary"};
       mark_domain(cdt);
       if(pass == 3)
@@ -631,7 +682,6 @@ private:
           ++count;
         } while(++c != done);
         const Point_2 target(x / double(count), y / double(count));
-        // keep the move only if every triangle around stays counterclockwise (exact)
         bool valid = true;
         auto f = cdt.incident_faces(v), first = f;
         do {
@@ -644,8 +694,14 @@ private:
         inner.push_back(v->point());
       }
     }
+  }
 
-    // the triangles, inner points lifted back onto the reference surface (of the piece's sheet)
+  // Step 5: the triangles inside, inner points lifted back onto the
+  // reference surface (of the piece's sheet); each must still face out of
+  // the domain after the lift.
+  void lift_triangles(Patch_id p, std::size_t sheet, const Chart& chart, const CDT& cdt,
+                      Piece_triangulation& report)
+  {
     std::map<typename CDT::Vertex_handle, std::int64_t> new_vertex;
     const auto vertex_of = [&](typename CDT::Vertex_handle v) -> std::int64_t {
       if(v->info() != free_vertex) // a vertex of the boundary
@@ -653,9 +709,9 @@ private:
       auto found = new_vertex.find(v);
       if(found != new_vertex.end())
         return found->second;
-      const Point_3 on_chart = chart->point(v->point());
-      report.new_points.push_back(chart->kind() == Chart_kind::plane ? lift(p, sheet, on_chart, chart->normal())
-                                                                     : brep_.closest_point_on_sheet(sheet, on_chart));
+      const Point_3 on_chart = chart.point(v->point());
+      report.new_points.push_back(chart.kind() == Chart_kind::plane ? lift(p, sheet, on_chart, chart.normal())
+                                                                    : brep_.closest_point_on_sheet(sheet, on_chart));
       const std::int64_t id = -std::int64_t(report.new_points.size());
       new_vertex.emplace(v, id);
       return id;
@@ -677,7 +733,6 @@ private:
       report.min_angle_after = (std::min)(report.min_angle_after, smallest_angle_degrees<K>(a, b, c));
       report.triangles.push_back(t);
     }
-    return report;
   }
 
   // A column sliding along a B-rep edge passes the vertices of the patch's
@@ -840,38 +895,7 @@ private:
   // nesting level of each face: 0 outside, +1 across each constraint
   static void mark_domain(CDT& cdt)
   {
-    for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
-      f->info().nesting = -1;
-    std::list<typename CDT::Edge> border;
-    const auto flood = [&](typename CDT::Face_handle start, int level) {
-      if(start->info().nesting != -1)
-        return;
-      std::list<typename CDT::Face_handle> queue{start};
-      while(!queue.empty()) {
-        auto f = queue.front();
-        queue.pop_front();
-        if(f->info().nesting != -1)
-          continue;
-        f->info().nesting = level;
-        for(int i = 0; i < 3; ++i) {
-          auto g = f->neighbor(i);
-          if(g->info().nesting != -1)
-            continue;
-          if(f->is_constrained(i))
-            border.push_back(typename CDT::Edge(f, i));
-          else
-            queue.push_back(g);
-        }
-      }
-    };
-    flood(cdt.infinite_face(), 0);
-    while(!border.empty()) {
-      const auto e = border.front();
-      border.pop_front();
-      const auto g = e.first->neighbor(e.second);
-      if(g->info().nesting == -1)
-        flood(g, e.first->info().nesting + 1);
-    }
+    mark_nesting_levels(cdt, [](auto f) -> int& { return f->info().nesting; });
   }
 
   const Brep<K>& brep_;

@@ -11,11 +11,11 @@
 
 #include <CGAL/Hybrid_mesh_3.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Soup_topology.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/describe_point.h>
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,46 +33,27 @@ template <class GT, class Describe>
 void check_interior_front(const Hybrid_mesh_3<GT>& mesh, const std::vector<std::array<Vertex_index, 3>>& front,
                           const Describe& what)
 {
-  using Edge = std::pair<Vertex_index, Vertex_index>;
-  std::map<Edge, std::vector<std::size_t>> uses; // directed edge -> triangles
-  for(std::size_t t = 0; t < front.size(); ++t)
-    for(int i = 0; i < 3; ++i)
-      uses[{front[t][std::size_t(i)], front[t][std::size_t((i + 1) % 3)]}].push_back(t);
   const auto where = [&](Vertex_index a, Vertex_index b) {
     return "edge " + std::to_string(a) + "-" + std::to_string(b) + " from " + describe_point(mesh.point(a)) +
            " to " + describe_point(mesh.point(b));
   };
-  for(const auto& entry : uses) {
-    const Edge& e = entry.first;
-    const auto reverse = uses.find({e.second, e.first});
-    const std::size_t opposite = reverse == uses.end() ? 0 : reverse->second.size();
-    if(entry.second.size() != 1 || opposite != 1) {
-      std::string message = "the interior front is not closed and manifold at its " + where(e.first, e.second) +
-                            ": used " + std::to_string(entry.second.size()) + " time(s) in this direction (by the " +
-                            what(entry.second.front()) + ") and " + std::to_string(opposite) +
-                            " time(s) in the other";
-      throw Meshing_error(message);
-    }
-  }
-  // one fan per vertex: walk around each vertex through the triangles that share an edge
-  std::map<Vertex_index, std::vector<std::size_t>> around;
-  for(std::size_t t = 0; t < front.size(); ++t)
-    for(Vertex_index v : front[t])
-      around[v].push_back(t);
-  for(const auto& entry : around) {
-    const Vertex_index v = entry.first;
-    // next triangle around v: the one using, in the other direction, the edge (v, w) where w follows v
-    std::size_t visited = 0, t = entry.second.front();
-    do {
-      const auto& tri = front[t];
-      const std::size_t i = std::size_t(std::find(tri.begin(), tri.end(), v) - tri.begin());
-      const Vertex_index before = tri[(i + 2) % 3];
-      t = uses.at({v, before}).front();
-      ++visited;
-    } while(t != entry.second.front() && visited <= entry.second.size());
-    if(visited != entry.second.size())
-      throw Meshing_error("the interior front is pinched at vertex " + std::to_string(v) + " " +
-                          describe_point(mesh.point(v)) + ": its triangles form more than one fan");
+  const Soup_edge_uses<Vertex_index> edges(front);
+  edges.for_each_edge([&](const auto* use, const auto* end) {
+    if(end - use == 2 && use[0].forward != use[1].forward)
+      return;
+    // Named in the direction the first of its triangles runs along it.
+    const bool forward = use->forward;
+    const std::size_t along = std::size_t(std::count_if(use, end, [&](const auto& u) { return u.forward == forward; }));
+    const Vertex_index from = forward ? use->low : use->high, to = forward ? use->high : use->low;
+    throw Meshing_error("the interior front is not closed and manifold at its " + where(from, to) + ": used " +
+                        std::to_string(along) + " time(s) in this direction (by the " + what(use->face) + ") and " +
+                        std::to_string(std::size_t(end - use) - along) + " time(s) in the other");
+  });
+  const std::vector<Pinched_vertex> pinched = pinched_vertices(front, edges);
+  if(!pinched.empty()) {
+    const Vertex_index v = Vertex_index(pinched.front().vertex);
+    throw Meshing_error("the interior front is pinched at vertex " + std::to_string(v) + " " +
+                        describe_point(mesh.point(v)) + ": its triangles form more than one fan");
   }
 }
 

@@ -18,6 +18,7 @@
 #include <CGAL/Semistructured_mesh_3/fill_with_tetrahedra.h>
 #include <CGAL/Semistructured_mesh_3/inflate_layers.h>
 #include <CGAL/Semistructured_mesh_3/interior_front.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_stack/viscous_patch_flags.h>
 #include <CGAL/Semistructured_mesh_3/internal/Pipeline/check_boundary_patches.h>
 #include <CGAL/Semistructured_mesh_3/internal/named_parameters.h>
 #include <CGAL/Semistructured_mesh_3/internal/Sizing/sizing_parameters.h>
@@ -137,18 +138,11 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
   if(layers < 0 || layers > 1000)
     throw Input_error("make_semistructured_mesh_3: number_of_layers must lie in [0, 1000], not " +
                       std::to_string(layers));
-  for(const std::string& name : result.viscous_patches) {
-    bool found = false;
-    for(const auto& s : brep.surfaces())
-      found = found || s.name == name;
-    if(!found) {
-      std::string known;
-      for(const auto& s : brep.surfaces())
-        known += (known.empty() ? "" : ", ") + s.name;
-      throw Input_error("make_semistructured_mesh_3: viscous patch '" + name + "' is not a patch of the input (" +
-                        known + ")");
-    }
-  }
+  std::vector<std::string> patch_names;
+  for(const auto& s : brep.surfaces())
+    patch_names.push_back(s.name);
+  const std::vector<bool> is_viscous =
+    viscous_patch_flags(patch_names, result.viscous_patches, "make_semistructured_mesh_3"); // refuses unknown names
   const bool with_layers = !result.viscous_patches.empty() && layers > 0;
   if(with_layers) {
     // the layer options are checked before the surface is meshed, so a typo fails fast
@@ -185,11 +179,9 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
   {
     const Sizing_estimate estimate = estimate_sizing(brep, field);
     double viscous_area = 0, area = 0;
-    for(const auto& s : brep.surfaces()) {
-      area += s.area;
-      if(std::find(result.viscous_patches.begin(), result.viscous_patches.end(), s.name) !=
-         result.viscous_patches.end())
-        viscous_area += s.area;
+    for(std::size_t i = 0; i < brep.surfaces().size(); ++i) {
+      area += brep.surfaces()[i].area;
+      viscous_area += with_layers && is_viscous[i] ? brep.surfaces()[i].area : 0;
     }
     const double prisms = area > 0 ? result.number_of_layers * estimate.surface_triangles * viscous_area / area : 0;
     result.estimated_surface_triangles = estimate.surface_triangles;

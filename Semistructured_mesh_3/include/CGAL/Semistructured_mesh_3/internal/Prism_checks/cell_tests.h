@@ -80,14 +80,8 @@ bool is_valid_cell(const Layer_cell& cell, const std::vector<typename K::Point_3
   return valid;
 }
 
-inline double angle_between(const Vector_3d& a, const Vector_3d& b)
-{
-  const double na = std::sqrt(a.dot(a)), nb = std::sqrt(b.dot(b));
-  if(!(na > 0) || !(nb > 0))
-    return 180;
-  const double c = (std::max)(-1.0, (std::min)(1.0, a.dot(b) / (na * nb)));
-  return std::acos(c) * 180.0 / 3.14159265358979323846;
-}
+// The angle between two directions of a cell, the worst (180) where one is zero.
+inline double angle_between(const Vector_3d& a, const Vector_3d& b) { return approximate_angle(a, b, 180); }
 
 template <class K>
 Cell_measures measure_cell(const Layer_cell& cell, const std::vector<typename K::Point_3>& points)

@@ -94,15 +94,13 @@ struct Viscous_surface
   static vertex_descriptor vertex(std::size_t i) { return vertex_descriptor(typename Mesh::size_type(i)); }
   bool viscous(face_descriptor f) const { return is_viscous_patch[std::size_t(surface.patch(f))]; }
 
-  /// The inner angle of face `f` at its corner `target(h)` (h a halfedge of f).
+  /// The inner angle of face `f` at its corner `target(h)` (h a halfedge of f), in radians.
   double corner_angle(halfedge_descriptor h) const
   {
     const Mesh& m = mesh();
-    const Point_3& p = m.point(m.target(h));
-    const Vector_3 a = m.point(m.source(h)) - p, b = m.point(m.target(m.next(h))) - p;
-    const double la = std::sqrt(CGAL::to_double(a.squared_length())), lb = std::sqrt(CGAL::to_double(b.squared_length()));
-    const double c = CGAL::to_double(a * b) / (la * lb);
-    return std::acos((std::max)(-1.0, (std::min)(1.0, c)));
+    return CGAL::to_double(CGAL::approximate_angle(m.point(m.source(h)), m.point(m.target(h)),
+                                                   m.point(m.target(m.next(h))))) *
+           (CGAL_PI / 180);
   }
 
   /// The model normal, into the domain, of the surface of face `f` next to

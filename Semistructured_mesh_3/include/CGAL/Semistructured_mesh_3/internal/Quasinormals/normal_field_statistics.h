@@ -32,8 +32,7 @@ void measure_normal_field(const Viscous_surface<K>& vs, Quasinormal_field<K>& fi
     for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
       const auto& a = field.normals[std::size_t(mesh.source(h))];
       const auto& b = field.normals[std::size_t(mesh.target(h))];
-      const double c = (std::max)(-1.0, (std::min)(1.0, CGAL::to_double(a * b)));
-      field.max_neighbor_angle = (std::max)(field.max_neighbor_angle, std::acos(c) * 180 / CGAL_PI);
+      field.max_neighbor_angle = (std::max)(field.max_neighbor_angle, CGAL::to_double(CGAL::approximate_angle(a, b)));
     }
   }
   for(auto v : mesh.vertices()) {

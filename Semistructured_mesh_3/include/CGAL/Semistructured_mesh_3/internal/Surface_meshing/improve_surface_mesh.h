@@ -81,9 +81,7 @@ public:
 private:
   static double angle_at(const Point_3& p, const Point_3& q, const Point_3& r) // at p
   {
-    const Vector_3 a = q - p, b = r - p;
-    return std::atan2(std::sqrt(CGAL::to_double(CGAL::cross_product(a, b).squared_length())),
-                      CGAL::to_double(a * b)) * 180 / CGAL_PI;
+    return CGAL::to_double(CGAL::approximate_angle(q, p, r));
   }
   static double min_angle(const Point_3& p, const Point_3& q, const Point_3& r)
   {

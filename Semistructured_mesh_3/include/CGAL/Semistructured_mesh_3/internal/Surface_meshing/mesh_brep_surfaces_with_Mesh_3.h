@@ -35,20 +35,22 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 
-/// `seed_anyway`: the sheets (by index, may be empty) that get points of
-/// their own even if the initialisation gives them restricted facets.
+/// The steps of the Mesh_3 surface stage, one member function each:
+/// the domain (reference mesh with patch ids, B-rep edges as features),
+/// the lengths (per patch, per edge, per corner), the vertex budget, one
+/// refinement (seeding the sheets the initialisation misses), and the
+/// conversion of the restricted facets into a classified surface mesh.
 template <class K>
-Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
-                                                          const std::vector<double>& surface_lengths,
-                                                          const Surface_sizing& sizing,
-                                                          const std::vector<bool>& seed_anyway = {},
-                                                          const Point_sizes<typename K::Point_3>& point_sizes = {})
+class Mesh_3_surface_mesher
 {
   using Point_3 = typename K::Point_3;
   using Polyhedron = CGAL::Surface_mesh<Point_3>;
@@ -58,142 +60,207 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
   using Criteria = CGAL::Mesh_criteria_3<Tr>;
   using Index = typename Domain::Index;
   using face_descriptor = typename Polyhedron::Face_index;
+  using Helper = CGAL::Mesh_3::C3T3_helpers<C3t3, Domain>;
 
-  // The reference mesh with Mesh_3's patch ids (1-based: 0 means no patch there).
-  Polyhedron polyhedron;
-  const auto& reference = brep.reference_mesh();
-  for(auto v : reference.vertices())
-    polyhedron.add_vertex(reference.point(v));
-  const auto reference_patches = reference.template property_map<face_descriptor, Patch_id>("f:patch").first;
-  auto patch_ids = polyhedron.template add_property_map<face_descriptor, int>("f:patch_id", 0).first;
-  for(auto f : reference.faces()) {
-    std::vector<typename Polyhedron::Vertex_index> vs;
-    for(auto v : CGAL::vertices_around_face(reference.halfedge(f), reference))
-      vs.push_back(typename Polyhedron::Vertex_index(std::size_t(v)));
-    put(patch_ids, polyhedron.add_face(vs), int(get(reference_patches, f)) + 1);
+public:
+  Mesh_3_surface_mesher(const Brep<K>& brep, const std::vector<double>& surface_lengths, const Surface_sizing& sizing,
+                        const std::vector<bool>& seed_anyway, const Point_sizes<Point_3>& point_sizes)
+    : brep_(brep), surface_lengths_(surface_lengths), sizing_(sizing), seed_anyway_(seed_anyway),
+      point_sizes_(point_sizes), random_(0) // Mesh_3's initial points: a fixed seed makes the mesh reproducible
+  {
   }
-  std::vector<const Polyhedron*> polyhedra{&polyhedron};
-  CGAL::Random random(0); // Mesh_3's initial points: a fixed seed makes the mesh reproducible
-  Domain domain(polyhedra.begin(), polyhedra.end(), &random);
 
-  std::vector<std::vector<Point_3>> polylines;
-  std::vector<std::vector<int>> incidences;
-  for(const auto& e : brep.edges()) {
-    polylines.push_back(e.points);
-    std::vector<int> patches;
-    for(Patch_id s : e.surfaces)
-      if(s >= 0)
-        patches.push_back(int(s) + 1);
-    incidences.push_back(patches);
+  /// A run without Mesh_3's manifold refinement first; its facets are taken
+  /// if they form a closed manifold surface without crossings. Else the
+  /// manifold run follows.
+  Classified_surface_mesh<K> run()
+  {
+    make_domain();
+    make_lengths();
+    map_corners();
+    const std::size_t vertex_budget = estimated_vertex_budget();
+    // Mesh_3's manifold refinement updates, at every insertion, the status of
+    // the facets around the vertices involved (about half of the time on the
+    // gallery cases), and where sharp wedges meet at a corner (a trailing edge
+    // at a wing tip or at a pylon's foot) it does not converge: it inserts
+    // points until the budget. So the manifold run comes second, with a budget
+    // of twice the vertices of the first run: resolving a few non-manifold
+    // edges takes far fewer points.
+    std::size_t first_run_vertices = 0;
+    bool out_of_budget = false;
+    try {
+      Classified_surface_mesh<K> out = surface_of(refine(false, vertex_budget, first_run_vertices, out_of_budget));
+      if(!CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
+        return out;
+    } catch(const Meshing_error&) {
+      if(out_of_budget)
+        throw; // out of budget without the manifold refinement: with it too
+    }
+    const std::size_t budget = (std::min)(vertex_budget, 2 * first_run_vertices + 1000);
+    return surface_of(refine(true, budget, first_run_vertices, out_of_budget));
   }
-  std::vector<std::size_t> order(polylines.size());
-  for(std::size_t i = 0; i < order.size(); ++i)
-    order[i] = i;
-  std::vector<typename Domain::Curve_index> curve_of_edge;
-  domain.add_features_and_incidences(
-    order.begin(), order.end(), CGAL::make_property_map(polylines), CGAL::make_property_map(incidences),
-    std::back_inserter(curve_of_edge));
-  std::map<typename Domain::Curve_index, int> edge_of_curve;
-  for(std::size_t i = 0; i < curve_of_edge.size(); ++i)
-    edge_of_curve[curve_of_edge[i]] = int(i);
+
+private:
+  // The reference mesh with Mesh_3's patch ids (1-based: 0 means no patch
+  // there), and the B-rep edges as the feature polylines with their patches.
+  void make_domain()
+  {
+    const auto& reference = brep_.reference_mesh();
+    for(auto v : reference.vertices())
+      polyhedron_.add_vertex(reference.point(v));
+    const auto reference_patches = reference.template property_map<face_descriptor, Patch_id>("f:patch").first;
+    auto patch_ids = polyhedron_.template add_property_map<face_descriptor, int>("f:patch_id", 0).first;
+    for(auto f : reference.faces()) {
+      std::vector<typename Polyhedron::Vertex_index> vs;
+      for(auto v : CGAL::vertices_around_face(reference.halfedge(f), reference))
+        vs.push_back(typename Polyhedron::Vertex_index(std::size_t(v)));
+      put(patch_ids, polyhedron_.add_face(vs), int(get(reference_patches, f)) + 1);
+    }
+    std::vector<const Polyhedron*> polyhedra{&polyhedron_};
+    domain_ = std::make_unique<Domain>(polyhedra.begin(), polyhedra.end(), &random_);
+
+    std::vector<std::vector<Point_3>> polylines;
+    std::vector<std::vector<int>> incidences;
+    for(const auto& e : brep_.edges()) {
+      polylines.push_back(e.points);
+      std::vector<int> patches;
+      for(Patch_id s : e.surfaces)
+        if(s >= 0)
+          patches.push_back(int(s) + 1);
+      incidences.push_back(patches);
+    }
+    std::vector<std::size_t> order(polylines.size());
+    for(std::size_t i = 0; i < order.size(); ++i)
+      order[i] = i;
+    std::vector<typename Domain::Curve_index> curve_of_edge;
+    domain_->add_features_and_incidences(order.begin(), order.end(), CGAL::make_property_map(polylines),
+                                         CGAL::make_property_map(incidences), std::back_inserter(curve_of_edge));
+    for(std::size_t i = 0; i < curve_of_edge.size(); ++i)
+      edge_of_curve_[curve_of_edge[i]] = int(i);
+  }
 
   // Curvature is followed pointwise by Mesh_3's facet distance criterion, so
   // the surfaces keep their lengths without curvature bound, but each B-rep
   // edge is spaced for the curvature of its polyline and of the surfaces
   // along it (Mesh_3 5.5 has no distance criterion on edges).
-  Surface_sizing plain = sizing;
-  plain.curvature_tolerance = 0;
-  const std::vector<double> facet_lengths = surface_edge_lengths(brep, plain);
-  std::vector<double> edge_lengths(brep.number_of_edges());
-  for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
-    const double length = edge_target_length(brep, e, facet_lengths);
-    double kappa = brep.edge(e).max_curvature;
-    for(Patch_id s : brep.edge(e).surfaces)
-      if(s >= 0)
-        kappa = (std::max)(kappa, brep.surface(std::size_t(s)).max_curvature);
-    const double bound = curvature_edge_length(kappa, sizing.curvature_tolerance);
-    edge_lengths[e] = (std::min)(length, (std::max)(bound, sizing.smallest_curvature_fraction * length));
+  void make_lengths()
+  {
+    Surface_sizing plain = sizing_;
+    plain.curvature_tolerance = 0;
+    facet_lengths_ = surface_edge_lengths(brep_, plain);
+    edge_lengths_.assign(brep_.number_of_edges(), 0);
+    for(std::size_t e = 0; e < brep_.number_of_edges(); ++e) {
+      const double length = edge_target_length(brep_, e, facet_lengths_);
+      double kappa = brep_.edge(e).max_curvature;
+      for(Patch_id s : brep_.edge(e).surfaces)
+        if(s >= 0)
+          kappa = (std::max)(kappa, brep_.surface(std::size_t(s)).max_curvature);
+      const double bound = curvature_edge_length(kappa, sizing_.curvature_tolerance);
+      edge_lengths_[e] = (std::min)(length, (std::max)(bound, sizing_.smallest_curvature_fraction * length));
+    }
+    smallest_ = std::numeric_limits<double>::infinity();
+    for(double l : facet_lengths_)
+      smallest_ = (std::min)(smallest_, l);
   }
-  double smallest = std::numeric_limits<double>::infinity();
-  for(double l : facet_lengths)
-    smallest = (std::min)(smallest, l);
+
+  // Corners of Mesh_3 -> B-rep vertices (the same points: the polyline ends).
+  // Mesh_3 asks the edge size at its corners too (dimension 0), and spaces the
+  // protecting balls of a curve between the sizes at its two ends: a corner
+  // takes the finest length of the B-rep edges at it, not the finest of the
+  // model, or every edge between two corners would be spaced at the model's
+  // finest length.
+  void map_corners()
+  {
+    std::vector<std::pair<typename Domain::Corner_index, Point_3>> corners;
+    domain_->get_corners(std::back_inserter(corners));
+    for(const auto& [index, point] : corners)
+      for(std::size_t i = 0; i < brep_.number_of_vertices(); ++i)
+        if(brep_.vertex(i).point == point)
+          vertex_of_corner_[index] = int(i);
+    for(const auto& [index, point] : corners) {
+      double length = std::numeric_limits<double>::infinity();
+      const auto vertex = vertex_of_corner_.find(index);
+      if(vertex != vertex_of_corner_.end())
+        for(std::size_t e : brep_.vertex(std::size_t(vertex->second)).edges)
+          length = (std::min)(length, edge_lengths_[e]);
+      else // a corner Mesh_3 put on a loop
+        for(std::size_t e = 0; e < brep_.number_of_edges(); ++e) {
+          const auto& points = brep_.edge(e).points;
+          if(brep_.edge(e).closed && std::find(points.begin(), points.end(), point) != points.end())
+            length = (std::min)(length, edge_lengths_[e]);
+        }
+      if(length < std::numeric_limits<double>::infinity())
+        corner_length_[index] = length;
+    }
+  }
 
   // Mesh_3's facet size bounds the radius of the surface Delaunay balls: an
   // equilateral triangle of edge length h has circumradius h / sqrt(3).
   // A sizing field's parts that vary in space (gradings, regions, gaps: see
   // the user manual, "Sizing") lower these lengths pointwise.
-  const auto& field = point_sizes.size;
-  auto facet_size = [&](const Point_3& p, const int dimension, const Index& index) {
-    double length = smallest;
+  double facet_size(const Point_3& p, const int dimension, const Index& index) const
+  {
+    double length = smallest_;
     if(dimension == 2) {
-      const int patch = domain.surface_patch_index(index) - 1;
-      if(patch >= 0 && std::size_t(patch) < facet_lengths.size())
-        length = facet_lengths[std::size_t(patch)];
+      const int patch = domain_->surface_patch_index(index) - 1;
+      if(patch >= 0 && std::size_t(patch) < facet_lengths_.size())
+        length = facet_lengths_[std::size_t(patch)];
     }
-    if(field)
-      length = (std::min)(length, field(p));
+    if(point_sizes_.size)
+      length = (std::min)(length, point_sizes_.size(p));
     return length / std::sqrt(3.0);
-  };
-  // Corners of Mesh_3 -> B-rep vertices (the same points: the polyline ends).
-  std::vector<std::pair<typename Domain::Corner_index, Point_3>> corners;
-  domain.get_corners(std::back_inserter(corners));
-  std::map<typename Domain::Corner_index, int> vertex_of_corner;
-  for(const auto& [index, point] : corners)
-    for(std::size_t i = 0; i < brep.number_of_vertices(); ++i)
-      if(brep.vertex(i).point == point)
-        vertex_of_corner[index] = int(i);
-  // Mesh_3 asks the edge size at its corners too (dimension 0), and spaces the protecting balls of a curve
-  // between the sizes at its two ends: a corner takes the finest length of the B-rep edges at it, not the
-  // finest of the model, or every edge between two corners would be spaced at the model's finest length.
-  std::map<typename Domain::Corner_index, double> corner_length;
-  for(const auto& [index, point] : corners) {
-    double length = std::numeric_limits<double>::infinity();
-    const auto vertex = vertex_of_corner.find(index);
-    if(vertex != vertex_of_corner.end())
-      for(std::size_t e : brep.vertex(std::size_t(vertex->second)).edges)
-        length = (std::min)(length, edge_lengths[e]);
-    else // a corner Mesh_3 put on a loop
-      for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
-        const auto& points = brep.edge(e).points;
-        if(brep.edge(e).closed && std::find(points.begin(), points.end(), point) != points.end())
-          length = (std::min)(length, edge_lengths[e]);
-      }
-    if(length < std::numeric_limits<double>::infinity())
-      corner_length[index] = length;
   }
-  auto edge_size = [&](const Point_3& p, const int dimension, const Index& index) {
-    double length = smallest;
+
+  double edge_size(const Point_3& p, const int dimension, const Index& index) const
+  {
+    double length = smallest_;
     if(dimension == 1) {
-      const auto found = edge_of_curve.find(domain.curve_index(index));
-      if(found != edge_of_curve.end())
-        length = edge_lengths[std::size_t(found->second)];
+      const auto found = edge_of_curve_.find(domain_->curve_index(index));
+      if(found != edge_of_curve_.end())
+        length = edge_lengths_[std::size_t(found->second)];
     } else if(dimension == 0) {
-      const auto found = corner_length.find(domain.corner_index(index));
-      if(found != corner_length.end())
+      const auto found = corner_length_.find(domain_->corner_index(index));
+      if(found != corner_length_.end())
         length = found->second;
     }
-    if(field)
-      length = (std::min)(length, field(p));
+    if(point_sizes_.size)
+      length = (std::min)(length, point_sizes_.size(p));
     return length;
-  };
-  using Field = std::function<double(const Point_3&, const int, const Index&)>;
-  const Field facet_field = facet_size, edge_field = edge_size;
-  const double facet_angle = 25; // degrees: Mesh_3's bound for surface facets (30 at most)
-  const auto topology = CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH_WITH_ADJACENCY_CHECK;
+  }
+
   // Where the model is thinner than the sizes, Mesh_3's manifold refinement
   // can insert points without end. Its vertex budget, a generous multiple of
   // what the sizes ask for, stops it then (deterministically: no clock), and
   // the caller remeshes instead.
-  double expected_vertices = 0;
-  for(std::size_t s = 0; s < brep.number_of_surfaces(); ++s) {
-    const double l = (std::min)(facet_lengths[s], surface_lengths[s]);
-    expected_vertices += brep.surface(s).area / (std::sqrt(3.0) / 4 * l * l) / 2;
+  std::size_t estimated_vertex_budget() const
+  {
+    double expected_vertices = 0;
+    for(std::size_t s = 0; s < brep_.number_of_surfaces(); ++s) {
+      const double l = (std::min)(facet_lengths_[s], surface_lengths_[s]);
+      expected_vertices += brep_.surface(s).area / (std::sqrt(3.0) / 4 * l * l) / 2;
+    }
+    for(std::size_t e = 0; e < brep_.number_of_edges(); ++e)
+      expected_vertices += brep_.edge(e).length / edge_lengths_[e];
+    if(point_sizes_.size)
+      expected_vertices = (std::max)(expected_vertices, point_sizes_.expected_vertices);
+    return std::size_t(20 * expected_vertices) + 10000;
   }
-  for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
-    expected_vertices += brep.edge(e).length / edge_lengths[e];
-  if(field)
-    expected_vertices = (std::max)(expected_vertices, point_sizes.expected_vertices);
-  const std::size_t vertex_budget = std::size_t(20 * expected_vertices) + 10000;
+
+  // The B-rep edge nearest to `p` (a Mesh_3 corner that is no B-rep vertex lies on a loop).
+  int nearest_edge(const Point_3& p) const
+  {
+    int nearest = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t e = 0; e < brep_.number_of_edges(); ++e) {
+      const double d = CGAL::to_double(CGAL::squared_distance(brep_.closest_point_on_edge(e, p), p));
+      if(d < best) {
+        best = d;
+        nearest = int(e);
+      }
+    }
+    return nearest;
+  }
+
   // With features, Mesh_3 5.5 starts from the protecting balls of the
   // feature edges alone, and adds points on the surfaces only if these give
   // no restricted facet at all: a sheet with no B-rep edge on it (a sphere)
@@ -208,40 +275,28 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
   // mesh_surface() then runs Mesh_3 again with such sheets in `seed_anyway`.
   // See the user manual, "B-rep and surface meshing", section "Every sheet
   // is meshed".
-  // The B-rep edge nearest to `p` (a Mesh_3 corner that is no B-rep vertex lies on a loop).
-  const auto nearest_edge = [&](const Point_3& p) {
-    int nearest = -1;
-    double best = std::numeric_limits<double>::infinity();
-    for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
-      const double d = CGAL::to_double(CGAL::squared_distance(brep.closest_point_on_edge(e, p), p));
-      if(d < best) {
-        best = d;
-        nearest = int(e);
-      }
-    }
-    return nearest;
-  };
-  const auto seed_sheets_without_facets = [&](C3t3& c3t3, CGAL::Mesh_3::C3T3_helpers<C3t3, Domain>& helper) {
-    std::vector<bool> has_facet(brep.number_of_sheets(), false);
+  void seed_sheets_without_facets(C3t3& c3t3, Helper& helper) const
+  {
+    std::vector<bool> has_facet(brep_.number_of_sheets(), false);
     std::vector<typename Tr::Facet> facets;
     for(auto it = c3t3.facets_in_complex_begin(); it != c3t3.facets_in_complex_end(); ++it) {
       facets.push_back(*it);
       const int patch = int(c3t3.surface_patch_index(*it)) - 1;
-      if(patch >= 0 && std::size_t(patch) < brep.number_of_surfaces())
-        has_facet[brep.sheet_at(std::size_t(patch), it->first->get_facet_surface_center(it->second))] = true;
+      if(patch >= 0 && std::size_t(patch) < brep_.number_of_surfaces())
+        has_facet[brep_.sheet_at(std::size_t(patch), it->first->get_facet_surface_center(it->second))] = true;
     }
     bool seeded = false;
     const auto cwp = c3t3.triangulation().geom_traits().construct_weighted_point_3_object();
-    for(std::size_t k = 0; k < brep.number_of_sheets(); ++k) {
-      if(has_facet[k] && !(k < seed_anyway.size() && seed_anyway[k]))
+    for(std::size_t k = 0; k < brep_.number_of_sheets(); ++k) {
+      if(has_facet[k] && !(k < seed_anyway_.size() && seed_anyway_[k]))
         continue;
       if(!seeded) // the points inserted change cells: the restricted facets are found anew below
         for(const auto& f : facets)
           c3t3.remove_from_complex(f);
       seeded = true;
-      const Index index = domain.index_from_surface_patch_index(
-        typename Domain::Surface_patch_index(int(brep.surface_of_sheet(k)) + 1));
-      for(const Point_3& p : spread_points_on_sheet(brep, k, 8)) {
+      const Index index = domain_->index_from_surface_patch_index(
+        typename Domain::Surface_patch_index(int(brep_.surface_of_sheet(k)) + 1));
+      for(const Point_3& p : spread_points_on_sheet(brep_, k, 8)) {
         const auto v = c3t3.triangulation().insert(cwp(p));
         if(v != typename Tr::Vertex_handle()) { // null if hidden by a protecting ball
           c3t3.set_dimension(v, 2);
@@ -251,30 +306,23 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
     }
     if(seeded)
       helper.update_restricted_facets();
-  };
-  // Mesh_3's manifold refinement updates, at every insertion, the status of
-  // the facets around the vertices involved (about half of the time on the
-  // gallery cases), and where sharp wedges meet at a corner (a trailing edge
-  // at a wing tip or at a pylon's foot) it does not converge: it inserts
-  // points until the budget. A run without it comes first; its facets are
-  // taken if they form a closed manifold surface without crossings. Else the
-  // manifold run follows, whose budget is then twice the vertices of the
-  // first run: resolving a few non-manifold edges takes far fewer points.
-  std::size_t budget = vertex_budget;
-  std::size_t first_run_vertices = 0;
-  bool out_of_budget = false;
-  auto run = [&](const bool manifold) {
+  }
+
+  // One Mesh_3 run, with or without its manifold refinement: what make_mesh_3
+  // does (CGAL 5.5), with the sheets the initialisation misses seeded before
+  // the refinement; see the user manual, "B-rep and surface meshing", section
+  // "Every sheet is meshed". Throws when the vertex budget is reached.
+  C3t3 refine(const bool manifold, const std::size_t budget, std::size_t& vertices, bool& out_of_budget) const
+  {
     CGAL::Mesh_error_code error_code = CGAL::CGAL_MESH_3_NO_ERROR;
     const auto options = CGAL::parameters::mesh_3_options(CGAL::parameters::maximal_number_of_vertices = budget,
                                                           CGAL::parameters::pointer_to_error_code = &error_code);
     C3t3 c3t3;
     const auto manifold_option = manifold ? CGAL::parameters::manifold() : CGAL::parameters::non_manifold();
-    // What make_mesh_3 does (CGAL 5.5), with the sheets the initialisation
-    // misses seeded before the refinement; see the user manual, "B-rep and
-    // surface meshing", section "Every sheet is meshed".
+    const Domain& domain = *domain_;
     const auto mesh_3 = [&](const Criteria& criteria) {
       CGAL::Mesh_3::internal::init_c3t3_with_features(c3t3, domain, criteria, false, budget, &error_code);
-      CGAL::Mesh_3::C3T3_helpers<C3t3, Domain> helper(c3t3, domain);
+      Helper helper(c3t3, domain);
       bool need_more_init = c3t3.triangulation().dimension() != 3;
       if(!need_more_init) {
         helper.update_restricted_facets();
@@ -290,10 +338,15 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
       CGAL::refine_mesh_3(c3t3, domain, criteria, CGAL::parameters::no_perturb(), CGAL::parameters::no_exude(),
                           CGAL::parameters::no_reset_c3t3(), manifold_option, options);
     };
-    if(sizing.curvature_tolerance > 0) {
+    using Field = std::function<double(const Point_3&, const int, const Index&)>;
+    const Field facet_field = [this](const Point_3& p, const int d, const Index& i) { return facet_size(p, d, i); };
+    const Field edge_field = [this](const Point_3& p, const int d, const Index& i) { return edge_size(p, d, i); };
+    const double facet_angle = 25; // degrees: Mesh_3's bound for surface facets (30 at most)
+    const auto topology = CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH_WITH_ADJACENCY_CHECK;
+    if(sizing_.curvature_tolerance > 0) {
       const Criteria criteria(CGAL::parameters::edge_size = edge_field, CGAL::parameters::facet_angle = facet_angle,
                               CGAL::parameters::facet_size = facet_field,
-                              CGAL::parameters::facet_distance = sizing.curvature_tolerance,
+                              CGAL::parameters::facet_distance = sizing_.curvature_tolerance,
                               CGAL::parameters::facet_topology = topology);
       mesh_3(criteria);
     } else {
@@ -301,57 +354,63 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
                               CGAL::parameters::facet_size = facet_field, CGAL::parameters::facet_topology = topology);
       mesh_3(criteria);
     }
-    first_run_vertices = c3t3.triangulation().number_of_vertices();
+    vertices = c3t3.triangulation().number_of_vertices();
     out_of_budget = error_code != CGAL::CGAL_MESH_3_NO_ERROR;
     if(out_of_budget)
       throw Meshing_error("surface meshing with Mesh_3: refinement stopped at its budget of " + std::to_string(budget) +
                           " vertices (parts of the model thinner than the sizes, or sharp wedges meeting at a corner?)");
+    return c3t3;
+  }
 
-    // Gather the surface facets into a soup, with their patch and vertex classification.
+  // Mesh_3's classification of a vertex: (dimension, B-rep entity), the
+  // entity -1 where Mesh_3's index names none of ours.
+  std::pair<int, int> classification_of(const C3t3& c3t3, typename Tr::Vertex_handle vh) const
+  {
+    const int dimension = c3t3.in_dimension(vh);
+    const Index index = c3t3.index(vh);
+    if(dimension == 0) {
+      const auto v = vertex_of_corner_.find(domain_->corner_index(index));
+      return v != vertex_of_corner_.end() ? std::make_pair(0, v->second) : std::make_pair(1, -1);
+    }
+    if(dimension == 1) {
+      const auto e = edge_of_curve_.find(domain_->curve_index(index));
+      return {1, e != edge_of_curve_.end() ? e->second : -1};
+    }
+    if(dimension == 2)
+      return {2, domain_->surface_patch_index(index) - 1};
+    return {2, -1};
+  }
+
+  // The restricted facets as a classified surface mesh: gathered into a
+  // soup, oriented and checked with the readers' validation (consistent
+  // orientation, then bounding a volume; non-manifold output is refused,
+  // the order of points and triangles kept), each vertex classified.
+  Classified_surface_mesh<K> surface_of(const C3t3& c3t3) const
+  {
     std::map<typename Tr::Vertex_handle, std::size_t> point_of;
-    std::vector<Point_3> points;
     std::vector<std::pair<int, int>> classification;
-    std::vector<std::vector<std::size_t>> triangles;
-    std::vector<Patch_id> triangle_patches;
-    for(auto it = c3t3.facets_in_complex_begin(); it != c3t3.facets_in_complex_end(); ++it) {
+    IO::internal::Tagged_triangle_soup<Point_3> soup;
+    soup.source = "the Mesh_3 surface";
+    soup.patch_names.clear();
+    for(const auto& s : brep_.surfaces())
+      soup.patch_names.push_back(s.name);
+    std::size_t t = 0;
+    for(auto it = c3t3.facets_in_complex_begin(); it != c3t3.facets_in_complex_end(); ++it, ++t) {
       std::vector<std::size_t> triangle;
       for(int k = 1; k < 4; ++k) {
         const auto vh = it->first->vertex((it->second + k) & 3);
         auto found = point_of.find(vh);
         if(found == point_of.end()) {
-          found = point_of.emplace(vh, points.size()).first;
-          points.push_back(vh->point().point());
-          const int dimension = c3t3.in_dimension(vh);
-          const Index index = c3t3.index(vh);
-          std::pair<int, int> c{2, -1};
-          if(dimension == 0) {
-            const auto v = vertex_of_corner.find(domain.corner_index(index));
-            c = v != vertex_of_corner.end() ? std::make_pair(0, v->second) : std::make_pair(1, -1);
-          } else if(dimension == 1) {
-            const auto e = edge_of_curve.find(domain.curve_index(index));
-            c = {1, e != edge_of_curve.end() ? e->second : -1};
-          } else if(dimension == 2)
-            c = {2, domain.surface_patch_index(index) - 1};
-          classification.push_back(c);
+          found = point_of.emplace(vh, soup.points.size()).first;
+          soup.points.push_back(vh->point().point());
+          classification.push_back(classification_of(c3t3, vh));
         }
         triangle.push_back(found->second);
       }
-      triangles.push_back(triangle);
-      triangle_patches.push_back(Patch_id(c3t3.surface_patch_index(*it) - 1));
+      soup.add_polygon(triangle, Patch_id(c3t3.surface_patch_index(*it) - 1), t, "facet " + std::to_string(t));
     }
-    if(triangles.empty())
+    if(t == 0)
       throw Meshing_error("surface meshing with Mesh_3: no surface facet was made (sizes too coarse for the model?)");
-    // Orient and check the facets with the readers' validation (consistent
-    // orientation, then bounding a volume; non-manifold output is refused),
-    // which also keeps the order of points and triangles.
-    IO::internal::Tagged_triangle_soup<Point_3> soup;
-    soup.source = "the Mesh_3 surface";
-    soup.points = points;
-    soup.patch_names.clear();
-    for(const auto& s : brep.surfaces())
-      soup.patch_names.push_back(s.name);
-    for(std::size_t t = 0; t < triangles.size(); ++t)
-      soup.add_polygon(triangles[t], triangle_patches[t], t, "facet " + std::to_string(t));
     Tagged_surface_requirements requirements;
     requirements.refuse_self_intersections = false; // measured by the caller
     Tagged_surface_mesh<K> oriented;
@@ -360,7 +419,7 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
     } catch(const Input_error& e) {
       throw Meshing_error(std::string("surface meshing with Mesh_3: ") + e.what());
     }
-    if(oriented.mesh().number_of_vertices() != points.size())
+    if(oriented.mesh().number_of_vertices() != soup.points.size())
       throw Meshing_error("surface meshing with Mesh_3: the facets left isolated points");
     Classified_surface_mesh<K> out;
     out.patch_names() = soup.patch_names;
@@ -380,23 +439,40 @@ Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
         entity = nearest_edge(p);
       if(dimension > 2 || entity < 0) {
         dimension = 2;
-        entity = int(brep.closest_point_on_any_surface(p).first);
+        entity = int(brep_.closest_point_on_any_surface(p).first);
       }
       out.classify(v, Brep_dimension(dimension), entity);
     }
-    project_on_brep(brep, out);
+    project_on_brep(brep_, out);
     return out;
-  };
-  try {
-    Classified_surface_mesh<K> out = run(false);
-    if(!CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
-      return out;
-  } catch(const Meshing_error&) {
-    if(out_of_budget)
-      throw; // out of budget without the manifold refinement: with it too
   }
-  budget = (std::min)(vertex_budget, 2 * first_run_vertices + 1000);
-  return run(true);
+
+  const Brep<K>& brep_;
+  const std::vector<double>& surface_lengths_;
+  const Surface_sizing& sizing_;
+  const std::vector<bool>& seed_anyway_;
+  const Point_sizes<Point_3>& point_sizes_;
+  CGAL::Random random_;
+  Polyhedron polyhedron_;
+  std::unique_ptr<Domain> domain_;
+  std::map<typename Domain::Curve_index, int> edge_of_curve_;
+  std::map<typename Domain::Corner_index, int> vertex_of_corner_;
+  std::map<typename Domain::Corner_index, double> corner_length_;
+  std::vector<double> facet_lengths_, edge_lengths_;
+  double smallest_ = 0;
+};
+
+/// The surface mesh of `brep` by Mesh_3 (see Mesh_3_surface_mesher).
+/// `seed_anyway`: the sheets (by index, may be empty) that get points of
+/// their own even if the initialisation gives them restricted facets.
+template <class K>
+Classified_surface_mesh<K> mesh_brep_surfaces_with_Mesh_3(const Brep<K>& brep,
+                                                          const std::vector<double>& surface_lengths,
+                                                          const Surface_sizing& sizing,
+                                                          const std::vector<bool>& seed_anyway = {},
+                                                          const Point_sizes<typename K::Point_3>& point_sizes = {})
+{
+  return Mesh_3_surface_mesher<K>(brep, surface_lengths, sizing, seed_anyway, point_sizes).run();
 }
 
 } // namespace internal

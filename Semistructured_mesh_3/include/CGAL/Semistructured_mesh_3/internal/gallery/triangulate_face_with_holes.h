@@ -15,6 +15,7 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_GALLERY_TRIANGULATE_FACE_WITH_HOLES_H
 
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/mark_nesting_levels.h>
 #include <CGAL/Semistructured_mesh_3/internal/gallery/Surface_builder.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -63,42 +64,11 @@ struct Face_cdt
 };
 
 /// Marks the faces of `cdt` with their nesting level: 0 outside, 1 inside the
-/// outer loop, 2 in a hole, ... (the classic CGAL polygon-with-holes marking).
+/// outer loop, 2 in a hole, ...
 template <class Cdt>
 void mark_nesting_levels(Cdt& cdt)
 {
-  for(auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f)
-    f->info().nesting_level = -1;
-  std::list<typename Cdt::Edge> border;
-  auto flood = [&](typename Cdt::Face_handle start, int level) {
-    if(start->info().nesting_level != -1)
-      return;
-    std::list<typename Cdt::Face_handle> queue{start};
-    while(!queue.empty()) {
-      const auto f = queue.front();
-      queue.pop_front();
-      if(f->info().nesting_level != -1)
-        continue;
-      f->info().nesting_level = level;
-      for(int i = 0; i < 3; ++i) {
-        const auto n = f->neighbor(i);
-        if(n->info().nesting_level != -1)
-          continue;
-        if(cdt.is_constrained(typename Cdt::Edge(f, i)))
-          border.push_back(typename Cdt::Edge(f, i));
-        else
-          queue.push_back(n);
-      }
-    }
-  };
-  flood(cdt.infinite_face(), 0);
-  while(!border.empty()) {
-    const auto e = border.front();
-    border.pop_front();
-    const auto n = e.first->neighbor(e.second);
-    if(n->info().nesting_level == -1)
-      flood(n, e.first->info().nesting_level + 1);
-  }
+  internal::mark_nesting_levels(cdt, [](auto f) -> int& { return f->info().nesting_level; });
 }
 
 /// A Steiner point offered to a face: kept if it lies inside the face and at
