@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <iostream>
 #include <random>
 #include <set>
 #include <sstream>
@@ -615,7 +616,13 @@ TEST(CheckMesh, SeparateBlocksOverlappingInSpaceOverlap)
   const std::size_t first_block_tetrahedra = mesh.tetrahedra().size();
   EXPECT_TRUE(SSM::check_mesh(mesh).valid());
   append(mesh, cube_of_tetrahedra_and_prisms(), K::Vector_3(0.4, 0.3, 0.2));
-  const SSM::Mesh_check_report report = SSM::check_mesh(mesh);
+  // Cells crossing the other block's boundary faces are listed first; the
+  // pairs of vertex-disjoint cells that meet follow (the first test having
+  // faulted the mesh), so list them all.
+  SSM::Check_options list_all;
+  list_all.max_defects_listed = 100000;
+  const SSM::Mesh_check_report report = SSM::check_mesh(mesh, list_all);
+  EXPECT_TRUE(mentions(report, Defect_kind::overlapping_cells, {"meets boundary"}));
   EXPECT_GT(report.count(Defect_kind::overlapping_cells), std::size_t(0));
   EXPECT_TRUE(mentions(report, Defect_kind::overlapping_cells, {"share no vertex"}));
   bool names_second_block = false;
@@ -628,6 +635,49 @@ TEST(CheckMesh, SeparateBlocksOverlappingInSpaceOverlap)
   SSM::Check_options no_overlaps;
   no_overlaps.check_overlaps = false;
   EXPECT_EQ(SSM::check_mesh(mesh, no_overlaps).count(Defect_kind::overlapping_cells), std::size_t(0));
+}
+
+// The test of vertex-disjoint cells runs only on a mesh the other tests
+// fault, because the degree argument (check_mesh.h) says it cannot fault a
+// mesh they pass. Hundreds of meshes broken at random, by moved vertices
+// (inverted, overlapping, folded cells) and by blocks laid over each other,
+// get the same verdict with it forced on and with it left to the rule.
+TEST(CheckMesh, TheTestOfVertexDisjointCellsNeverChangesTheVerdict)
+{
+  SSM::Check_options always;
+  always.always_test_cell_pairs = true;
+  always.compute_quality = false;
+  always.max_defects_listed = 1000000; // so that every pair found is listed
+  SSM::Check_options by_rule = always;
+  by_rule.always_test_cell_pairs = false;
+  std::mt19937 random(7);
+  std::size_t broken = 0, faulted_by_pairs = 0;
+  const Mesh base = SSM::make_layered_box_mesh(small_box());
+  for(int trial = 0; trial < 900; ++trial) {
+    Mesh mesh = base;
+    if(trial % 3 == 2) // a second block overlapping the first somewhere
+      append(mesh, SSM::make_layered_box_mesh(small_box()),
+             K::Vector_3(std::uniform_real_distribution<double>(-1.5, 1.5)(random),
+                         std::uniform_real_distribution<double>(-1, 1)(random),
+                         std::uniform_real_distribution<double>(-1, 1)(random)));
+    const int moves = 1 + trial % 4;
+    std::uniform_int_distribution<std::size_t> vertex(0, mesh.points().size() - 1);
+    std::uniform_real_distribution<double> step(-0.6, 0.6);
+    for(int m = 0; m < moves; ++m) {
+      Point& p = mesh.points()[vertex(random)];
+      p = Point(p.x() + step(random), p.y() + step(random), p.z() + 0.3 * step(random));
+    }
+    const SSM::Mesh_check_report forced = SSM::check_mesh(mesh, always);
+    const SSM::Mesh_check_report ruled = SSM::check_mesh(mesh, by_rule);
+    ASSERT_EQ(forced.valid(), ruled.valid()) << "trial " << trial << ":\n" << text_of(forced);
+    broken += forced.valid() ? 0 : 1;
+    faulted_by_pairs += mentions(forced, Defect_kind::overlapping_cells, {"share no vertex"}) ? 1 : 0;
+  }
+  std::cout << broken << " of 900 meshes broken, " << faulted_by_pairs
+            << " of them with vertex-disjoint cells that meet\n";
+  // the trials are not trivial: most meshes are broken, many with overlapping vertex-disjoint cells
+  EXPECT_GT(broken, std::size_t(700));
+  EXPECT_GT(faulted_by_pairs, std::size_t(500));
 }
 
 TEST(CheckMesh, CellNestedInsideACellItSharesAVertexWithIsAnOverlap)

@@ -23,6 +23,10 @@
 
 #include <gtest/gtest.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -520,6 +524,39 @@ TEST(MakeSemistructuredMesh3, StagesComposedByHandGiveTheSameMesh)
   EXPECT_FALSE(patches.triangles.empty());
   EXPECT_TRUE(SSM::check_mesh(mesh).valid());
   expect_same_mesh(mesh, whole.mesh);
+}
+
+// The parallel parts (the prism checks' crossing search, check_mesh()) give
+// the same mesh and the same report with one thread as with all of them.
+TEST(MakeSemistructuredMesh3, OneThreadAndAllThreadsGiveTheSameMeshAndReport)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  const SSM::Brep<K>& brep = brep_of("gallery:leaned_cylinder");
+  const auto params = P::viscous_patches(std::vector<std::string>{"floor", "cylinder"}).number_of_layers(6);
+  const auto all = CGAL::make_semistructured_mesh_3(brep, params);
+  EXPECT_TRUE(SSM::check_mesh(all.mesh).valid());
+  // a faulty mesh too, whose defects are all listed
+  CGAL::Hybrid_mesh_3<K> broken = all.mesh;
+  for(std::size_t i = 0; i < broken.points().size(); i += 7)
+    broken.points()[i] = broken.points()[i] + K::Vector_3(0.05, -0.03, 0.04);
+  SSM::Check_options list_all;
+  list_all.max_defects_listed = 100000;
+  const SSM::Mesh_check_report all_broken = SSM::check_mesh(broken, list_all);
+  EXPECT_FALSE(all_broken.valid());
+
+  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const auto one = CGAL::make_semistructured_mesh_3(brep, params);
+  expect_same_mesh(one.mesh, all.mesh);
+  EXPECT_EQ(one.layers.total().prisms_kept, all.layers.total().prisms_kept);
+  const SSM::Mesh_check_report one_broken = SSM::check_mesh(broken, list_all);
+  ASSERT_EQ(one_broken.defects.size(), all_broken.defects.size());
+  for(std::size_t i = 0; i < all_broken.defects.size(); ++i)
+    EXPECT_EQ(one_broken.defects[i].message, all_broken.defects[i].message) << i;
+  EXPECT_EQ(one_broken.quality.max_skewness, all_broken.quality.max_skewness);
+  EXPECT_EQ(one_broken.quality.max_non_orthogonality, all_broken.quality.max_non_orthogonality);
+#else
+  GTEST_SKIP() << "built without TBB";
+#endif
 }
 
 TEST(MakeSemistructuredMesh3, TetrahedraAloneComposedByHandGiveTheSameMesh)

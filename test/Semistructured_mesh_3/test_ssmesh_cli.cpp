@@ -135,6 +135,10 @@ TEST(SsmeshCli, DemoWritesEveryFormatAndTheCheckAcceptsIt)
   const Cli_run check = ssmesh("check " + output_file("demo.msh"));
   EXPECT_EQ(check.exit_code, 0) << check.output;
   EXPECT_TRUE(contains(check.output, "VALID")) << check.output;
+  // the redundant test of every pair of vertex-disjoint cells agrees
+  const Cli_run all_pairs = ssmesh("check " + output_file("demo.msh") + " --all-cell-pairs");
+  EXPECT_EQ(all_pairs.exit_code, 0) << all_pairs.output;
+  EXPECT_TRUE(contains(all_pairs.output, "VALID")) << all_pairs.output;
 }
 
 TEST(SsmeshCli, DemoRefusesNonsenseOptions)

@@ -20,11 +20,14 @@ int run_check(const Arguments& args)
 {
   std::string input;
   SSM::Check_options options;
-  read_arguments(args, "check takes MESH.msh [--no-overlap-test]", &input, "mesh file",
+  read_arguments(args, "check takes MESH.msh [--no-overlap-test] [--all-cell-pairs]", &input, "mesh file",
                  [&](const std::string& a, std::size_t&, const auto&) {
-                   if(a != "--no-overlap-test")
+                   if(a == "--no-overlap-test")
+                     options.check_overlaps = false;
+                   else if(a == "--all-cell-pairs")
+                     options.always_test_cell_pairs = true;
+                   else
                      return false;
-                   options.check_overlaps = false;
                    return true;
                  });
   if(input.empty())
@@ -45,9 +48,11 @@ int run_check(const Arguments& args)
   return report.valid() ? 0 : 1;
 }
 
-const Registration registration("check", {"check MESH [--no-overlap-test]",
+const Registration registration("check", {"check MESH [--no-overlap-test] [--all-cell-pairs]",
                                           "check a mesh (Gmsh .msh 2.2 or 4.1, from any tool) by exact predicates "
-                                          "and print its quality report; exit 0 valid, 1 invalid",
+                                          "and print its quality report; exit 0 valid, 1 invalid; "
+                                          "--all-cell-pairs also tests the pairs of vertex-disjoint cells of a mesh "
+                                          "the other tests pass (they cannot meet then; slower)",
                                           &run_check});
 
 } // namespace

@@ -85,6 +85,12 @@ struct Check_options
   /// Run the two spatial-index checks: cells that share no vertex must not
   /// intersect, and the boundary must not intersect itself.
   bool check_overlaps = true;
+  /// Test every pair of cells that share no vertex even where the other
+  /// checks pass. It cannot find a defect then (the cells of a mesh passing
+  /// the other checks cover the domain exactly once: see the manual's check
+  /// page), so by default it runs only on a mesh already found faulty, to
+  /// name the overlapping cells.
+  bool always_test_cell_pairs = false;
   /// Fill `Mesh_check_report::quality`.
   bool compute_quality = true;
   /// At most this many defects of each kind are listed in

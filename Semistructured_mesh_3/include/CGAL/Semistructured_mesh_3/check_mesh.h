@@ -56,7 +56,11 @@ namespace Semistructured_mesh_3 {
 // The boundary self-intersection test and the test of vertex-disjoint cells
 // are then independent confirmations (a boundary crossing itself, or two
 // overlapping cells, also shows up as a cell meeting a foreign boundary face
-// or as a face defect), not links of the argument.
+// or as a face defect), not links of the argument. The test of vertex-disjoint
+// cells, two thirds of the check's time on a layered mesh, therefore runs
+// only where another test has found a defect, to name the overlapping cells
+// (Check_options::always_test_cell_pairs runs it anyway; the tests check on
+// hundreds of broken meshes that it never changes the verdict).
 //
 // The volume sum adds nothing exact: with conforming faces the sum of the cell
 // volumes equals the boundary's divergence integral identically (the same
@@ -99,9 +103,12 @@ bool is_valid_cell(const std::array<const typename GT::Point_3*, N>& p, const GT
 /// - every boundary edge is used by exactly two boundary faces, and every
 ///   boundary face names a patch of the mesh;
 /// - if `options.check_overlaps` (candidates from `CGAL::box_intersection_d`,
-///   then exact tests): cells that share no vertex do not intersect; no cell
-///   meets a boundary face, other than the cell the face lies on, except where
-///   they share vertices (both `overlapping_cells`); the boundary does not
+///   then exact tests): no cell meets a boundary face, other than the cell the
+///   face lies on, except where they share vertices; cells that share no
+///   vertex do not intersect (both `overlapping_cells`; the second test cannot
+///   fail on a mesh that passes all the others, so it runs only where another
+///   defect was found, to name the cells, or with
+///   `options.always_test_cell_pairs`); the boundary does not
 ///   intersect itself (faces sharing vertices or an edge touch there legally;
 ///   a quadrilateral is taken as its two triangles on the diagonal 0-2);
 /// - no two vertices have exactly the same coordinates; every vertex is used
@@ -127,8 +134,9 @@ Mesh_check_report check_mesh(const Hybrid_mesh_3<GT>& mesh, const Check_options&
     internal::check_face_conformity(mesh, status, defects, report.warnings);
   internal::check_boundary_closure(mesh, status, defects, report.warnings);
   internal::check_patch_ids(mesh, status, defects);
+  internal::Overlap_checker<Hybrid_mesh_3<GT>> overlaps(mesh, status, validity, adjacency);
   if(options.check_overlaps) {
-    internal::check_cell_overlaps(mesh, status, validity, adjacency, defects);
+    overlaps.check_cells_against_boundary_faces(defects);
     internal::check_boundary_self_intersection(mesh, status, defects);
   }
   internal::check_duplicate_vertices(mesh, finite, defects);
@@ -140,6 +148,12 @@ Mesh_check_report check_mesh(const Hybrid_mesh_3<GT>& mesh, const Check_options&
     internal::check_enclosed_volume(mesh, status, adjacency, report, defects);
   else
     report.warnings.push_back("volume cross-check skipped: some elements cannot be read");
+
+  // Vertex-disjoint cells cannot meet in a mesh that passes the checks above
+  // (the degree argument): the test of their pairs only names the cells of a
+  // mesh already found faulty, unless it is asked for.
+  if(options.check_overlaps && (options.always_test_cell_pairs || defects.number_of_defects() > 0))
+    overlaps.check_vertex_disjoint_cells(defects);
 
   if(mesh.number_of_cells() == 0)
     report.warnings.push_back("the mesh has no cells");

@@ -35,6 +35,7 @@ public:
   }
 
   std::size_t count(Defect_kind kind) const { return report_.count(kind); }
+  std::size_t number_of_defects() const { return report_.number_of_defects(); }
 
 private:
   Mesh_check_report& report_;

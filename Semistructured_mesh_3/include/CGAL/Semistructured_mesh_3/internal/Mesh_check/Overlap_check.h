@@ -7,7 +7,10 @@
 //
 // 1. Two cells that share no vertex must not meet at all: in a valid mesh two
 //    cells meet only in a face, edge or vertex they share, so for
-//    vertex-disjoint cells any contact, even touching, is a defect.
+//    vertex-disjoint cells any contact, even touching, is a defect. Where
+//    the other checks pass this test cannot fail (the degree argument of
+//    check_mesh.h), so check_mesh() runs it only to name the cells of a mesh
+//    already found faulty, or when asked to.
 // 2. No cell may meet a boundary face, other than the cell the face lies on,
 //    anywhere but in the vertices, edge or face they share. A cell reaching
 //    across a boundary face covers space beyond the boundary: with the face
@@ -71,10 +74,27 @@ public:
   {
   }
 
-  void run(Defect_collector& defects)
+  /// Test 2: no cell meets a foreign boundary face.
+  void check_cells_against_boundary_faces(Defect_collector& defects)
   {
-    std::vector<Box> cell_boxes;
-    cell_boxes.reserve(numbering_.number_of_cells());
+    make_cell_boxes();
+    check_boundary_faces_against_cells(cell_boxes_, defects);
+  }
+
+  /// Test 1: vertex-disjoint cells do not meet.
+  void check_vertex_disjoint_cells(Defect_collector& defects)
+  {
+    make_cell_boxes();
+    check_cell_pairs(cell_boxes_, defects);
+  }
+
+private:
+  void make_cell_boxes()
+  {
+    if(boxes_made_)
+      return;
+    boxes_made_ = true;
+    cell_boxes_.reserve(numbering_.number_of_cells());
     for(std::size_t id = 0; id < numbering_.number_of_cells(); ++id) {
       if(!status_.cell_measurable(id) || validity_.positive_split[id] < 0)
         continue;
@@ -82,13 +102,10 @@ public:
       Bbox_3 bbox = mesh_.point(c[0]).bbox();
       for(int k = 1; k < c.size; ++k)
         bbox += mesh_.point(c[k]).bbox();
-      cell_boxes.push_back(Box(bbox, std::uint32_t(id)));
+      cell_boxes_.push_back(Box(bbox, std::uint32_t(id)));
     }
-    check_cell_pairs(cell_boxes, defects);
-    check_boundary_faces_against_cells(cell_boxes, defects);
   }
 
-private:
   void check_cell_pairs(std::vector<Box>& cell_boxes, Defect_collector& defects)
   {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> overlaps;
@@ -419,18 +436,12 @@ private:
   Cell_numbering numbering_;
   GT gt_;
   std::vector<std::array<Vertex_index, 4>> tetrahedra_a_, tetrahedra_b_;
+  std::vector<Box> cell_boxes_; // box_intersection_d reorders them: only their set matters
+  bool boxes_made_ = false;
 };
 
 /// Reports every pair of vertex-disjoint cells that intersect, and every cell
 /// that reaches across a boundary face other than its own.
-template <class Mesh>
-void check_cell_overlaps(const Mesh& mesh, const Element_status& status, const Cell_validity_table& validity,
-                         const Face_adjacency& adjacency, Defect_collector& defects)
-{
-  Overlap_checker<Mesh> checker(mesh, status, validity, adjacency);
-  checker.run(defects);
-}
-
 } // namespace internal
 } // namespace Semistructured_mesh_3
 } // namespace CGAL
