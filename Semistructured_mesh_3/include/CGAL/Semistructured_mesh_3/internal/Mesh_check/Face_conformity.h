@@ -17,6 +17,10 @@
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -103,7 +107,11 @@ public:
   Face_adjacency run(Defect_collector& defects, std::vector<std::string>& warnings)
   {
     collect_records();
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::parallel_sort(records_.begin(), records_.end()); // a total order: the same result as std::sort
+#else
     std::sort(records_.begin(), records_.end());
+#endif
     group_begin_.clear();
     for(std::size_t i = 0; i < records_.size(); ++i)
       if(i == 0 || records_[i].key != records_[i - 1].key)

@@ -35,6 +35,11 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_OVERLAP_CHECK_H
 
 #include <CGAL/box_intersection_d.h>
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#endif
 #include <CGAL/Intersections_3/Point_3_Triangle_3.h>
 #include <CGAL/Intersections_3/Tetrahedron_3_Tetrahedron_3.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Cell_splits.h>
@@ -130,6 +135,7 @@ private:
     std::uint32_t own_cell; // the cell the face lies on, or no_cell
   };
   static constexpr std::uint32_t no_cell = std::uint32_t(-1);
+  static constexpr std::size_t batch_size = std::size_t(1) << 16;
 
   void check_boundary_faces_against_cells(std::vector<Box>& cell_boxes, Defect_collector& defects)
   {
@@ -151,14 +157,47 @@ private:
     }
 
     // (cell, boundary face size, boundary face index), each listed once
-    std::vector<std::tuple<std::uint32_t, int, std::uint32_t>> crossings;
+    // The candidate pairs in batches, the exact tests of a batch in parallel
+    // where TBB is (each pair's verdict is its own; the crossings are sorted
+    // below, so the report does not depend on the number of threads).
+    using Crossing = std::tuple<std::uint32_t, int, std::uint32_t>;
+    std::vector<Crossing> crossings;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> batch; // (face part, cell)
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::enumerable_thread_specific<std::vector<Crossing>> found;
+    const auto test_batch = [&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.size(), 256),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          std::vector<Crossing>& local = found.local();
+                          for(std::size_t k = r.begin(); k < r.end(); ++k) {
+                            const Face_part& part = parts[batch[k].first];
+                            if(face_part_meets_cell(part, batch[k].second))
+                              local.emplace_back(batch[k].second, int(part.size), part.face);
+                          }
+                        });
+      batch.clear();
+    };
+#else
+    const auto test_batch = [&] {
+      for(const auto& [face, cell] : batch)
+        if(face_part_meets_cell(parts[face], cell))
+          crossings.emplace_back(cell, int(parts[face].size), parts[face].face);
+      batch.clear();
+    };
+#endif
     CGAL::box_intersection_d(face_boxes.begin(), face_boxes.end(), cell_boxes.begin(), cell_boxes.end(),
                              [&](const Box& face_box, const Box& cell_box) {
-                               const Face_part& part = parts[face_box.info()];
-                               const std::uint32_t cell = cell_box.info();
-                               if(cell != part.own_cell && face_part_meets_cell(part, cell))
-                                 crossings.emplace_back(cell, int(part.size), part.face);
+                               if(cell_box.info() == parts[face_box.info()].own_cell)
+                                 return;
+                               batch.emplace_back(face_box.info(), cell_box.info());
+                               if(batch.size() == batch_size)
+                                 test_batch();
                              });
+    test_batch();
+#ifdef CGAL_LINKED_WITH_TBB
+    for(const auto& f : found)
+      crossings.insert(crossings.end(), f.begin(), f.end());
+#endif
     std::sort(crossings.begin(), crossings.end());
     crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
     for(const auto& [cell, size, face] : crossings)
@@ -402,9 +441,10 @@ private:
   bool face_meets_split_tetrahedra(const std::array<Vertex_index, 3>& f, const std::array<Point, 3>& face_points,
                                    std::size_t cell_id, const Cell_vertices& c)
   {
-    tetrahedra_of(cell_id, c, tetrahedra_a_);
+    static thread_local std::vector<std::array<Vertex_index, 4>> tetrahedra; // tested from several threads
+    tetrahedra_of(cell_id, c, tetrahedra);
     const typename Contact::Simplex face = Contact::simplex(f, face_points);
-    for(const auto& t : tetrahedra_a_) {
+    for(const auto& t : tetrahedra) {
       const std::array<Point, 4> tp{{mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2]), mesh_.point(t[3])}};
       if(!Contact::meet_properly(Contact::simplex(t, tp), face))
         return true;
