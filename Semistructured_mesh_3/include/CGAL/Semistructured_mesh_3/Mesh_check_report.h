@@ -82,8 +82,8 @@ struct Defect
 /// Options of `check_mesh()`.
 struct Check_options
 {
-  /// Run the two spatial-index checks: cells that share no vertex must not
-  /// intersect, and the boundary must not intersect itself.
+  /// Run the spatial-index checks: no cell across a foreign boundary face,
+  /// no boundary self-intersection, no vertex-disjoint cells that meet.
   bool check_overlaps = true;
   /// Test every pair of cells that share no vertex even where the other
   /// checks pass. It cannot find a defect then (the cells of a mesh passing

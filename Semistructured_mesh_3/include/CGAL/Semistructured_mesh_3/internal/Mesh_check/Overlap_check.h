@@ -163,25 +163,23 @@ private:
     using Crossing = std::tuple<std::uint32_t, int, std::uint32_t>;
     std::vector<Crossing> crossings;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> batch; // (face part, cell)
+    const auto test_pairs = [&](std::size_t begin, std::size_t end, std::vector<Crossing>& out) {
+      for(std::size_t k = begin; k < end; ++k) {
+        const Face_part& part = parts[batch[k].first];
+        if(face_part_meets_cell(part, batch[k].second))
+          out.emplace_back(batch[k].second, int(part.size), part.face);
+      }
+    };
 #ifdef CGAL_LINKED_WITH_TBB
     tbb::enumerable_thread_specific<std::vector<Crossing>> found;
     const auto test_batch = [&] {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.size(), 256),
-                        [&](const tbb::blocked_range<std::size_t>& r) {
-                          std::vector<Crossing>& local = found.local();
-                          for(std::size_t k = r.begin(); k < r.end(); ++k) {
-                            const Face_part& part = parts[batch[k].first];
-                            if(face_part_meets_cell(part, batch[k].second))
-                              local.emplace_back(batch[k].second, int(part.size), part.face);
-                          }
-                        });
+                        [&](const tbb::blocked_range<std::size_t>& r) { test_pairs(r.begin(), r.end(), found.local()); });
       batch.clear();
     };
 #else
     const auto test_batch = [&] {
-      for(const auto& [face, cell] : batch)
-        if(face_part_meets_cell(parts[face], cell))
-          crossings.emplace_back(cell, int(parts[face].size), parts[face].face);
+      test_pairs(0, batch.size(), crossings);
       batch.clear();
     };
 #endif
