@@ -54,7 +54,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/output)
 
 # Every test_*.cpp here is a test executable. The names in SSM3_SANITIZER_SUBSET
 # also run under AddressSanitizer + UBSan (CI runs them in a second build).
-set(SSM3_SANITIZER_SUBSET test_hybrid_mesh test_io test_check_mesh)
+set(SSM3_SANITIZER_SUBSET test_hybrid_mesh test_io test_cgns test_check_mesh)
 file(GLOB SSM3_TEST_SOURCES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS test_*.cpp)
 foreach(source ${SSM3_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
