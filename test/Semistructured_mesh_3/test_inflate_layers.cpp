@@ -520,3 +520,82 @@ TEST(InflateLayers, CloseWallsBothKeepEveryLayerThinned)
       },
       SSM::Input_error);
 }
+
+// A flat junction: the flat plate continues the symmetry plane ahead of it.
+// The layers go on past the leading edge over an apron of the symmetry
+// plane, up to the inlet (where the symmetry plane meets another patch at an
+// angle): the leading-edge nodes rise straight up with their whole stack (no
+// junction to slide on, except the two corners on the slab's faces), the
+// apron's nodes thin linearly with their distance from the leading edge down
+// to a quarter, and only its outer nodes slide, up the inlet. The apron's
+// columns stand on symmetry faces; with flat_junction_angle 0 there is no
+// apron and the leading-edge nodes slide upstream as the paper's junctions do.
+TEST(InflateLayers, FlatJunctionGrowsAnApronThatTapersOff)
+{
+  const double h = 0.0125;
+  const auto& c = layer_test::gallery_case("flat_plate?upstream=0.2", h);
+  const std::vector<std::string> plate{"plate"};
+  const auto layers = P::number_of_layers(14).first_layer_height(5e-4).growth_ratio(1.15);
+  const SSM::Layer_stack<K> stack = SSM::inflate_layers(*c.brep, c.surface, plate, layers);
+  const SSM::Layer_stack<K> sliding = SSM::inflate_layers(*c.brep, c.surface, plate, layers.flat_junction_angle(0.0));
+  EXPECT_EQ(sliding.number_of_apron_faces, 0u);
+  ASSERT_GT(stack.number_of_apron_faces, 10u);
+  const auto& mesh = c.surface.mesh();
+  const auto& names = c.surface.patch_names();
+  const auto id = [&](const std::string& name) {
+    return SSM::Patch_id(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const SSM::Patch_id symmetry = id("symmetry"), plate_id = id("plate");
+  std::size_t plate_columns = 0, apron_columns = 0, symmetry_faces = 0;
+  for(std::size_t f : stack.surface_face_of_column) {
+    const SSM::Patch_id p = c.surface.patch(SSM::Classified_surface_mesh<K>::face_descriptor(
+      SSM::Classified_surface_mesh<K>::Mesh::size_type(f)));
+    plate_columns += p == plate_id;
+    apron_columns += p == symmetry;
+  }
+  for(auto f : mesh.faces())
+    symmetry_faces += c.surface.patch(f) == symmetry;
+  EXPECT_EQ(apron_columns, stack.number_of_apron_faces);
+  EXPECT_EQ(apron_columns, symmetry_faces); // the whole lead-in, up to the inlet
+  EXPECT_EQ(plate_columns + apron_columns, stack.surface_face_of_column.size());
+  EXPECT_EQ(plate_columns, sliding.surface_face_of_column.size());
+  const double total = stack.nominal_thickness.front(); // one spec: every node asks the same
+  std::size_t leading_edge = 0, on_inlet = 0, apron_nodes = 0;
+  for(std::size_t i = 0; i < stack.number_of_nodes(); ++i) {
+    const Point& p = mesh.point(SSM::Classified_surface_mesh<K>::vertex_descriptor(
+      SSM::Classified_surface_mesh<K>::Mesh::size_type(stack.surface_vertex_of_node[i])));
+    EXPECT_NEAR(stack.nominal_thickness[i], total, 1e-12 * total);
+    const auto& j = stack.junctions[i];
+    const bool on_slab_face = p.z() == 0 || p.z() == 0.05;
+    if(p.x() == 0) { // the leading edge: straight up, the whole stack
+      ++leading_edge;
+      EXPECT_NEAR(stack.normals[i].y(), 1, 1e-9) << p;
+      EXPECT_GE(stack.thickness[i], 0.95 * total) << p;
+      EXPECT_EQ(j.kind, on_slab_face ? SSM::Junction_kind::surface : SSM::Junction_kind::none) << p;
+    } else if(p.x() < 0) { // the apron: thinner the farther upstream, down to a quarter
+      ++apron_nodes;
+      EXPECT_LE(stack.thickness[i], total * std::max(0.25, 1 + 0.75 * p.x() / (6 * total)) * (1 + 1e-9)) << p;
+      EXPECT_GE(stack.thickness[i], 0.2 * total) << p;
+      EXPECT_NEAR(stack.normals[i].y(), 1, 1e-6) << p;
+      if(p.x() == -0.2) { // the outer nodes slide up the inlet
+        ++on_inlet;
+        ASSERT_NE(j.kind, SSM::Junction_kind::none) << p;
+        if(j.kind == SSM::Junction_kind::surface)
+          EXPECT_EQ(c.brep->surface(std::size_t(j.entity)).name, "inlet") << p;
+      }
+    }
+  }
+  EXPECT_GE(leading_edge, 5u);
+  EXPECT_GT(apron_nodes, 3 * leading_edge);
+  EXPECT_GE(on_inlet, 2u);
+  // the sliding variant: the leading-edge nodes slide upstream on the symmetry plane
+  for(std::size_t i = 0; i < sliding.number_of_nodes(); ++i) {
+    const Point& p = mesh.point(SSM::Classified_surface_mesh<K>::vertex_descriptor(
+      SSM::Classified_surface_mesh<K>::Mesh::size_type(sliding.surface_vertex_of_node[i])));
+    if(p.x() == 0)
+      EXPECT_NEAR(sliding.normals[i].x(), -1, 1e-9) << p;
+  }
+  EXPECT_TRUE(check(stack).valid());
+  EXPECT_FALSE(check(sliding).valid()); // its leading-edge prisms are flat
+  EXPECT_LE(largest_junction_distance(c, stack), 1e-9 * c.brep->bbox_diagonal());
+}

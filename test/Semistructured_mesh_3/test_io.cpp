@@ -250,6 +250,28 @@ TEST(GmshReader, NamesUnnamedGroupsAfterTheirTags)
   expect_positive_cells(m);
 }
 
+// gmsh writes the bounding box of a discrete entity (a classified STL's
+// surfaces, their extruded layers) as -1.797693134862316e+308, the largest
+// double rounded up to 16 digits, beyond the range of a double: the unused
+// box is read, a coordinate that large is still refused.
+TEST(GmshReader, ReadsTheBoundingBoxSentinelOfDiscreteEntities)
+{
+  const std::string big = "1.797693134862316e+308";
+  const std::string box = "-" + big + " -" + big + " -" + big + " " + big + " " + big + " " + big;
+  const auto file = [&](const std::string& x) {
+    return "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 2 1\n8 " + box + " 1 6 0\n9 " + box +
+           " 0 0\n1 " + box + " 0 2 8 9\n$EndEntities\n$Nodes\n2 4 1 4\n2 8 1 3\n1\n2\n3\n0 0 0 0 0\n" + x +
+           " 0 0 1 0\n0 1 0 0 1\n3 1 0 1\n4\n0 0 1\n$EndNodes\n$Elements\n3 3 1 3\n2 8 2 1\n1 1 3 2\n2 9 2 1\n2 1 2 "
+           "4\n3 1 4 1\n3 1 2 3 4\n$EndElements\n";
+  };
+  const Mesh m = read_gmsh_text(file("1"));
+  EXPECT_EQ(m.patch_names(), (std::vector<std::string>{"physical_6", "surface_9"}));
+  ASSERT_EQ(m.tetrahedra().size(), 1u);
+  expect_positive_cells(m);
+  const std::string refused = input_error_of([&] { read_gmsh_text(file(big)); });
+  EXPECT_NE(refused.find("(x coordinate) is out of range"), std::string::npos) << refused;
+}
+
 // ---- the other writers ---------------------------------------------------------
 
 TEST(WriteMesh, DispatchesOnTheExtension)

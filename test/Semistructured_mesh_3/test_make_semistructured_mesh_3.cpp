@@ -245,16 +245,20 @@ namespace {
 // patch's area (within `tolerance`, relative: exactly for plane patches with
 // straight edges; where new points go back onto a curved patch, or a column
 // sliding along a curved edge drops a vertex of it, nearly), and the new
-// triangulation closes the front; returns the reports.
+// triangulation closes the front; returns the reports. `flat_junction_angle`:
+// inflate_layers()' option (aprons past flat junctions, whose faces are no
+// patch's to re-triangulate).
 std::vector<SSM::Patch_retriangulation_report> expect_retriangulated_patches_conform(const std::string& spec,
-                                                                                   double tolerance = 1e-9)
+                                                                                   double tolerance = 1e-9,
+                                                                                   double flat_junction_angle = 30)
 {
   SCOPED_TRACE(spec);
   const auto& brep = brep_of(spec);
   const std::vector<std::string> walls = SSM::gallery_case_of_spec(spec).viscous_patches;
   const auto surface = SSM::mesh_surface(brep, P::target_edge_length(edge_length));
   auto stack = SSM::inflate_layers(brep, surface, walls,
-                                   P::number_of_layers(3, P::first_layer_height(0.004, P::growth_ratio(1.3))));
+                                   P::number_of_layers(3, P::first_layer_height(0.004, P::growth_ratio(1.3)))
+                                     .flat_junction_angle(flat_junction_angle));
   std::vector<bool> viscous(surface.patch_names().size(), false);
   for(std::size_t p = 0; p < viscous.size(); ++p)
     viscous[p] = std::find(walls.begin(), walls.end(), surface.patch_names()[p]) != walls.end();
@@ -321,20 +325,32 @@ TEST(MakeSemistructuredMesh3, RetriangulatedPatchesCoverTheirAreaAndConform)
 // A curved patch whose strips no plane flattens: the outer half of a U-bend,
 // along the seams in the bend plane (the normal turns by 180 degrees along
 // them), is re-triangulated in a conformal chart, its new points on the
-// torus, and the mesh ends valid.
+// torus, and the mesh ends valid. The layers slide along the seams here
+// (flat_junction_angle 0): by default they go on over the whole outer half
+// (an apron: the seams are flat junctions) and no strip is left on it.
 TEST(MakeSemistructuredMesh3, CurvedPatchIsRetriangulatedInAConformalChart)
 {
   const std::string spec = "pipe_bend?roll=90&angle=180&resolution=32";
-  const auto reports = expect_retriangulated_patches_conform(spec, 0.01);
+  const auto reports = expect_retriangulated_patches_conform(spec, 0.01, 0.0);
   const auto outer = std::find_if(reports.begin(), reports.end(), [](const auto& r) { return r.patch == "wall_outer"; });
   ASSERT_NE(outer, reports.end());
   EXPECT_GT(outer->parameterised_pieces, 0u);
   EXPECT_GE(outer->min_angle_after, 10.0);
   const auto result = CGAL::make_semistructured_mesh_3(
     brep_of(spec), P::viscous_patches(std::vector<std::string>{"wall_inner"},
-                                      P::number_of_layers(3, P::first_layer_height(0.004, P::target_edge_length(edge_length)))));
+                                      P::number_of_layers(3, P::first_layer_height(0.004, P::target_edge_length(edge_length))))
+                     .flat_junction_angle(0.0));
   EXPECT_TRUE(result.check.valid());
   expect_faces_on_their_patches(brep_of(spec), result.mesh);
+  // with the aprons (the default) the whole outer half carries layers, every inner face all of them
+  const auto apron = CGAL::make_semistructured_mesh_3(
+    brep_of(spec), P::viscous_patches(std::vector<std::string>{"wall_inner"},
+                                      P::number_of_layers(3, P::first_layer_height(0.004, P::target_edge_length(edge_length)))));
+  EXPECT_TRUE(apron.check.valid());
+  expect_faces_on_their_patches(brep_of(spec), apron.mesh);
+  ASSERT_EQ(apron.layers.aprons.size(), 1u);
+  EXPECT_EQ(apron.layers.aprons.front().name, "wall_outer");
+  EXPECT_GE(apron.coverage(), result.coverage());
 }
 
 // The chart of a band all around a cylinder: no plane keeps its triangles'
@@ -614,4 +630,61 @@ TEST(MakeSemistructuredMesh3, ChainedParametersAreTheNestedOnes)
   EXPECT_EQ(chained.number_of_layers, 3);
   const std::vector<std::string> expected{"surface", "layers", "prism checks", "patches", "front", "fill", "check"};
   EXPECT_EQ(counter.stages, expected);
+}
+
+// A flat plate on the symmetry plane ahead of it, only the plate inflated, 14
+// layers from 5e-4 at 1.15 (the flat junction issue's case): with the apron
+// past the leading edge every plate face keeps all its layers at the full
+// thickness, the apron's cells stand on the symmetry plane, every boundary
+// face lies on its patch and the mesh is valid. With flat_junction_angle 0
+// the junction slides and the leading edge loses layers (the apron is what
+// keeps them).
+TEST(MakeSemistructuredMesh3, FlatJunctionKeepsEveryLayerOverAnApron)
+{
+  const std::string spec = "flat_plate?upstream=0.2";
+  const auto mesh_plate = [&](double angle) {
+    return CGAL::make_semistructured_mesh_3(brep_of(spec), P::viscous_patches(std::vector<std::string>{"plate"})
+                                                             .number_of_layers(14)
+                                                             .first_layer_height(5e-4)
+                                                             .growth_ratio(1.15)
+                                                             .flat_junction_angle(angle));
+  };
+  const auto result = mesh_plate(30);
+  EXPECT_TRUE(result.check.valid());
+  EXPECT_TRUE(SSM::check_mesh(result.mesh).valid());
+  expect_faces_on_their_patches(brep_of(spec), result.mesh);
+  ASSERT_EQ(result.layers.patches.size(), 1u);
+  const SSM::Patch_layer_report& plate = result.layers.patches.front();
+  EXPECT_EQ(plate.name, "plate");
+  EXPECT_EQ(plate.faces_with_all_layers, plate.wall_faces);
+  EXPECT_EQ(result.number_of_wall_faces, plate.wall_faces);
+  EXPECT_DOUBLE_EQ(result.coverage(), 1.0);
+  EXPECT_EQ(plate.total_removed(), 0u);
+  EXPECT_GE(plate.thickness_of_requested.min, 0.95);
+  ASSERT_EQ(result.layers.aprons.size(), 1u);
+  EXPECT_EQ(result.layers.aprons.front().name, "symmetry");
+  EXPECT_EQ(result.layers.aprons.front().wall_faces, result.number_of_apron_faces);
+  EXPECT_GT(result.number_of_apron_faces, 0u);
+  // the apron's cells: boundary-layer cells with a face on the symmetry plane
+  const SSM::Patch_id symmetry = result.mesh.find_patch("symmetry");
+  std::size_t symmetry_prisms = 0;
+  std::set<std::array<SSM::Vertex_index, 3>> symmetry_faces;
+  for(const auto& t : result.mesh.boundary_triangles())
+    if(t.patch == symmetry) {
+      std::array<SSM::Vertex_index, 3> key = t.vertices;
+      std::sort(key.begin(), key.end());
+      symmetry_faces.insert(key);
+    }
+  for(const auto& prism : result.mesh.prisms()) {
+    std::array<SSM::Vertex_index, 3> bottom{{prism.vertices[0], prism.vertices[1], prism.vertices[2]}};
+    std::sort(bottom.begin(), bottom.end());
+    symmetry_prisms += prism.layer == 1 && symmetry_faces.count(bottom) > 0;
+  }
+  EXPECT_GT(symmetry_prisms, result.number_of_apron_faces / 2);
+
+  const auto sliding = mesh_plate(0);
+  EXPECT_TRUE(sliding.check.valid());
+  EXPECT_TRUE(sliding.layers.aprons.empty());
+  EXPECT_EQ(sliding.number_of_apron_faces, 0u);
+  EXPECT_LT(sliding.layers.patches.front().faces_with_all_layers, sliding.layers.patches.front().wall_faces);
 }

@@ -482,6 +482,8 @@ TEST(SsmeshCli, MeshNamesBadOptionsWithExitCodeTwo)
   expect_refused("", "--gap-cells 0.1", "--gap-cells");
   expect_refused("", "--max-cells -5", "--max-cells");
   expect_refused("", "--transition-ratio 50", "--transition-ratio");
+  expect_refused("", "--flat-junction-angle 75", "--flat-junction-angle");
+  expect_refused("{\"flat_junction_angle\": -1}", with_config, "flat_junction_angle");
   expect_refused("{\"refinements\": [\"sphere:0,0,0:0.1\"]}", with_config, "refinements");
   expect_refused("{\"grading\": {\"ratio\": 4}}", with_config, "grading.ratio");
   expect_refused("{\"grading\": {\"rate\": 1.2}}", with_config, "grading.rate");

@@ -100,9 +100,17 @@ struct Settings
   std::map<std::string, SSM::Layer_spec> patch_specs; // a field left at 0: the global value
   Sizing_options sizing;                              // grading, refinement regions, gaps, cell budget
   double transition = 0;                              // the layers' transition ratio (0: off)
+  double flat_junction_angle = 30; // degrees: the layers go on past a flat junction over an apron (0: they slide)
   bool growth_given = false;
   SSM::IO::CAD_options cad; // CAD input: tessellation, unit, faces grouped into patches
 };
+
+double junction_angle(const std::string& where, double a)
+{
+  if(!(a >= 0 && a <= 60))
+    throw SSM::Input_error(where + " needs an angle in [0, 60] degrees (0: no aprons), not " + std::to_string(a));
+  return a;
+}
 
 int whole_number_of_layers(const std::string& where, double n)
 {
@@ -188,6 +196,8 @@ void read_config(const std::string& file, Settings& settings)
     }
     else if(key == "gap_fraction")
       settings.gap_fraction = fraction(where, number(node, key));
+    else if(key == "flat_junction_angle")
+      settings.flat_junction_angle = junction_angle(where, number(node, key));
     else if(key == "refinements") {
       if(node.empty() && !node.data().empty())
         throw SSM::Input_error(where + " needs a list of regions (strings as for --refine)");
@@ -294,8 +304,8 @@ void read_config(const std::string& file, Settings& settings)
     } else
       throw SSM::Input_error("config " + file + ": unknown key '" + key +
                              "' (known: viscous, layers, first_height, growth, size, patch_sizes, refinements, "
-                             "grading, gap_cells, gap_fraction, max_cells, transition_ratio, tets_only, patches, "
-                             "cad)");
+                             "grading, gap_cells, gap_fraction, flat_junction_angle, max_cells, transition_ratio, "
+                             "tets_only, patches, cad)");
   }
 }
 
@@ -357,6 +367,13 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
                fixed(p.full_coverage(), 1) + "% all layers, " +
                std::to_string(p.wall_faces - p.faces_with_some_layer) + " bare)";
     row("wall faces", walls);
+    // the layers past flat junctions, on patches that are not inflated
+    std::string aprons;
+    for(const auto& p : result.layers.aprons)
+      aprons += (aprons.empty() ? "" : ", ") + p.name + " " + std::to_string(p.wall_faces) + " faces (" +
+                fixed(p.full_coverage(), 1) + "% all layers)";
+    if(!aprons.empty())
+      row("aprons", aprons + ", the layers tapering off past flat junctions");
     // the worst place: the wall face keeping the fewest of its prisms, and why it lost the first
     if(cells.worst_column_prisms >= 0 && cells.worst_column_prisms < cells.worst_column_inflated) {
       std::string patch;
@@ -422,6 +439,7 @@ int write_layers(const SSM::Brep<K>& brep, const SSM::Classified_surface_mesh<K>
       .growth_ratio(settings.growth)
       .patch_layer_specs(settings.patch_specs)
       .gap_fraction(settings.gap_fraction)
+      .flat_junction_angle(settings.flat_junction_angle)
       .visitor(std::ref(progress)));
 
   std::size_t junctions = 0;
@@ -600,6 +618,9 @@ int run_mesh(const Arguments& args)
       } else if(a == "--gap-fraction") {
         const double f = fraction("option --gap-fraction", number(a, value_of(i)));
         overrides.push_back([f](Settings& s) { s.gap_fraction = f; });
+      } else if(a == "--flat-junction-angle") {
+        const double angle = junction_angle("option --flat-junction-angle", number(a, value_of(i)));
+        overrides.push_back([angle](Settings& s) { s.flat_junction_angle = angle; });
       } else if(a == "--tets-only")
         overrides.push_back([](Settings& s) { s.tets_only = true; });
       else if(SSM::IO::CAD_options given; parse_cad_option(a, i, value_of, given))
@@ -702,6 +723,7 @@ int run_mesh(const Arguments& args)
             .layer_transition_ratio(settings.transition)
             .tetrahedra_only(settings.tets_only)
             .gap_fraction(settings.gap_fraction)
+            .flat_junction_angle(settings.flat_junction_angle)
             .visitor(std::ref(progress)));
   // what the layers achieved, per patch: cells kept and removed by reason, coverage, thickness, worst quality
   if(!result.viscous_patches.empty())
@@ -716,7 +738,8 @@ const Registration registration(
   "mesh", {"mesh INPUT -o OUT [--viscous P1,P2] [--layers N] [--first-height H] [--growth R] [--size S]\n"
            "          [--patch NAME=ID,ID ...] [--chord-tolerance F] [--angular-tolerance A] [--unit U]\n"
            "          [--patch-size NAME=S ...] [--grading R] [--grading-from P1,P2] [--refine REGION ...]\n"
-           "          [--gap-cells N] [--gap-fraction F] [--max-cells N] [--transition-ratio Q] [--tets-only] [--config FILE.json]\n"
+           "          [--gap-cells N] [--gap-fraction F] [--flat-junction-angle A] [--max-cells N] [--transition-ratio Q]\n"
+           "          [--tets-only] [--config FILE.json]\n"
            "          [--stop-after surface|layers] [--vtu ascii|binary|compressed]\n"
            "          REGION: box:X0,Y0,Z0,X1,Y1,Z1:SIZE | sphere:X,Y,Z,R:SIZE | cylinder:X0,Y0,Z0,X1,Y1,Z1,R:SIZE |\n"
            "                  wake:PATCH:DX,DY,DZ,LENGTH:SIZE[:RATE]",
@@ -730,7 +753,9 @@ const Registration registration(
            "{faces, first_height, growth, layers or thickness} (a list of CAD face ids alone groups them), cad "
            "{chord_tolerance, angular_tolerance, unit}; --grading R grades the size from the viscous patches "
            "(or --grading-from), --refine adds a region, --gap-cells N gives gaps between walls N cells across "
-           "(3 by default, 0: off), --transition-ratio Q makes the last layer Q times the tetrahedra's size; "
+           "(3 by default, 0: off), --flat-junction-angle A continues the layers over an apron of a patch that is not "
+           "inflated where a viscous patch meets it flat within A degrees (30 by default, 0: they slide on it), "
+           "--transition-ratio Q makes the last layer Q times the tetrahedra's size; "
            "sizes estimated to make more than --max-cells cells (5e7) are refused before meshing; a .vtu is "
            "binary (zlib-compressed) above 200,000 cells and faces, text below, unless --vtu says; "
            "exit 1 if no valid mesh could be made",

@@ -43,7 +43,7 @@ namespace CGAL {
 ///        of `mesh_surface()` (sizing: `target_edge_length`,
 ///        `patch_edge_lengths`, ...), of `compute_quasinormals()` and
 ///        `inflate_layers()` (`number_of_layers`, `first_layer_height`,
-///        `growth_ratio`, `patch_layer_specs`, ...), of `remove_invalid_prisms()`
+///        `growth_ratio`, `patch_layer_specs`, `flat_junction_angle`, ...), of `remove_invalid_prisms()`
 ///        (`max_prism_twist_angle`, `neighbour_rings`, `max_layer_step`, ...) and of
 ///        `fill_with_tetrahedra()` (`sizing_growth_rate`, ...), each passed on
 ///        to its stage. One sizing field drives the surface, the layers'

@@ -105,8 +105,11 @@ struct Layer_stack
   /// The top surface, oriented out of the prism region (into the rest of the domain).
   std::vector<std::array<Vertex_index, 3>> top_triangles;
   Patch_id top_patch = -1;
-  /// The surface face index of each column of cells (one per viscous face).
+  /// The surface face index of each column of cells (one per viscous face, and
+  /// one per apron face: see `inflate_layers()`, option `flat_junction_angle`).
   std::vector<std::size_t> surface_face_of_column;
+  /// The columns on faces of patches that are not inflated, the aprons past flat junctions.
+  std::size_t number_of_apron_faces = 0;
   /// Nodes whose thickness the automatic field lowered.
   std::size_t number_of_thinned_nodes = 0;
 

@@ -158,6 +158,10 @@ struct Prism_layer_report
   int number_of_layers = 0;
   /// One entry per viscous patch, in patch id order.
   std::vector<Patch_layer_report> patches;
+  /// One entry per patch that is not inflated but carries an apron past a flat
+  /// junction (see `inflate_layers()`, option `flat_junction_angle`), in patch
+  /// id order; not in `total()`: its faces are no wall faces.
+  std::vector<Patch_layer_report> aprons;
   /// Rounds of check, tag and removal until every cell passed.
   int number_of_rounds = 0;
   /// Cell pairs and cell-face pairs whose boxes overlapped and were decided exactly (all rounds).
@@ -251,6 +255,16 @@ inline void print_report(std::ostream& out, const Prism_layer_report& report)
                percent(p.partial_coverage()), internal::format_min(p.thickness_of_requested),
                internal::format_mean(p.thickness_of_requested)});
   cells.print(out);
+  if(!report.aprons.empty()) {
+    out << "Aprons past flat junctions (the layers taper off on a patch that is not inflated)\n";
+    internal::Text_table aprons({"patch", "faces", "prisms", "kept", "pyramids", "tetrahedra", "all layers",
+                                 "some layer", "min split dihedral (deg)"});
+    for(const Patch_layer_report& p : report.aprons)
+      aprons.add({p.name, format_count(p.wall_faces), format_count(p.prisms_inflated), format_count(p.prisms_kept),
+                  format_count(p.pyramids), format_count(p.tetrahedra), percent(p.full_coverage()),
+                  percent(p.partial_coverage()), format_number(p.min_split_dihedral_angle)});
+    aprons.print(out);
+  }
   out << "Thinnest column (of the thickness asked for)\n";
   internal::Text_table thinnest({"patch", "fraction", "at"});
   for(const Patch_layer_report& p : report.patches) {

@@ -59,8 +59,12 @@ struct Quasinormal_field
 
   std::vector<Vector_3> normals;                 ///< unit normal per surface vertex (zero if not a node)
   std::vector<Junction_constraint> constraints;  ///< per surface vertex
-  std::vector<bool> is_node;                     ///< the vertex lies on a viscous face
+  std::vector<bool> is_node;                     ///< the vertex lies on an inflated face
   std::vector<bool> is_viscous_patch;            ///< per patch id of the surface mesh
+  /// Per face of the surface mesh: it carries a column of layers (the faces of
+  /// the viscous patches, and those of the aprons `inflate_layers()` lays past
+  /// flat junctions); empty: the faces of the viscous patches.
+  std::vector<bool> is_inflated_face;
   std::size_t number_of_nodes = 0;
   std::size_t number_of_junction_nodes = 0;
   /// The largest angle (degrees) between the normals of two nodes joined by

@@ -74,6 +74,8 @@ struct Semistructured_mesh_result
   std::size_t number_of_thinned_nodes = 0;
   std::size_t number_of_wall_faces = 0;       ///< faces of the surface mesh on the viscous patches
   std::size_t number_of_complete_columns = 0; ///< wall faces with all their layers of prisms
+  /// Faces of patches that are not inflated carrying the layers past a flat junction (see `inflate_layers()`).
+  std::size_t number_of_apron_faces = 0;
   /// The fraction of the viscous wall faces with their full column of prisms (1 with no viscous patch).
   double coverage() const
   {

@@ -31,6 +31,71 @@
 namespace CGAL {
 namespace Semistructured_mesh_3 {
 
+namespace internal {
+
+/// compute_quasinormals() on the faces flagged in `inflated_faces` (per face:
+/// the viscous patches' and the aprons' of inflate_layers(); empty: the
+/// viscous patches' faces).
+template <class K, class NamedParameters>
+Quasinormal_field<K> compute_quasinormals_on_faces(const Brep<K>& brep, const Classified_surface_mesh<K>& surface,
+                                                   const std::vector<std::string>& viscous_patches,
+                                                   std::vector<bool> inflated_faces, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace Q = internal::Quasinormals;
+  const int edge_iterations = choose_parameter(get_parameter(np, internal_np::edge_smoothing_iterations), 20);
+  const int surface_iterations = choose_parameter(get_parameter(np, internal_np::surface_smoothing_iterations), 20);
+  const double weight = choose_parameter(get_parameter(np, internal_np::smoothing_weight), 0.5);
+  const double sharp_angle = choose_parameter(get_parameter(np, internal_np::sharp_edge_angle), 300.0);
+  if(edge_iterations < 0 || surface_iterations < 0)
+    throw Input_error("compute_quasinormals: the smoothing iterations must be >= 0");
+  if(!(weight > 0 && weight <= 1))
+    throw Input_error("compute_quasinormals: option smoothing_weight must lie in (0, 1], not " +
+                      std::to_string(weight));
+  if(!(sharp_angle >= 180 && sharp_angle <= 360))
+    throw Input_error("compute_quasinormals: option sharp_edge_angle must lie in [180, 360] degrees, not " +
+                      std::to_string(sharp_angle));
+  if(viscous_patches.empty())
+    throw Input_error("compute_quasinormals: no viscous patch given");
+
+  Q::Viscous_surface<K> vs(brep, surface,
+                           Q::viscous_patch_flags(surface.patch_names(), viscous_patches, "compute_quasinormals"),
+                           std::move(inflated_faces));
+  return internal::with_visitor<Layer_inflation_default_visitor>(np, [&](auto& visitor) {
+    Quasinormal_field<K> field;
+    field.is_node = vs.is_node;
+    field.is_viscous_patch = vs.is_viscous_patch;
+    field.is_inflated_face = vs.is_inflated_face;
+    internal::run_phase(visitor, "vertex normals", [&] {
+      field.constraints = Q::find_junction_constraints(vs);
+      field.normals = Q::initial_normals(vs, sharp_angle);
+      for(auto v : surface.mesh().vertices())
+        if(vs.is_node[std::size_t(v)])
+          field.normals[std::size_t(v)] =
+            Q::constrain_normal(brep, field.constraints[std::size_t(v)], vs.point(v), field.normals[std::size_t(v)]);
+    });
+    internal::run_phase(visitor, "edge normals",
+                        [&] { Q::smooth_edge_normals(vs, field.constraints, field.normals, edge_iterations, weight, sharp_angle); });
+    internal::run_phase(visitor, "surface normals",
+                        [&] { Q::smooth_surface_normals(vs, field.normals, surface_iterations, weight); });
+    internal::run_phase(visitor, "visibility", [&] {
+      field.number_of_corrected_normals = Q::make_normals_visible(vs, field.constraints, field.normals);
+    });
+    for(std::size_t v = 0; v < field.is_node.size(); ++v)
+      if(field.is_node[v]) {
+        ++field.number_of_nodes;
+        if(field.constraints[v].kind != Junction_kind::none)
+          ++field.number_of_junction_nodes;
+      }
+    Q::measure_normal_field(vs, field);
+    return field;
+  });
+}
+
+
+} // namespace internal
+
 /// \ingroup PkgSemistructuredMesh3Layers
 ///
 /// Computes the quasinormals of the nodes of the viscous patches of
@@ -100,54 +165,7 @@ Quasinormal_field<K> compute_quasinormals(const Brep<K>& brep, const Classified_
                                           const std::vector<std::string>& viscous_patches,
                                           const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  namespace Q = internal::Quasinormals;
-  const int edge_iterations = choose_parameter(get_parameter(np, internal_np::edge_smoothing_iterations), 20);
-  const int surface_iterations = choose_parameter(get_parameter(np, internal_np::surface_smoothing_iterations), 20);
-  const double weight = choose_parameter(get_parameter(np, internal_np::smoothing_weight), 0.5);
-  const double sharp_angle = choose_parameter(get_parameter(np, internal_np::sharp_edge_angle), 300.0);
-  if(edge_iterations < 0 || surface_iterations < 0)
-    throw Input_error("compute_quasinormals: the smoothing iterations must be >= 0");
-  if(!(weight > 0 && weight <= 1))
-    throw Input_error("compute_quasinormals: option smoothing_weight must lie in (0, 1], not " +
-                      std::to_string(weight));
-  if(!(sharp_angle >= 180 && sharp_angle <= 360))
-    throw Input_error("compute_quasinormals: option sharp_edge_angle must lie in [180, 360] degrees, not " +
-                      std::to_string(sharp_angle));
-  if(viscous_patches.empty())
-    throw Input_error("compute_quasinormals: no viscous patch given");
-
-  Q::Viscous_surface<K> vs(brep, surface,
-                           Q::viscous_patch_flags(surface.patch_names(), viscous_patches, "compute_quasinormals"));
-  return internal::with_visitor<Layer_inflation_default_visitor>(np, [&](auto& visitor) {
-    Quasinormal_field<K> field;
-    field.is_node = vs.is_node;
-    field.is_viscous_patch = vs.is_viscous_patch;
-    internal::run_phase(visitor, "vertex normals", [&] {
-      field.constraints = Q::find_junction_constraints(vs);
-      field.normals = Q::initial_normals(vs, sharp_angle);
-      for(auto v : surface.mesh().vertices())
-        if(vs.is_node[std::size_t(v)])
-          field.normals[std::size_t(v)] =
-            Q::constrain_normal(brep, field.constraints[std::size_t(v)], vs.point(v), field.normals[std::size_t(v)]);
-    });
-    internal::run_phase(visitor, "edge normals",
-                        [&] { Q::smooth_edge_normals(vs, field.constraints, field.normals, edge_iterations, weight, sharp_angle); });
-    internal::run_phase(visitor, "surface normals",
-                        [&] { Q::smooth_surface_normals(vs, field.normals, surface_iterations, weight); });
-    internal::run_phase(visitor, "visibility", [&] {
-      field.number_of_corrected_normals = Q::make_normals_visible(vs, field.constraints, field.normals);
-    });
-    for(std::size_t v = 0; v < field.is_node.size(); ++v)
-      if(field.is_node[v]) {
-        ++field.number_of_nodes;
-        if(field.constraints[v].kind != Junction_kind::none)
-          ++field.number_of_junction_nodes;
-      }
-    Q::measure_normal_field(vs, field);
-    return field;
-  });
+  return internal::compute_quasinormals_on_faces(brep, surface, viscous_patches, {}, np);
 }
 
 } // namespace Semistructured_mesh_3

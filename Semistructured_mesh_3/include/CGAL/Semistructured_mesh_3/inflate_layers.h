@@ -115,6 +115,20 @@ namespace Semistructured_mesh_3 {
 ///                           its patches' numbers of layers are then ignored. 0: off}
 ///     \cgalParamType{`double`, 0 or in [0.05, 10]} \cgalParamDefault{0}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{flat_junction_angle}
+///     \cgalParamDescription{where a viscous patch continues into a patch that is not inflated with the
+///                           model's normals at most this many degrees apart all along their B-rep edge (a
+///                           flat plate's leading edge on the symmetry plane ahead of it, a wall whose other
+///                           half is inviscid), the
+///                           layers go on past the junction over an apron of that patch, up to where it
+///                           meets another patch at an angle, their thickness falling linearly from the
+///                           wall's to a quarter of it over 6 stack thicknesses, instead of sliding on it:
+///                           every face of the viscous patch keeps all its layers. The apron's cells stand
+///                           on faces that keep their patch; it stops short of other junctions. 0: no
+///                           aprons (every junction slides). Not used with `quasinormals` (a given field
+///                           has its own faces)}
+///     \cgalParamType{`double`, in [0, 60]} \cgalParamDefault{30}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{quasinormals}
 ///     \cgalParamDescription{the normals to use, computed before with the same viscous patches}
 ///     \cgalParamType{`Quasinormal_field<K>`} \cgalParamDefault{computed by `compute_quasinormals()` with `np`}
@@ -176,19 +190,35 @@ Layer_stack<K> inflate_layers(const Brep<K>& brep, const Classified_surface_mesh
                       " values but the surface mesh has " + std::to_string(surface.number_of_vertices()) +
                       " vertices");
 
+  double& flat_angle = settings.flat_junction_angle;
+  flat_angle = choose_parameter(get_parameter(np, internal_np::flat_junction_angle), flat_angle);
+  if(!(flat_angle >= 0 && flat_angle <= 60))
+    throw Input_error("inflate_layers: flat_junction_angle must lie in [0, 60] degrees (0: no aprons), not " +
+                      std::to_string(flat_angle));
+
   return internal::with_visitor<Layer_inflation_default_visitor>(np, [&](auto& visitor) {
     Quasinormal_field<K> field;
+    const auto flags = internal::viscous_patch_flags(surface.patch_names(), viscous_patches, "inflate_layers");
     using Given = std::decay_t<decltype(get_parameter(np, internal_np::quasinormals))>;
-    if constexpr(std::is_same<Given, CGAL::internal_np::Param_not_found>::value)
-      field = compute_quasinormals(brep, surface, viscous_patches, np);
+    constexpr bool given = !std::is_same<Given, CGAL::internal_np::Param_not_found>::value;
+    // the aprons past flat junctions, where the normals are computed here (a field given has its own faces)
+    const L::Inflated_faces faces = L::find_inflated_faces<K>(
+      brep, surface, flags, L::nominal_patch_thickness(surface.patch_names(), flags, settings), given ? 0.0 : flat_angle);
+    if constexpr(!given)
+      field = internal::compute_quasinormals_on_faces(brep, surface, viscous_patches,
+                                                      faces.number_of_apron_faces > 0 ? faces.inflated
+                                                                                      : std::vector<bool>(),
+                                                      np);
     else {
       field = get_parameter(np, internal_np::quasinormals);
-      const auto flags = internal::viscous_patch_flags(surface.patch_names(), viscous_patches, "inflate_layers");
-      if(field.normals.size() != surface.number_of_vertices() || field.is_viscous_patch != flags)
+      if(field.normals.size() != surface.number_of_vertices() || field.is_viscous_patch != flags ||
+         (!field.is_inflated_face.empty() && field.is_inflated_face != faces.inflated))
         throw Input_error("inflate_layers: the quasinormals given were computed on another surface or with "
                           "other viscous patches");
     }
-    return L::Layer_inflater<K>(brep, surface, field, settings).run(visitor);
+    Layer_stack<K> stack = L::Layer_inflater<K>(brep, surface, field, faces, settings).run(visitor);
+    stack.number_of_apron_faces = faces.number_of_apron_faces;
+    return stack;
   });
 }
 

@@ -39,7 +39,7 @@
   X(number_of_layers) X(first_layer_height) X(growth_ratio)                  \
   X(total_thickness) X(patch_layer_specs) X(thickness_factors)               \
   X(automatic_thickness) X(gap_fraction) X(quasinormals)                     \
-  X(layer_transition_ratio)                                                  \
+  X(layer_transition_ratio) X(flat_junction_angle)                          \
   /* remove_invalid_prisms() */                                              \
   X(max_prism_twist_angle) X(max_prism_skew_angle) X(max_prism_aspect_ratio) \
   X(min_split_dihedral_angle) X(neighbour_rings) X(max_layer_step)           \

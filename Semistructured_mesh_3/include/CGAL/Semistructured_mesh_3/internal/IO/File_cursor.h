@@ -18,7 +18,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
+#include <cmath>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -119,12 +122,20 @@ public:
   }
 
   /// A decimal number; "nan" and "inf" are read (the caller decides on them).
-  double read_double(const std::string& what)
+  /// With `saturate`, a number beyond the range of a double is read as an
+  /// infinity of its sign (gmsh writes the bounding box of a discrete entity
+  /// as -1.797693134862316e+308, the largest double rounded up), else refused.
+  double read_double(const std::string& what, bool saturate = false)
   {
     const std::string_view token = next_token(what);
     double value = 0;
     const char* first = token.data() + (token.size() > 1 && token[0] == '+' ? 1 : 0);
     const auto result = std::from_chars(first, token.data() + token.size(), value);
+    if(result.ec == std::errc::result_out_of_range && saturate && result.ptr == token.data() + token.size()) {
+      const double saturated = std::strtod(std::string(token).c_str(), nullptr); // +-HUGE_VAL on overflow
+      if(std::isinf(saturated))
+        return saturated;
+    }
     if(result.ec == std::errc::result_out_of_range)
       fail("the number '" + shortened(token) + "' (" + what + ") is out of range");
     if(result.ec != std::errc() || result.ptr != token.data() + token.size())

@@ -226,8 +226,8 @@ private:
     for(int dimension = 0; dimension < 4; ++dimension)
       for(std::uint64_t e = 0; e < counts[dimension]; ++e) {
         const std::int64_t tag = int_value("entity tag");
-        for(int c = 0; c < (dimension == 0 ? 3 : 6); ++c)
-          double_value("entity bounding box");
+        for(int c = 0; c < (dimension == 0 ? 3 : 6); ++c) // unused; gmsh writes +-1.797693134862316e+308 where unknown
+          binary_ ? in_.read_binary<double>("entity bounding box") : in_.read_double("entity bounding box", true);
         const std::uint64_t physicals = size_value<std::uint64_t>("number of physical tags");
         std::int64_t first_physical = 0;
         for(std::uint64_t p = 0; p < physicals; ++p) {

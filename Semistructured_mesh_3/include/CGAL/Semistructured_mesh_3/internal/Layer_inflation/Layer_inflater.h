@@ -18,6 +18,7 @@
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
 #include <CGAL/Semistructured_mesh_3/Quasinormal_field.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/build_prism_region.h>
+#include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/flat_junction_aprons.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/layer_heights.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/stack_layers.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_inflation/thickness_field.h>
@@ -48,7 +49,20 @@ struct Inflation_settings
   double transition_ratio = 0;                      // 0: off
   std::map<std::string, Layer_spec> patch_specs;    // by patch name
   std::vector<double> thickness_factors;            // by surface vertex, or empty
+  double flat_junction_angle = 30;                  // degrees; 0: no aprons (flat_junction_aprons.h)
 };
+
+/// Per patch id: the nominal thickness of a viscous patch's stack (0 for the others).
+inline std::vector<double> nominal_patch_thickness(const std::vector<std::string>& names,
+                                                   const std::vector<bool>& viscous, const Inflation_settings& settings)
+{
+  const std::vector<Layer_spec> specs = patch_specs(names, viscous, settings.default_spec, settings.patch_specs);
+  std::vector<double> thickness(specs.size(), 0.0);
+  for(std::size_t p = 0; p < specs.size(); ++p)
+    if(viscous[p])
+      thickness[p] = stack_height(specs[p], patch_number_of_layers(specs[p], settings.number_of_layers));
+  return thickness;
+}
 
 template <class K>
 class Layer_inflater
@@ -60,9 +74,10 @@ class Layer_inflater
   using face_descriptor = typename Surface::face_descriptor;
 
 public:
+  /// `faces`: the faces to inflate (those of `field`), with the layer patch of each and the aprons' taper.
   Layer_inflater(const Brep<K>& brep, const Surface& surface, const Quasinormal_field<K>& field,
-                 const Inflation_settings& settings)
-      : brep_(brep), surface_(surface), mesh_(surface.mesh()), field_(field), settings_(settings)
+                 const Inflated_faces& faces, const Inflation_settings& settings)
+      : brep_(brep), surface_(surface), mesh_(surface.mesh()), field_(field), faces_(faces), settings_(settings)
   {
   }
 
@@ -82,7 +97,7 @@ public:
       stack_.nominal_thickness.push_back(stack_height(node_spec_[i], stack_.node_layers[i]));
     run_phase(visitor, "thickness", [&] { compute_thickness(); });
     run_phase(visitor, "layers", [&] { stack_columns(visitor); });
-    run_phase(visitor, "prisms", [&] { build_prism_region(surface_, field_.is_viscous_patch, stack_); });
+    run_phase(visitor, "prisms", [&] { build_prism_region(surface_, faces_.inflated, stack_); });
     return std::move(stack_);
   }
 
@@ -125,16 +140,17 @@ private:
       stack_.normals.push_back(field_.normals[std::size_t(v)]);
       stack_.junctions.push_back(field_.constraints[std::size_t(v)]);
       for(auto f : CGAL::faces_around_target(mesh_.halfedge(v), mesh_)) {
-        if(f == mesh_.null_face() || !field_.is_viscous_patch[std::size_t(surface_.patch(f))])
+        if(f == mesh_.null_face() || !faces_.inflated[std::size_t(f)])
           continue;
-        const Layer_spec& s = specs_[std::size_t(surface_.patch(f))];
+        const Patch_id layer_patch = faces_.layer_patch[std::size_t(f)]; // an apron's face: its wall's
+        const Layer_spec& s = specs_[std::size_t(layer_patch)];
         Layer_spec& node = node_spec_[i];
         node.first_layer_height = spec_set[i] ? (std::min)(node.first_layer_height, s.first_layer_height)
                                               : s.first_layer_height;
         node.growth_ratio = spec_set[i] ? (std::min)(node.growth_ratio, s.growth_ratio) : s.growth_ratio;
         spec_set[i] = true;
         stack_.node_layers[i] =
-          (std::max)(stack_.node_layers[i], stack_.patch_number_of_layers[std::size_t(surface_.patch(f))]);
+          (std::max)(stack_.node_layers[i], stack_.patch_number_of_layers[std::size_t(layer_patch)]);
       }
     }
   }
@@ -147,7 +163,7 @@ private:
     node_faces_.assign(n_, {});
     const auto node = [&](vertex_descriptor v) { return std::size_t(stack_.node_of_surface_vertex[std::size_t(v)]); };
     for(auto f : mesh_.faces()) {
-      if(!field_.is_viscous_patch[std::size_t(surface_.patch(f))])
+      if(!faces_.inflated[std::size_t(f)])
         continue;
       const auto h = mesh_.halfedge(f);
       const std::array<std::size_t, 3> t{
@@ -180,8 +196,15 @@ private:
     }
   }
 
-  /// The thickness field: the user's factors, then (automatic) the limits at
-  /// converging normals, in gaps and on the gradient.
+  /// The factor node `i` asks on its nominal thickness: the user's times the apron's taper.
+  double thickness_factor(std::size_t i) const
+  {
+    const std::size_t v = stack_.surface_vertex_of_node[i];
+    return (settings_.thickness_factors.empty() ? 1.0 : settings_.thickness_factors[v]) * faces_.taper[v];
+  }
+
+  /// The thickness field: the user's factors and the aprons' taper, then
+  /// (automatic) the limits at converging normals, in gaps and on the gradient.
   void compute_thickness()
   {
     const std::vector<double>& factors = settings_.thickness_factors;
@@ -191,8 +214,9 @@ private:
       if(!(f > 0) || !std::isfinite(f))
         throw Input_error("inflate_layers: thickness_factors[" + std::to_string(stack_.surface_vertex_of_node[i]) +
                           "] must be positive and finite, not " + std::to_string(f));
-      stack_.thickness[i] *= f;
     }
+    for(std::size_t i = 0; i < n_; ++i)
+      stack_.thickness[i] *= thickness_factor(i);
     if(!settings_.automatic_thickness)
       return;
     // the face criterion works on faces oriented out of the domain: (a, b, c) = reversed bottoms
@@ -245,7 +269,6 @@ private:
   void stack_columns(Visitor& visitor)
   {
     const int top = stack_.number_of_layers;
-    const std::vector<double>& factors = settings_.thickness_factors;
     const auto make = [&](std::size_t i) { return column(i); };
     std::vector<std::vector<Point_3>> columns;
     if(settings_.automatic_thickness) {
@@ -259,8 +282,7 @@ private:
         columns[i] = column(i);
     }
     for(std::size_t i = 0; i < n_; ++i)
-      if(stack_.thickness[i] <
-         stack_.nominal_thickness[i] * (factors.empty() ? 1 : factors[stack_.surface_vertex_of_node[i]]))
+      if(stack_.thickness[i] < stack_.nominal_thickness[i] * thickness_factor(i))
         ++stack_.number_of_thinned_nodes;
     // layer after layer, the nodes whose column reaches the layer; above its top a node keeps its top vertex
     auto& points = stack_.mesh.points();
@@ -289,6 +311,7 @@ private:
   const Surface& surface_;
   const Mesh& mesh_;
   const Quasinormal_field<K>& field_;
+  const Inflated_faces& faces_;
   const Inflation_settings& settings_;
   Layer_stack<K> stack_;
   std::size_t n_ = 0;

@@ -26,11 +26,11 @@ namespace internal {
 namespace Layer_inflation {
 
 /// Adds the cells and boundary faces to `stack.mesh`, whose points are
-/// already placed (`stack.vertex()` and `stack.node_layers` set); `viscous`
-/// flags the patch ids. The cells of a column follow each other from the
+/// already placed (`stack.vertex()` and `stack.node_layers` set); `inflated`
+/// flags the faces that carry a column (per face of `surface`). The cells of a column follow each other from the
 /// wall up, the columns in face order.
 template <class K>
-void build_prism_region(const Classified_surface_mesh<K>& surface, const std::vector<bool>& viscous,
+void build_prism_region(const Classified_surface_mesh<K>& surface, const std::vector<bool>& inflated,
                         Layer_stack<K>& stack)
 {
   const auto& mesh = surface.mesh();
@@ -50,7 +50,7 @@ void build_prism_region(const Classified_surface_mesh<K>& surface, const std::ve
     return stack.vertex(std::size_t(uniform) % n, int(std::size_t(uniform) / n));
   };
   for(auto f : mesh.faces()) {
-    if(!viscous[std::size_t(surface.patch(f))])
+    if(!inflated[std::size_t(f)])
       continue;
     const auto h = mesh.halfedge(f);
     // the face (a, b, c) is oriented out of the domain: the prism bottom is (a, c, b)
@@ -73,7 +73,7 @@ void build_prism_region(const Classified_surface_mesh<K>& surface, const std::ve
     out.add_boundary_triangle(top[0], top[1], top[2], stack.top_patch);
     stack.top_triangles.push_back(top);
   }
-  for(const Side_face& side : side_quadrilaterals(surface, viscous, stack, rim_patch)) {
+  for(const Side_face& side : side_quadrilaterals(surface, inflated, stack, rim_patch)) {
     // clamped like the cells: a quadrilateral, a triangle (one node above its top) or nothing
     std::array<Vertex_index, 4> q;
     for(std::size_t j = 0; j < 4; ++j)

@@ -29,12 +29,13 @@ struct Side_face
   Patch_id patch;
 };
 
-/// The side quadrilaterals of every layer of the columns, oriented out of
-/// the layer region, in the uniform numbering (before any collapse). The
+/// The side quadrilaterals of every layer of the columns (on the faces
+/// flagged in `inflated`, per face of `surface`), oriented out of the layer
+/// region, in the uniform numbering (before any collapse). The
 /// patch `"layer_rim"` is added to `stack.mesh` at the first open rim edge
 /// (`rim_patch`, -1 before).
 template <class K>
-std::vector<Side_face> side_quadrilaterals(const Classified_surface_mesh<K>& surface, const std::vector<bool>& viscous,
+std::vector<Side_face> side_quadrilaterals(const Classified_surface_mesh<K>& surface, const std::vector<bool>& inflated,
                                            Layer_stack<K>& stack, Patch_id& rim_patch)
 {
   const auto& mesh = surface.mesh();
@@ -44,7 +45,7 @@ std::vector<Side_face> side_quadrilaterals(const Classified_surface_mesh<K>& sur
   };
   std::vector<Side_face> sides;
   for(auto f : mesh.faces()) {
-    if(!viscous[std::size_t(surface.patch(f))])
+    if(!inflated[std::size_t(f)])
       continue;
     for(auto g : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
       const auto opposite = mesh.opposite(g);
@@ -55,8 +56,8 @@ std::vector<Side_face> side_quadrilaterals(const Classified_surface_mesh<K>& sur
         side_patch = rim_patch;
       } else {
         side_patch = surface.patch(mesh.face(opposite));
-        if(viscous[std::size_t(side_patch)])
-          continue; // an inner edge of the viscous region: two columns share the faces
+        if(inflated[std::size_t(mesh.face(opposite))])
+          continue; // an inner edge of the inflated region: two columns share the faces
       }
       const auto s = mesh.source(g), t = mesh.target(g);
       for(int k = 1; k <= stack.number_of_layers; ++k)

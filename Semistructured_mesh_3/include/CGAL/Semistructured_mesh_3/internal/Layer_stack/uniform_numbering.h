@@ -70,13 +70,15 @@ void to_uniform_numbering(Layer_stack<K>& stack, const Classified_surface_mesh<K
   for(auto& t : stack.top_triangles)
     for(auto& v : t)
       renumber(v);
-  std::vector<bool> viscous(surface.patch_names().size(), false);
-  for(std::size_t p = 0; p < viscous.size() && p < stack.patch_number_of_layers.size(); ++p)
-    viscous[p] = stack.patch_number_of_layers[p] > 0;
+  std::vector<bool> inflated(surface.mesh().number_of_faces(), false);
+  for(std::size_t f : stack.surface_face_of_column)
+    inflated[f] = true;
   auto& triangles = mesh.boundary_triangles();
   std::vector<typename Hybrid_mesh_3<K>::Boundary_triangle> kept;
+  // the tops and the wall faces (the first vertices are the wall's), not the clamped side triangles
+  const auto on_wall = [&](Vertex_index v) { return std::size_t(v) < n; };
   for(auto t : triangles)
-    if(t.patch == stack.top_patch || (std::size_t(t.patch) < viscous.size() && viscous[std::size_t(t.patch)])) {
+    if(t.patch == stack.top_patch || (on_wall(t.vertices[0]) && on_wall(t.vertices[1]) && on_wall(t.vertices[2]))) {
       for(auto& v : t.vertices)
         renumber(v);
       kept.push_back(t);
@@ -86,7 +88,7 @@ void to_uniform_numbering(Layer_stack<K>& stack, const Classified_surface_mesh<K
   Patch_id rim_patch = mesh.find_patch("layer_rim");
   stack.vertex_of_node_layer.clear();
   mesh.points() = std::move(points);
-  for(const Side_face& side : side_quadrilaterals(surface, viscous, stack, rim_patch))
+  for(const Side_face& side : side_quadrilaterals(surface, inflated, stack, rim_patch))
     mesh.add_boundary_quadrilateral(side.vertices[0], side.vertices[1], side.vertices[2], side.vertices[3], side.patch);
 }
 

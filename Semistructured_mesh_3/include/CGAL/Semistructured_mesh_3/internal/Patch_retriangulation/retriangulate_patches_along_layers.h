@@ -109,8 +109,11 @@ public:
                        Layer_stack<K>& stack, const std::vector<std::int64_t>& new_vertex_index)
     : brep_(brep), surface_(surface), viscous_(viscous), stack_(stack),
       hybrid_of_surface_vertex_(surface.mesh().num_vertices(), free_vertex),
-      sheet_of_face_(surface.mesh().num_faces(), -1)
+      sheet_of_face_(surface.mesh().num_faces(), -1), inflated_face_(surface.mesh().num_faces(), false)
   {
+    // the faces under columns: the viscous patches' and the aprons' (see flat_junction_aprons.h)
+    for(std::size_t f : stack.surface_face_of_column)
+      inflated_face_[f] = true;
     const std::size_t n = stack.number_of_nodes(), count = n * std::size_t(stack.number_of_layers + 1);
     for(std::size_t old = 0; old < count; ++old)
       stack_vertex_.push_back(new_vertex_index.empty() ? std::int64_t(old) : new_vertex_index[old]);
@@ -141,9 +144,10 @@ public:
     const std::size_t number_of_patches = surface_.patch_names().size();
     // the layer region's faces on each patch that is not inflated
     std::vector<std::vector<std::vector<Vertex_index>>> strip(number_of_patches);
+    const auto on_wall = [&](Vertex_index v) { return is_stack_vertex(v) && layer_of(v) == 0; };
     for(const auto& t : stack_.mesh.boundary_triangles())
-      if(is_plain_patch(t.patch))
-        strip[std::size_t(t.patch)].push_back({t.vertices.begin(), t.vertices.end()});
+      if(is_plain_patch(t.patch) && !(on_wall(t.vertices[0]) && on_wall(t.vertices[1]) && on_wall(t.vertices[2])))
+        strip[std::size_t(t.patch)].push_back({t.vertices.begin(), t.vertices.end()}); // an apron's wall: no strip
     for(const auto& q : stack_.mesh.boundary_quadrilaterals())
       if(is_plain_patch(q.patch))
         strip[std::size_t(q.patch)].push_back({q.vertices.begin(), q.vertices.end()});
@@ -151,7 +155,8 @@ public:
     Non_viscous_triangles out;
     std::vector<std::vector<face_descriptor>> patch_faces(number_of_patches);
     for(face_descriptor f : mesh.faces())
-      patch_faces[std::size_t(surface_.patch(f))].push_back(f);
+      if(!inflated_face_[std::size_t(f)])
+        patch_faces[std::size_t(surface_.patch(f))].push_back(f);
     for(std::size_t p = 0; p < number_of_patches; ++p) {
       if(viscous_[p])
         continue;
@@ -350,7 +355,7 @@ private:
     std::vector<face_descriptor> ring;
     for(vertex_descriptor v : touched)
       for(face_descriptor f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
-        if(f != Mesh::null_face() && surface_.patch(f) == p &&
+        if(f != Mesh::null_face() && surface_.patch(f) == p && !inflated_face_[std::size_t(f)] &&
            sheet_of_face_[std::size_t(f)] == long(pieces[i].sheet) && owner[std::size_t(f)] != long(i))
           ring.push_back(f);
     std::size_t added = 0;
@@ -778,8 +783,8 @@ private:
                                 " pass the B-rep corner at " + describe_point(q) +
                                 " (the stack is thicker than the edge is long there): use a thinner stack");
           for(face_descriptor f : CGAL::faces_around_target(mesh.halfedge(v->second), mesh))
-            if(f != mesh.null_face() && surface_.patch(f) == p && sheet_of_face_[std::size_t(f)] == long(sheet) &&
-               !in_region.count(f))
+            if(f != mesh.null_face() && surface_.patch(f) == p && !inflated_face_[std::size_t(f)] &&
+               sheet_of_face_[std::size_t(f)] == long(sheet) && !in_region.count(f))
               throw Region_too_small{"a column passes a vertex of triangles outside the region"};
           for(std::size_t j = 0; j < constraints.size(); ++j)
             if(j != i && (outgoing ? constraints[j].first == x : constraints[j].second == x)) {
@@ -906,6 +911,7 @@ private:
   std::vector<std::int64_t> stack_vertex_;               // inflated numbering -> stack.mesh, -1 if dropped
   std::vector<std::pair<long, int>> node_layer_;        // stack.mesh vertex -> (node, layer), or -1
   std::vector<long> sheet_of_face_;                     // per surface face of the patch at work: its sheet
+  std::vector<bool> inflated_face_;                     // per surface face: under a column
   std::vector<typename Brep<K>::face_descriptor> patch_tree_faces_;
   std::unique_ptr<Patch_tree> patch_tree_; // the AABB tree of the sheet being lifted onto
   long patch_tree_sheet_ = -1;

@@ -241,7 +241,8 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
       result.number_of_layers = stack.number_of_layers; // the largest, with per-patch numbers
       result.number_of_layer_nodes = stack.number_of_nodes();
       result.number_of_thinned_nodes = stack.number_of_thinned_nodes;
-      result.number_of_wall_faces = stack.surface_face_of_column.size();
+      result.number_of_wall_faces = stack.surface_face_of_column.size() - stack.number_of_apron_faces;
+      result.number_of_apron_faces = stack.number_of_apron_faces;
       stage("prism checks", [&] { result.layers = remove_invalid_prisms(stack, brep, surface, np); });
       result.number_of_complete_columns = result.layers.total().faces_with_all_layers;
       // a viscous patch stands under layer cells or is a bare wall: with neither, it was lost

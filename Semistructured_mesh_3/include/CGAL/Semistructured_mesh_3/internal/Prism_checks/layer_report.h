@@ -146,8 +146,12 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
     p.max_prism_twist_angle = (std::max)(p.max_prism_twist_angle, m.twist_angle);
     p.max_prism_skew_angle = (std::max)(p.max_prism_skew_angle, m.skew_angle);
   }
-  for(auto& entry : by_patch)
-    report.patches.push_back(entry.second);
+  // a patch that is not inflated has columns on its aprons only (past flat junctions): reported apart
+  for(auto& entry : by_patch) {
+    const Patch_id p = entry.first;
+    const bool viscous = std::size_t(p) < stack.patch_number_of_layers.size() && stack.patch_number_of_layers[std::size_t(p)] > 0;
+    (viscous ? report.patches : report.aprons).push_back(entry.second);
+  }
   for(const auto& t : stack.top_triangles)
     report.max_front_aspect_ratio =
       (std::max)(report.max_front_aspect_ratio,

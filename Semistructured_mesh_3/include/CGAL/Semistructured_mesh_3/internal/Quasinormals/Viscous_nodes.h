@@ -51,11 +51,14 @@ struct Viscous_surface
   const Brep<K>& brep;
   const Classified_surface_mesh<K>& surface;
   std::vector<bool> is_viscous_patch;
+  std::vector<bool> is_inflated_face; // per face: the viscous patches' faces and the aprons'
   std::vector<bool> is_node;
   std::vector<int> mesh_vertex_of_brep_vertex; // -1 if the B-rep vertex has no mesh vertex
 
-  Viscous_surface(const Brep<K>& b, const Classified_surface_mesh<K>& s, std::vector<bool> viscous)
-    : brep(b), surface(s), is_viscous_patch(std::move(viscous))
+  /// `inflated`: per face, empty for the faces of the viscous patches.
+  Viscous_surface(const Brep<K>& b, const Classified_surface_mesh<K>& s, std::vector<bool> viscous,
+                  std::vector<bool> inflated = {})
+    : brep(b), surface(s), is_viscous_patch(std::move(viscous)), is_inflated_face(std::move(inflated))
   {
     const Mesh& mesh = surface.mesh();
     if(mesh.has_garbage())
@@ -64,12 +67,19 @@ struct Viscous_surface
       throw Input_error("quasinormals: the surface mesh has " + std::to_string(surface.patch_names().size()) +
                         " patches but the flags name " + std::to_string(is_viscous_patch.size()));
     is_node.assign(mesh.number_of_vertices(), false);
+    const bool by_patch = is_inflated_face.empty();
+    if(by_patch)
+      is_inflated_face.assign(mesh.number_of_faces(), false);
+    else if(is_inflated_face.size() != mesh.number_of_faces())
+      throw Input_error("quasinormals: the inflated faces are flagged on another surface mesh");
     for(face_descriptor f : mesh.faces()) {
       const Patch_id p = surface.patch(f);
       if(p < 0 || std::size_t(p) >= is_viscous_patch.size())
         throw Input_error("quasinormals: face " + std::to_string(std::size_t(f)) + " has patch " +
                           std::to_string(p) + ", which has no name");
-      if(!is_viscous_patch[std::size_t(p)])
+      if(by_patch)
+        is_inflated_face[std::size_t(f)] = is_viscous_patch[std::size_t(p)];
+      if(!is_inflated_face[std::size_t(f)])
         continue;
       for(halfedge_descriptor h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
         is_node[std::size_t(mesh.target(h))] = true;
@@ -92,7 +102,8 @@ struct Viscous_surface
   const Mesh& mesh() const { return surface.mesh(); }
   const Point_3& point(vertex_descriptor v) const { return surface.mesh().point(v); }
   static vertex_descriptor vertex(std::size_t i) { return vertex_descriptor(typename Mesh::size_type(i)); }
-  bool viscous(face_descriptor f) const { return is_viscous_patch[std::size_t(surface.patch(f))]; }
+  /// Whether face `f` carries a column (a viscous patch's face or an apron's).
+  bool viscous(face_descriptor f) const { return is_inflated_face[std::size_t(f)]; }
 
   /// The inner angle of face `f` at its corner `target(h)` (h a halfedge of f), in radians.
   double corner_angle(halfedge_descriptor h) const
