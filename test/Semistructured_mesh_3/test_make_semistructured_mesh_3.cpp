@@ -687,4 +687,15 @@ TEST(MakeSemistructuredMesh3, FlatJunctionKeepsEveryLayerOverAnApron)
   EXPECT_TRUE(sliding.layers.aprons.empty());
   EXPECT_EQ(sliding.number_of_apron_faces, 0u);
   EXPECT_LT(sliding.layers.patches.front().faces_with_all_layers, sliding.layers.patches.front().wall_faces);
+
+  // with the inlet viscous too, an apron over the symmetry plane would meet the inlet's junction and end
+  // inside the plane (its outer prisms flat): there is none, the leading edge slides as without aprons
+  const auto with_inlet = CGAL::make_semistructured_mesh_3(
+    brep_of(spec), P::viscous_patches(std::vector<std::string>{"plate", "inlet"})
+                     .number_of_layers(14)
+                     .first_layer_height(5e-4)
+                     .growth_ratio(1.15));
+  EXPECT_TRUE(with_inlet.check.valid());
+  EXPECT_TRUE(with_inlet.layers.aprons.empty());
+  expect_faces_on_their_patches(brep_of(spec), with_inlet.mesh);
 }

@@ -124,7 +124,8 @@ namespace Semistructured_mesh_3 {
 ///                           meets another patch at an angle, their thickness falling linearly from the
 ///                           wall's to a quarter of it over 6 stack thicknesses, instead of sliding on it:
 ///                           every face of the viscous patch keeps all its layers. The apron's cells stand
-///                           on faces that keep their patch; it stops short of other junctions. 0: no
+///                           on faces that keep their patch. An apron that would reach the nodes of another
+///                           junction (it would end inside its patch, its outer prisms flat) is none. 0: no
 ///                           aprons (every junction slides). Not used with `quasinormals` (a given field
 ///                           has its own faces)}
 ///     \cgalParamType{`double`, in [0, 60]} \cgalParamDefault{30}

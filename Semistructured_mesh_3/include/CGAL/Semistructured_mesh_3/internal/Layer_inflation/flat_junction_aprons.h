@@ -61,10 +61,11 @@ constexpr double apron_taper_in_thicknesses = 6;
 /// curved wall; all along, so that an apron never starts or ends in the middle
 /// of a junction, as it would where a leaning cylinder meets a wall), the
 /// faces of that patch reached from there across edges on no B-rep edge (no
-/// crease), short of the nodes of any other junction. The apron ends
-/// where its patch meets another one at an angle (its outer nodes slide up
-/// that patch, as at any junction) or another junction: it cannot end on its
-/// own patch, whose continuation flat would make its outer prisms flat. Its
+/// crease), unless they reach the node of another junction (then none). The
+/// apron ends where its patch meets another one at an angle (its outer nodes
+/// slide up that patch, as at any junction): it cannot end inside its own
+/// patch, whose flat continuation would make its outer prisms flat, so an
+/// apron that would meet another junction is no apron at all. Its
 /// thickness falls linearly with the distance from the junction (along the
 /// mesh edges) from the wall's (`patch_thickness`, per patch id) to
 /// `apron_floor_fraction` of it, over `apron_taper_in_thicknesses` of it.
@@ -114,52 +115,70 @@ Inflated_faces find_inflated_faces(const Brep<K>& brep, const Classified_surface
     if(!flat_junction(h))
       bent[std::size_t(e)] = 1;
   }
-  // the sources: the two ends of every flat junction edge, each with the taper length of its wall
-  std::vector<double> width(mesh.number_of_vertices(), 0);
+  // the flat junction edges; their ends may belong to an apron (see `blocked`)
+  std::vector<std::pair<halfedge_descriptor, Patch_id>> flat_edges;
   std::vector<bool> source(mesh.number_of_vertices(), false);
-  std::vector<face_descriptor> queue;
   for(const auto& [h, e] : junction) {
-    const face_descriptor g = mesh.face(mesh.opposite(h));
     const Patch_id wall = surface.patch(mesh.face(h));
     if(bent[std::size_t(e)] || !(patch_thickness[std::size_t(wall)] > 0))
       continue;
-    for(vertex_descriptor v : {mesh.source(h), mesh.target(h)}) {
-      source[std::size_t(v)] = true;
-      width[std::size_t(v)] = (std::max)(width[std::size_t(v)], apron_taper_in_thicknesses * patch_thickness[std::size_t(wall)]);
-    }
-    if(out.layer_patch[std::size_t(g)] < 0) {
-      out.layer_patch[std::size_t(g)] = wall;
-      queue.push_back(g);
-    }
+    flat_edges.emplace_back(h, wall);
+    source[std::size_t(mesh.source(h))] = source[std::size_t(mesh.target(h))] = true;
   }
-  // a face with the node of another junction is no apron face
+  // a face with the node of another junction: its apron would end inside its patch, flat (its outer prisms flat)
   const auto blocked = [&](face_descriptor f) {
     for(vertex_descriptor v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
       if(on_viscous_face[std::size_t(v)] && !source[std::size_t(v)])
         return true;
     return false;
   };
-  // the faces: grown over the apron's patch across edges inside its surface (no crease)
-  for(std::size_t i = 0; i < queue.size(); ++i) {
-    const face_descriptor f = queue[i];
-    if(blocked(f))
+  // the aprons: from the faces along the flat junction edges, the faces of their patch reached across edges
+  // inside its surface (no crease), each connected apron whole or not at all (if it meets another junction,
+  // the junctions slide as they would without it)
+  std::vector<int> component(mesh.number_of_faces(), -1);
+  std::vector<char> kept;
+  for(const auto& [seed_edge, wall] : flat_edges) {
+    const face_descriptor seed = mesh.face(mesh.opposite(seed_edge));
+    if(component[std::size_t(seed)] >= 0)
       continue;
-    out.inflated[std::size_t(f)] = true;
-    ++out.number_of_apron_faces;
-    for(halfedge_descriptor h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-      if(!inner(h))
-        continue;
-      const face_descriptor g = mesh.face(mesh.opposite(h));
-      if(surface.patch(g) != surface.patch(f) || out.layer_patch[std::size_t(g)] >= 0 ||
-         brep_edge_of_segment(brep, surface, mesh.source(h), mesh.target(h)) >= 0)
-        continue;
-      out.layer_patch[std::size_t(g)] = out.layer_patch[std::size_t(f)];
-      queue.push_back(g);
+    const int c = int(kept.size());
+    std::vector<face_descriptor> faces{seed};
+    component[std::size_t(seed)] = c;
+    bool whole = true;
+    for(std::size_t i = 0; i < faces.size(); ++i) {
+      const face_descriptor f = faces[i];
+      whole = whole && !blocked(f);
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+        if(!inner(h))
+          continue;
+        const face_descriptor g = mesh.face(mesh.opposite(h));
+        if(surface.patch(g) != surface.patch(f) || component[std::size_t(g)] >= 0 ||
+           brep_edge_of_segment(brep, surface, mesh.source(h), mesh.target(h)) >= 0)
+          continue;
+        component[std::size_t(g)] = c;
+        faces.push_back(g);
+      }
+    }
+    kept.push_back(whole ? 1 : 0);
+    if(!whole)
+      continue;
+    for(face_descriptor f : faces) {
+      out.inflated[std::size_t(f)] = true;
+      out.layer_patch[std::size_t(f)] = wall;
+    }
+    out.number_of_apron_faces += faces.size();
+  }
+  // the sources of the aprons kept, each with the taper length of its wall
+  std::vector<double> width(mesh.number_of_vertices(), 0);
+  std::fill(source.begin(), source.end(), false);
+  for(const auto& [h, wall] : flat_edges) {
+    if(!kept[std::size_t(component[std::size_t(mesh.face(mesh.opposite(h)))])])
+      continue;
+    for(vertex_descriptor v : {mesh.source(h), mesh.target(h)}) {
+      source[std::size_t(v)] = true;
+      width[std::size_t(v)] = (std::max)(width[std::size_t(v)], apron_taper_in_thicknesses * patch_thickness[std::size_t(wall)]);
     }
   }
-  for(face_descriptor f : queue)
-    if(!out.inflated[std::size_t(f)])
-      out.layer_patch[std::size_t(f)] = -1;
   if(out.number_of_apron_faces == 0)
     return out;
   // the distances from the sources along the edges of the apron faces (Dijkstra), for the taper

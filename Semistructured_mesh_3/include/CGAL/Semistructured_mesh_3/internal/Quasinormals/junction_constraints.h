@@ -107,18 +107,6 @@ std::vector<Junction_constraint> find_junction_constraints(const Viscous_surface
       if(c.kind == Junction_kind::edge)
         continue;
     }
-    if(fixed_patches.size() == 2 && vs.surface.dimension(v) == 1) {
-      // on the B-rep edge between the two: a node of an apron (faces of a patch that is not inflated, see
-      // flat_junction_aprons.h) where the apron stops short of that edge on its own patch
-      auto s = vs.brep.edge(std::size_t(vs.surface.entity(v))).surfaces;
-      std::sort(s.begin(), s.end());
-      if(s[0] == fixed_patches[0] && s[1] == fixed_patches[1]) {
-        c.kind = Junction_kind::edge;
-        c.entity = vs.surface.entity(v);
-        c.slide_direction = slide_direction_if_not_concave(vs, v);
-        continue;
-      }
-    }
     throw Meshing_error("inflation: the viscous node at " + describe_point(vs.point(v)) +
                         " touches the patches " + list +
                         ", which are not inflated and meet in no B-rep edge there: it has nowhere to slide");
