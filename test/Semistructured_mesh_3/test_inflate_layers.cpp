@@ -242,6 +242,11 @@ TEST(InflateLayers, BadOptionsAreRefusedByName)
               SSM::inflate_layers(*c.brep, c.surface, c.viscous, P::thickness_factors(std::vector<double>(3, 1.0)));
             }).find("thickness_factors"),
             std::string::npos);
+  for(double angle : {-1.0, 75.0, std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_NE(message([&] { SSM::inflate_layers(*c.brep, c.surface, c.viscous, P::flat_junction_angle(angle)); })
+                .find("flat_junction_angle"),
+              std::string::npos)
+      << angle;
   std::map<std::string, SSM::Layer_spec> specs{{"inlet", SSM::Layer_spec{1e-3, 1.1}}};
   EXPECT_NE(message([&] { SSM::inflate_layers(*c.brep, c.surface, c.viscous, P::patch_layer_specs(specs)); })
               .find("not viscous"),
