@@ -13,6 +13,7 @@
 #include <CGAL/Semistructured_mesh_3/remove_invalid_prisms.h>
 
 #include <CGAL/Semistructured_mesh_3/internal/gallery/box_faces.h>
+#include <CGAL/Semistructured_mesh_3/internal/Prism_checks/crossing_search.h>
 
 #include "layer_test_cases.h"
 
@@ -214,6 +215,7 @@ TEST(RemoveInvalidPrisms, ValidLayersAreKeptWhole)
   EXPECT_EQ(r.stack.mesh.prisms().size(), r.inflated.mesh.prisms().size());
   EXPECT_EQ(r.report.total().total_removed(), 0u);
   EXPECT_EQ(r.report.number_of_rounds, 1);
+  EXPECT_EQ(r.report.number_of_certified_rounds, 1); // no cell pair was needed to know it
   EXPECT_EQ(r.stack.mesh.number_of_vertices(), r.inflated.mesh.number_of_vertices());
   EXPECT_GT(r.report.number_of_exact_tests, r.inflated.mesh.prisms().size()); // the neighbours were tested
 
@@ -273,6 +275,54 @@ TEST(RemoveInvalidPrisms, ParallelWallsCloserThanTheStack)
             0u);
   EXPECT_LT(total.full_coverage(), 50.0); // the stacks cannot both be whole
   EXPECT_GT(total.partial_coverage(), 90.0); // but the first layers stay
+  // the rounds with crossings went to the front-ordered search; the last round, which kept every cell,
+  // was certified (and check_mesh agrees: expect_contract)
+  EXPECT_LT(r.report.number_of_certified_rounds, r.report.number_of_rounds);
+  EXPECT_GE(r.report.number_of_certified_rounds, 1);
+}
+
+// The certificate of one round of checks on its own: two columns of one prism each, standing on walls that
+// face each other; each prism is valid, crosses no face of the domain (there is none) and meets the bounds,
+// so only the certificate can tell whether they overlap.
+TEST(RemoveInvalidPrisms, CertificateSeesCrossingsThatNoCellShowsAlone)
+{
+  using Search = SSM::internal::Prism_checks::Crossing_search<K>;
+  using SSM::internal::Prism_checks::Cell_verdict;
+  const auto run = [](double floor_top, double ceiling_bottom, int& certified) {
+    // nodes 0-2 on the floor z = 0 (their column up), 3-5 on the ceiling z = 1 (down); one layer
+    std::vector<K::Point_3> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 1}, {0.2, 1.2, 1}, {1.2, 0.2, 1}};
+    for(int i = 0; i < 6; ++i) {
+      const K::Point_3& p = points[std::size_t(i)];
+      points.push_back(K::Point_3(p.x(), p.y(), i < 3 ? floor_top : ceiling_bottom));
+    }
+    const std::vector<int> height(6, 1);
+    const SSM::internal::Stack_numbering numbering{6, &height};
+    std::vector<SSM::internal::Layer_cell> cells = {
+      SSM::internal::collapsed_cell(SSM::internal::Column{{{0, 1, 2}}}, 0, 1, numbering),
+      SSM::internal::collapsed_cell(SSM::internal::Column{{{3, 4, 5}}}, 1, 1, numbering)};
+    for(const auto& cell : cells)
+      EXPECT_TRUE(SSM::internal::Prism_checks::is_valid_cell<K>(cell, points));
+    Search search(points, 6, std::vector<std::array<SSM::Patch_id, 2>>(6, {{-1, -1}}), {}, false);
+    const std::vector<Cell_verdict> verdict =
+      search.run(cells, 2, SSM::internal::Prism_checks::Quality_bounds{});
+    certified = search.number_of_certified_rounds();
+    return verdict;
+  };
+  int certified = -1;
+  // 0.4 apart: nothing to find, and the certificate says so
+  std::vector<Cell_verdict> verdict = run(0.3, 0.7, certified);
+  EXPECT_EQ(verdict[0], Cell_verdict::accepted);
+  EXPECT_EQ(verdict[1], Cell_verdict::accepted);
+  EXPECT_EQ(certified, 1);
+  // overlapping by 0.2: the certificate fails, the front-ordered search rejects both (same layer)
+  verdict = run(0.6, 0.4, certified);
+  EXPECT_EQ(verdict[0], Cell_verdict::crossing_cell);
+  EXPECT_EQ(verdict[1], Cell_verdict::crossing_cell);
+  EXPECT_EQ(certified, 0);
+  // touching along a plane (the floor's tops at the ceiling's bottom): a contact they do not share, a crossing
+  verdict = run(0.5, 0.5, certified);
+  EXPECT_EQ(verdict[0], Cell_verdict::crossing_cell);
+  EXPECT_EQ(certified, 0);
 }
 
 TEST(RemoveInvalidPrisms, TurbineVaneTrailingEdgeAtTheEndwalls)

@@ -164,6 +164,11 @@ struct Prism_layer_report
   std::vector<Patch_layer_report> aprons;
   /// Rounds of check, tag and removal until every cell passed.
   int number_of_rounds = 0;
+  /// Of those, the rounds where no two cells crossed and a certificate said so without testing pairs of
+  /// cells: every cell valid, and none meeting a boundary face of the layer region (the column tops, the
+  /// exposed sides) in more than what they share (the degree argument of `check_mesh()`). Elsewhere the
+  /// cells were tested against the cells around them, layer by layer from the wall.
+  int number_of_certified_rounds = 0;
   /// Cell pairs and cell-face pairs whose boxes overlapped and were decided exactly (all rounds).
   std::size_t number_of_exact_tests = 0;
   /// Seconds spent in the checks (all rounds).
@@ -243,7 +248,8 @@ inline void print_report(std::ostream& out, const Prism_layer_report& report)
   std::vector<Patch_layer_report> rows = report.patches;
   rows.push_back(report.total());
   out << "Prism layers: " << report.number_of_layers << " layers, " << report.number_of_rounds
-      << " rounds of checks (" << report.number_of_exact_tests << " exact tests, " << format_number(report.check_seconds)
+      << " rounds of checks (" << report.number_of_certified_rounds << " without a crossing, certified by the region's "
+      << "boundary; " << report.number_of_exact_tests << " exact tests, " << format_number(report.check_seconds)
       << " s)\n";
   // thickness: the fraction of the thickness asked for that the columns reach
   internal::Text_table cells({"patch", "layers", "wall faces", "prisms", "kept", "pyramids", "tetrahedra",

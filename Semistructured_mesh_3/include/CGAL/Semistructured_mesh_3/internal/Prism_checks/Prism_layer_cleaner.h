@@ -113,7 +113,7 @@ public:
       std::vector<int> skew_tag(columns_.size(), top + 1);
       const Skew_faces skew =
         tag_skew_faces(cells, stack_.mesh.points(), n, sliding_, settings_.max_face_skewness, skew_tag,
-                       settings_.split_into_tetrahedra);
+                       settings_.split_into_tetrahedra, settings_.parallel);
       report.max_face_skewness = skew.worst;
       for(std::size_t c = 0; c < columns_.size(); ++c)
         if(skew_tag[c] < tag[c]) {
@@ -142,11 +142,12 @@ public:
     }
     report.check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report.number_of_exact_tests = search.number_of_exact_tests();
+    report.number_of_certified_rounds = search.number_of_certified_rounds();
 
     const std::vector<Point_3> stack_points = stack_.mesh.points(); // the old numbering, for the report
     const Region_numbering region = write_layer_region(stack_, columns_, column_patch_, cells, numbering);
     fill_layer_report(stack_, surface_, columns_, column_patch_, cells, stack_points, numbering, inflated_height,
-                      history, region, report);
+                      history, region, report, settings_.parallel);
     report.node_thinning = scale_;
     for(double s : scale_)
       if(s < 1) {

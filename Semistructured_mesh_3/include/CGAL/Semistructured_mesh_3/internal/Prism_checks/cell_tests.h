@@ -83,28 +83,43 @@ bool is_valid_cell(const Layer_cell& cell, const std::vector<typename K::Point_3
 // The angle between two directions of a cell, the worst (180) where one is zero.
 inline double angle_between(const Vector_3d& a, const Vector_3d& b) { return approximate_angle(a, b, 180); }
 
+/// The shape figures of `cell`; the least dihedral angle of its splits only `with_split_dihedral_angle`
+/// (else it stays 180: the checks need it only where a bound on it is set).
 template <class K>
-Cell_measures measure_cell(const Layer_cell& cell, const std::vector<typename K::Point_3>& points)
+Cell_measures measure_cell(const Layer_cell& cell, const std::vector<typename K::Point_3>& points,
+                           bool with_split_dihedral_angle = true)
 {
   Cell_measures m;
   std::array<Vector_3d, 6> p;
   for(int k = 0; k < cell.size; ++k)
     p[std::size_t(k)] = Vector_3d::from_point(points[cell.vertices[std::size_t(k)]]);
-  with_cell_points(cell, points, [&](const auto& pointers) {
-    constexpr int N = int(std::tuple_size<std::decay_t<decltype(pointers)>>::value);
-    using Splits = Cell_splits<N>;
-    static const int edge[6][4] = {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 2, 0}, {2, 3, 0, 1}};
-    for(int t = 0; t < Splits::number_of_tetrahedra; ++t) {
-      const int* v = Splits::tetrahedron[t];
-      for(const auto& e : edge) {
-        const Vector_3d& a = p[std::size_t(v[e[0]])];
-        const Vector_3d axis = p[std::size_t(v[e[1]])] - a;
-        m.min_split_dihedral_angle =
-          (std::min)(m.min_split_dihedral_angle,
-                     angle_between(axis.cross(p[std::size_t(v[e[2]])] - a), axis.cross(p[std::size_t(v[e[3]])] - a)));
+  if(with_split_dihedral_angle)
+    with_cell_points(cell, points, [&](const auto& pointers) {
+      constexpr int N = int(std::tuple_size<std::decay_t<decltype(pointers)>>::value);
+      using Splits = Cell_splits<N>;
+      static const int edge[6][4] = {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 2, 0}, {2, 3, 0, 1}};
+      // the least angle is that of the largest cosine (computed as approximate_angle() computes it): one
+      // arc cosine per cell, not one per dihedral angle
+      double largest_cosine = -2;
+      for(int t = 0; t < Splits::number_of_tetrahedra; ++t) {
+        const int* v = Splits::tetrahedron[t];
+        for(const auto& e : edge) {
+          const Vector_3d& a = p[std::size_t(v[e[0]])];
+          const Vector_3d axis = p[std::size_t(v[e[1]])] - a;
+          const Vector_3d u = axis.cross(p[std::size_t(v[e[2]])] - a), w = axis.cross(p[std::size_t(v[e[3]])] - a);
+          if(!(u.squared_length() > 0) || !(w.squared_length() > 0))
+            continue; // the worst angle (180): not the least
+          const double product = std::sqrt(u.squared_length() * w.squared_length());
+          if(product == 0) {
+            largest_cosine = 1; // approximate_angle() takes an underflow for 0 degrees
+            continue;
+          }
+          largest_cosine = (std::max)(largest_cosine, (std::min)(1.0, (std::max)(-1.0, u.dot(w) / product)));
+        }
       }
-    }
-  });
+      if(largest_cosine > -2)
+        m.min_split_dihedral_angle = std::acos(largest_cosine) * 180. / CGAL_PI;
+    });
   if(cell.size != 6)
     return m;
   const Vector_3d bottom_normal = (p[1] - p[0]).cross(p[2] - p[0]);

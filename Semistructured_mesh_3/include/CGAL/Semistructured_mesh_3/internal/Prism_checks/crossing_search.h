@@ -18,6 +18,20 @@
 // they "meet properly" (Simplex_contact.h: shared vertices and edges are
 // contacts, anything more is a crossing).
 //
+// Most rounds have no crossing cells at all, and then testing the pairs of
+// neighbouring cells is most of the work for nothing. So each round starts
+// with a certificate: every cell alone first (valid, within the bounds,
+// across no face of the domain), then the degree argument of check_mesh()
+// applied to the layer region made of the cells that passed. Its boundary
+// (the wall faces, the column tops, the exposed sides) winds around each
+// point as many times as cells cover it, and that is at most once unless a
+// cell meets a boundary face of another cell in more than what they share.
+// Testing each cell against the few boundary faces near it (a column's top
+// is near the top cells of its neighbours only) certifies that no two cells
+// cross; the verdicts are then those of the front-ordered search, which
+// would have found no crossing either. Where the certificate fails, the
+// front-ordered search runs and names the crossing cells.
+//
 // A node that slides on a patch that is not inflated has its column on that
 // patch's reference surface, not on its triangles: against the faces of that
 // patch, such a vertex (above the wall) is left out of the cell's
@@ -33,15 +47,17 @@
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/cell_tests.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #endif
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -51,24 +67,6 @@ namespace Prism_checks {
 
 /// The verdict on one layer cell.
 enum class Cell_verdict : std::uint8_t { accepted, invalid, quality, crossing_cell, crossing_boundary, skipped };
-
-/// Runs `f(i)` for i in [begin, end), on all cores if TBB is there.
-template <class F>
-void for_each_index(std::size_t begin, std::size_t end, const F& f, bool parallel)
-{
-#ifdef CGAL_LINKED_WITH_TBB
-  if(parallel && end - begin > 256) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 64), [&](const tbb::blocked_range<std::size_t>& r) {
-      for(std::size_t i = r.begin(); i != r.end(); ++i)
-        f(i);
-    });
-    return;
-  }
-#endif
-  (void)parallel;
-  for(std::size_t i = begin; i < end; ++i)
-    f(i);
-}
 
 template <class K>
 class Crossing_search
@@ -94,6 +92,18 @@ public:
     : points_(points), number_of_nodes_(number_of_nodes), sliding_(sliding), faces_(std::move(faces)),
       parallel_(parallel)
   {
+    // The test against the domain's faces leaves out the vertices that slide on a face's patch; where
+    // nodes slide on a patch that carries wall faces (an apron's), the certificate tests the wall faces too.
+    std::vector<Patch_id> slid_on;
+    for(const auto& s : sliding_)
+      for(Patch_id p : s)
+        if(p >= 0)
+          slid_on.push_back(p);
+    std::sort(slid_on.begin(), slid_on.end());
+    for(const Domain_face& f : faces_)
+      if(f.id[0] < number_of_nodes_ && f.id[1] < number_of_nodes_ && f.id[2] < number_of_nodes_ &&
+         std::binary_search(slid_on.begin(), slid_on.end(), f.patch))
+        walls_in_certificate_ = true;
   }
 
   std::size_t number_of_exact_tests() const { return exact_tests_; }
@@ -101,17 +111,35 @@ public:
   /// Judges `cells`, sorted by layer, and returns one verdict per cell. The
   /// cells above a rejected cell of their column (of `number_of_columns`)
   /// go with it and are not looked at (`skipped`).
+  ///
+  /// First each cell alone (valid, within the bounds, across no boundary
+  /// face); then, for the cells that pass and stand on passing cells, the
+  /// certificate that no two of them cross (`no_crossing_cells()`). Where
+  /// the certificate holds, the verdicts are those of the front-ordered
+  /// search, which rejects no other cell; where it fails, the front-ordered
+  /// search decides, layer by layer, which cells cross.
   std::vector<Cell_verdict> run(const std::vector<Layer_cell>& cells, std::size_t number_of_columns,
                                 const Quality_bounds& bounds)
   {
-    std::vector<char> column_rejected(number_of_columns, 0);
-    const std::size_t F = faces_.size();
-    std::vector<Cell_verdict> verdict(cells.size(), Cell_verdict::accepted);
+    prepare(cells);
+    std::vector<Cell_verdict> verdict = judge_alone(cells, number_of_columns, bounds);
+    if(no_crossing_cells(cells, verdict)) {
+      ++certified_rounds_;
+      return verdict;
+    }
+    return front_ordered(cells, number_of_columns, verdict);
+  }
+
+  /// The rounds (calls of run()) that the certificate settled.
+  int number_of_certified_rounds() const { return certified_rounds_; }
+
+private:
+  // The splits and boxes of the cells; the octree holds the boundary faces of the domain.
+  void prepare(const std::vector<Layer_cell>& cells)
+  {
     split_.resize(cells.size());
     split_size_.resize(cells.size());
     boxes_.resize(cells.size());
-    std::vector<std::uint32_t> tests(cells.size(), 0);
-
     Box_3 domain;
     bool first = true;
     auto extend = [&](const Point_3& p) {
@@ -128,11 +156,11 @@ public:
     for(const Layer_cell& c : cells)
       for(int k = 0; k < c.size; ++k)
         extend(points_[c.vertices[std::size_t(k)]]);
+    domain_ = domain;
     octree_.reset(domain);
-    for(std::size_t f = 0; f < F; ++f)
+    for(std::size_t f = 0; f < faces_.size(); ++f)
       octree_.insert(Dynamic_box_octree::Id(f),
                      Box_3::around<Point_3>({faces_[f].point[0], faces_[f].point[1], faces_[f].point[2]}));
-
     for_each_index(0, cells.size(), [&](std::size_t i) {
       const Layer_cell& c = cells[i];
       split_size_[i] = std::uint8_t(consistent_split(c, split_[i]));
@@ -141,40 +169,195 @@ public:
         b.extend(Box_3::around<Point_3>({&points_[c.vertices[std::size_t(k)]]}));
       boxes_[i] = b;
     }, parallel_);
+  }
 
+  // Every cell on its own (as the front-ordered search judges it before it looks at other cells), then the
+  // cells above a rejected one skipped.
+  std::vector<Cell_verdict> judge_alone(const std::vector<Layer_cell>& cells, std::size_t number_of_columns,
+                                        const Quality_bounds& bounds)
+  {
+    std::vector<Cell_verdict> verdict(cells.size(), Cell_verdict::accepted);
+    std::vector<std::uint32_t> tests(cells.size(), 0);
+    for_each_index(0, cells.size(), [&](std::size_t i) {
+      const Layer_cell& c = cells[i];
+      if(!is_valid_cell<K>(c, points_)) {
+        verdict[i] = Cell_verdict::invalid;
+        return;
+      }
+      if(!meets_bounds(measure_cell<K>(c, points_, bounds.min_split_dihedral_angle > 0), bounds)) {
+        verdict[i] = Cell_verdict::quality;
+        return;
+      }
+      bool crossing = false;
+      octree_.for_each_overlapping(boxes_[i], [&](Dynamic_box_octree::Id id) {
+        if(crossing)
+          return;
+        ++tests[i];
+        crossing = cell_crosses_face(i, faces_[id]);
+      });
+      if(crossing)
+        verdict[i] = Cell_verdict::crossing_boundary;
+    }, parallel_);
+    for(std::uint32_t t : tests)
+      exact_tests_ += t;
+    std::vector<char> column_rejected(number_of_columns, 0);
+    for(std::size_t begin = 0, end = 0; begin < cells.size(); begin = end) {
+      while(end < cells.size() && cells[end].layer == cells[begin].layer)
+        ++end;
+      for(std::size_t i = begin; i < end; ++i)
+        if(column_rejected[cells[i].column])
+          verdict[i] = Cell_verdict::skipped;
+      for(std::size_t i = begin; i < end; ++i)
+        if(verdict[i] != Cell_verdict::accepted)
+          column_rejected[cells[i].column] = 1;
+    }
+    return verdict;
+  }
+
+  // A face of a tetrahedron of the split of a cell: its vertices in increasing order (the first two packed
+  // in `low`), the cell, and whether the face oriented out of its (positive) tetrahedron is an even
+  // permutation of the sorted vertices (the lowest bit of `cell_and_parity`).
+  struct Split_face
+  {
+    std::uint64_t low;
+    std::uint32_t high;
+    std::uint32_t cell_and_parity;
+    bool operator<(const Split_face& o) const
+    {
+      return low != o.low ? low < o.low : (high != o.high ? high < o.high : cell_and_parity < o.cell_and_parity);
+    }
+    bool same_vertices(const Split_face& o) const { return low == o.low && high == o.high; }
+    std::uint32_t cell() const { return cell_and_parity >> 1; }
+    bool even() const { return (cell_and_parity & 1) != 0; }
+    std::array<std::uint32_t, 3> vertices() const { return {{std::uint32_t(low >> 32), std::uint32_t(low), high}}; }
+  };
+
+  // The certificate that no two accepted cells cross, from the degree argument of check_mesh(): the
+  // tetrahedra of the accepted cells' splits are all positive (the cells are valid); add their boundaries
+  // as 2-chains and the faces shared by two tetrahedra cancel (they must have them on opposite sides),
+  // leaving the boundary of the layer region (the wall faces, the column tops, the sides left exposed).
+  // The number of cells covering a point is the winding number of that boundary about it, and it is at
+  // most one unless some cell meets a boundary face of another cell in more than what they share. So the
+  // cells are tested against the boundary faces, not against each other: a few faces near each cell,
+  // where the front-ordered search tests every cell near it.
+  // True if the certificate holds (then no accepted cell crosses another, as the front-ordered search
+  // would find); false if it cannot be given (a face on three tetrahedra, two on the same side of a face,
+  // a cell meeting a foreign boundary face), and the front-ordered search is to decide.
+  bool no_crossing_cells(const std::vector<Layer_cell>& cells, const std::vector<Cell_verdict>& verdict)
+  {
+    static const int face[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}; // out of a positive tetrahedron
+    std::vector<Split_face> faces;
+    faces.reserve(8 * cells.size());
+    for(std::size_t i = 0; i < cells.size(); ++i) {
+      if(verdict[i] != Cell_verdict::accepted)
+        continue;
+      std::array<Split_face, 12> own;
+      int count = 0;
+      for(int t = 0; t < split_size_[i]; ++t) {
+        const auto& tet = split_[i][std::size_t(t)];
+        for(const auto& f : face) {
+          std::array<std::uint32_t, 3> v{{std::uint32_t(tet[std::size_t(f[0])]), std::uint32_t(tet[std::size_t(f[1])]),
+                                          std::uint32_t(tet[std::size_t(f[2])])}};
+          // sort the three, counting the swaps: their parity is the orientation against the sorted order
+          bool even = true;
+          if(v[0] > v[1]) { std::swap(v[0], v[1]); even = !even; }
+          if(v[1] > v[2]) { std::swap(v[1], v[2]); even = !even; }
+          if(v[0] > v[1]) { std::swap(v[0], v[1]); even = !even; }
+          own[std::size_t(count++)] =
+            Split_face{(std::uint64_t(v[0]) << 32) | v[1], v[2], (std::uint32_t(i) << 1) | (even ? 1u : 0u)};
+        }
+      }
+      // the faces between two tetrahedra of the cell cancel (opposite sides: the cell is valid)
+      std::sort(own.begin(), own.begin() + count);
+      for(int a = 0; a < count;) {
+        if(a + 1 < count && own[std::size_t(a)].same_vertices(own[std::size_t(a + 1)]) &&
+           own[std::size_t(a)].even() != own[std::size_t(a + 1)].even()) {
+          a += 2;
+          continue;
+        }
+        faces.push_back(own[std::size_t(a++)]);
+      }
+    }
+#ifdef CGAL_LINKED_WITH_TBB
+    if(parallel_)
+      tbb::parallel_sort(faces.begin(), faces.end()); // a total order: the same result as std::sort
+    else
+#endif
+      std::sort(faces.begin(), faces.end());
+    std::vector<std::size_t> boundary; // indices into faces
+    for(std::size_t i = 0, j = 0; i < faces.size(); i = j) {
+      while(j < faces.size() && faces[j].same_vertices(faces[i]))
+        ++j;
+      if(j - i > 2 || (j - i == 2 && faces[i].even() == faces[i + 1].even()))
+        return false; // three tetrahedra on one face, or two on the same side of it: they overlap
+      // a wall face is a face of the domain, which every cell was tested against (judge_alone())
+      if(j - i == 1 && (walls_in_certificate_ || faces[i].high >= number_of_nodes_))
+        boundary.push_back(i);
+    }
+    Dynamic_box_octree index;
+    index.reset(domain_);
+    for(std::size_t b = 0; b < boundary.size(); ++b) {
+      const auto v = faces[boundary[b]].vertices();
+      index.insert(Dynamic_box_octree::Id(b), Box_3::around<Point_3>({&points_[v[0]], &points_[v[1]], &points_[v[2]]}));
+    }
+    std::atomic<bool> crossing(false);
+    std::vector<std::uint32_t> tests(cells.size(), 0);
+    for_each_index(0, cells.size(), [&](std::size_t i) {
+      if(verdict[i] != Cell_verdict::accepted || crossing.load(std::memory_order_relaxed))
+        return;
+      bool found = false;
+      index.for_each_overlapping(boxes_[i], [&](Dynamic_box_octree::Id id) {
+        const Split_face& f = faces[boundary[id]];
+        if(found || f.cell() == i)
+          return; // a cell's own boundary faces meet it properly: it is valid
+        ++tests[i];
+        Simplex s;
+        for(std::uint32_t v : f.vertices())
+          s.push_back(v, &points_[v]);
+        for(int t = 0; t < split_size_[i] && !found; ++t)
+          found = !meet_properly(tetrahedron(i, t), s);
+      });
+      if(found)
+        crossing.store(true, std::memory_order_relaxed);
+    }, parallel_);
+    for(std::uint32_t t : tests)
+      exact_tests_ += t;
+    return !crossing.load();
+  }
+
+  // The front-ordered search (paper section III), for the rounds the certificate does not settle: each cell
+  // as it was judged alone (`alone`), and then against the accepted cells of the layers below.
+  std::vector<Cell_verdict> front_ordered(const std::vector<Layer_cell>& cells, std::size_t number_of_columns,
+                                          const std::vector<Cell_verdict>& alone)
+  {
+    std::vector<char> column_rejected(number_of_columns, 0);
+    const std::size_t F = faces_.size();
+    std::vector<Cell_verdict> verdict(cells.size(), Cell_verdict::accepted);
+    std::vector<std::uint32_t> tests(cells.size(), 0);
     std::size_t begin = 0;
     while(begin < cells.size()) {
       std::size_t end = begin;
       while(end < cells.size() && cells[end].layer == cells[begin].layer)
         ++end;
-      // 1. alone, against the boundary and the accepted cells of the layers below
+      // 1. alone (valid, within the bounds, across no boundary face), and against the accepted cells below
       for_each_index(begin, end, [&](std::size_t i) {
         const Layer_cell& c = cells[i];
         if(column_rejected[c.column]) {
           verdict[i] = Cell_verdict::skipped;
           return;
         }
-        if(!is_valid_cell<K>(c, points_)) {
-          verdict[i] = Cell_verdict::invalid;
+        if(alone[i] != Cell_verdict::accepted) {
+          verdict[i] = alone[i];
           return;
         }
-        if(!meets_bounds(measure_cell<K>(c, points_), bounds)) {
-          verdict[i] = Cell_verdict::quality;
-          return;
-        }
-        bool crossing_face = false, crossing_cell = false;
+        bool crossing_cell = false;
         octree_.for_each_overlapping(boxes_[i], [&](Dynamic_box_octree::Id id) {
-          if(crossing_face || crossing_cell)
+          if(crossing_cell || id < F)
             return;
           ++tests[i];
-          if(id < F)
-            crossing_face = cell_crosses_face(i, faces_[id]);
-          else
-            crossing_cell = cells_cross(i, id - F);
+          crossing_cell = cells_cross(i, id - F);
         });
-        if(crossing_face)
-          verdict[i] = Cell_verdict::crossing_boundary;
-        else if(crossing_cell)
+        if(crossing_cell)
           verdict[i] = Cell_verdict::crossing_cell;
       }, parallel_);
       // 2. the survivors of this layer against each other
@@ -213,7 +396,6 @@ public:
     return verdict;
   }
 
-private:
   static constexpr std::size_t no_partner = std::size_t(-1);
 
   Simplex tetrahedron(std::size_t cell, int t) const
@@ -331,6 +513,9 @@ private:
   std::vector<Domain_face> faces_;
   bool parallel_;
   Dynamic_box_octree octree_;
+  Box_3 domain_;
+  bool walls_in_certificate_ = false;
+  int certified_rounds_ = 0;
   std::vector<std::array<std::array<Vertex_index, 4>, 3>> split_;
   std::vector<std::uint8_t> split_size_;
   std::vector<Box_3> boxes_;

@@ -27,6 +27,11 @@
 #include <CGAL/Hybrid_mesh_3.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Finite_volume_geometry.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_sort.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -124,7 +129,7 @@ double worst_split_boundary_skewness(const Layer_cell& cell, int face, const std
 template <class Point>
 Skew_faces tag_skew_faces(const std::vector<Layer_cell>& cells, const std::vector<Point>& points,
                           std::size_t number_of_nodes, const std::vector<std::array<Patch_id, 2>>& sliding,
-                          double max_skewness, std::vector<int>& tag, bool split = false)
+                          double max_skewness, std::vector<int>& tag, bool split = false, bool parallel = true)
 {
   namespace D = face_skewness_detail;
   using Key = std::array<Vertex_index, 4>;
@@ -143,60 +148,87 @@ Skew_faces tag_skew_faces(const std::vector<Layer_cell>& cells, const std::vecto
       faces.push_back({key, std::uint64_t(i) * 8 + std::uint64_t(f)});
     }
   }
-  std::sort(faces.begin(), faces.end());
+#ifdef CGAL_LINKED_WITH_TBB
+  if(parallel)
+    tbb::parallel_sort(faces.begin(), faces.end()); // a total order: the same result as std::sort
+  else
+#endif
+    std::sort(faces.begin(), faces.end());
+  // the centre of every cell, once
+  std::vector<Vector_3d> centre(cells.size());
+  for_each_index(0, cells.size(), [&](std::size_t i) { centre[i] = D::geometry_of(cells[i], points).centre; },
+                 parallel);
+  // the faces, each with the cells on it: the first of them and the number
+  std::vector<std::size_t> first;
+  for(std::size_t k = 0; k < faces.size();) {
+    first.push_back(k);
+    std::size_t end = k + 1;
+    while(end < faces.size() && faces[end].first == faces[k].first)
+      ++end;
+    k = end;
+  }
+  first.push_back(faces.size());
+  const auto node_of = [&](Vertex_index v) { return std::size_t(v) % number_of_nodes; };
+  // the skewness of each face two cells share and of each side face on a patch the layers slide on, -1 else
+  std::vector<double> skewness(first.size() - 1, -1);
+  for_each_index(0, skewness.size(), [&](std::size_t g) {
+    const std::size_t k = first[g], end = first[g + 1];
+    if(end > k + 2)
+      return;
+    const std::size_t owner = std::size_t(faces[k].second / 8);
+    const int owner_face = int(faces[k].second % 8);
+    const int* corners = D::local_face(cells[owner].size, owner_face);
+    const int n = corners[3] < 0 ? 3 : 4;
+    std::array<Vector_3d, 4> face_points;
+    for(int i = 0; i < n; ++i)
+      face_points[std::size_t(i)] =
+        Vector_3d::from_point(points[std::size_t(cells[owner].vertices[std::size_t(corners[i])])]);
+    const auto face = [&] { return face_centre_and_area(face_points.data(), n); };
+    if(end == k + 2) { // shared by two cells
+      const std::size_t neighbour = std::size_t(faces[k + 1].second / 8);
+      skewness[g] = interior_face_skewness(centre[owner], centre[neighbour], face(), face_points.data(), n);
+      return;
+    }
+    // a side face (two nodes) whose nodes slide on a common patch: a boundary face of the mesh
+    const Key& key = faces[k].first;
+    std::array<std::size_t, 4> nodes{};
+    std::size_t distinct = 0;
+    for(Vertex_index v : key) {
+      if(v == none)
+        continue;
+      const std::size_t node = node_of(v);
+      if(std::find(nodes.begin(), nodes.begin() + std::ptrdiff_t(distinct), node) ==
+         nodes.begin() + std::ptrdiff_t(distinct))
+        nodes[distinct++] = node;
+    }
+    bool on_patch = false;
+    if(distinct == 2)
+      for(Patch_id p : sliding[nodes[0]])
+        on_patch = on_patch || (p >= 0 && (sliding[nodes[1]][0] == p || sliding[nodes[1]][1] == p));
+    if(!on_patch)
+      return;
+    double s = boundary_face_skewness(centre[owner], face(), face_points.data(), n);
+    if(split)
+      s = (std::max)(s, D::worst_split_boundary_skewness(cells[owner], owner_face, points));
+    skewness[g] = s;
+  }, parallel);
   Skew_faces found;
-  const auto fail = [&](std::size_t i, double skewness) {
-    found.worst = (std::max)(found.worst, skewness);
-    if(!(skewness > max_skewness))
+  const auto fail = [&](std::size_t i, double s) {
+    found.worst = (std::max)(found.worst, s);
+    if(!(s > max_skewness))
       return false;
     tag[cells[i].column] = (std::min)(tag[cells[i].column], cells[i].layer);
     return true;
   };
-  const auto node_of = [&](Vertex_index v) { return std::size_t(v) % number_of_nodes; };
-  for(std::size_t k = 0; k < faces.size();) {
-    std::size_t end = k + 1;
-    while(end < faces.size() && faces[end].first == faces[k].first)
-      ++end;
-    const std::size_t owner = std::size_t(faces[k].second / 8);
-    const int owner_face = int(faces[k].second % 8);
-    const D::Cell_geometry g = D::geometry_of(cells[owner], points);
-    const auto& f = g.faces[std::size_t(owner_face)];
-    const Vector_3d* face_points = g.points[std::size_t(owner_face)].data();
-    const int n = g.sizes[std::size_t(owner_face)];
-    if(end == k + 2) { // shared by two cells
-      const std::size_t neighbour = std::size_t(faces[k + 1].second / 8);
-      const Vector_3d neighbour_centre = D::geometry_of(cells[neighbour], points).centre;
-      const double skewness = interior_face_skewness(g.centre, neighbour_centre, f, face_points, n);
-      if(fail(owner, skewness)) {
-        fail(neighbour, skewness);
-        ++found.number_of_faces;
-      }
-    } else if(end == k + 1) {
-      // a side face (two nodes) whose nodes slide on a common patch: a boundary face of the mesh
-      const Key& key = faces[k].first;
-      std::array<std::size_t, 4> nodes{};
-      std::size_t distinct = 0;
-      for(Vertex_index v : key) {
-        if(v == none)
-          continue;
-        const std::size_t node = node_of(v);
-        if(std::find(nodes.begin(), nodes.begin() + std::ptrdiff_t(distinct), node) ==
-           nodes.begin() + std::ptrdiff_t(distinct))
-          nodes[distinct++] = node;
-      }
-      bool on_patch = false;
-      if(distinct == 2)
-        for(Patch_id p : sliding[nodes[0]])
-          on_patch = on_patch || (p >= 0 && (sliding[nodes[1]][0] == p || sliding[nodes[1]][1] == p));
-      if(on_patch) {
-        double skewness = boundary_face_skewness(g.centre, f, face_points, n);
-        if(split)
-          skewness = (std::max)(skewness, D::worst_split_boundary_skewness(cells[owner], owner_face, points));
-        if(fail(owner, skewness))
-          ++found.number_of_faces;
-      }
+  for(std::size_t g = 0; g + 1 < first.size(); ++g) {
+    if(skewness[g] < 0)
+      continue;
+    const std::size_t k = first[g];
+    if(fail(std::size_t(faces[k].second / 8), skewness[g])) {
+      if(first[g + 1] == k + 2)
+        fail(std::size_t(faces[k + 1].second / 8), skewness[g]);
+      ++found.number_of_faces;
     }
-    k = end;
   }
   return found;
 }

@@ -17,6 +17,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/cell_tests.h>
 #include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/write_layer_region.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <algorithm>
 #include <cmath>
@@ -49,7 +50,8 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
                        const std::vector<Column>& columns, const std::vector<Patch_id>& column_patch,
                        const std::vector<Layer_cell>& cells, const std::vector<typename K::Point_3>& stack_points,
                        const Stack_numbering& numbering, const std::vector<int>& inflated_height,
-                       const Column_history& history, const Region_numbering& region, Prism_layer_report& report)
+                       const Column_history& history, const Region_numbering& region, Prism_layer_report& report,
+                       bool parallel = true)
 {
   const int top = stack.number_of_layers;
   const std::vector<int>& height = *numbering.height;
@@ -139,9 +141,12 @@ void fill_layer_report(const Layer_stack<K>& stack, const Classified_surface_mes
       worst_of_requested[column_patch[c]] = of_requested;
     }
   }
-  for(const Layer_cell& cell : cells) {
-    Patch_layer_report& p = by_patch[column_patch[cell.column]];
-    const Cell_measures m = measure_cell<K>(cell, stack_points);
+  std::vector<Cell_measures> measures(cells.size());
+  for_each_index(0, cells.size(), [&](std::size_t i) { measures[i] = measure_cell<K>(cells[i], stack_points); },
+                 parallel);
+  for(std::size_t i = 0; i < cells.size(); ++i) {
+    Patch_layer_report& p = by_patch[column_patch[cells[i].column]];
+    const Cell_measures& m = measures[i];
     p.min_split_dihedral_angle = (std::min)(p.min_split_dihedral_angle, m.min_split_dihedral_angle);
     p.max_prism_twist_angle = (std::max)(p.max_prism_twist_angle, m.twist_angle);
     p.max_prism_skew_angle = (std::max)(p.max_prism_skew_angle, m.skew_angle);
