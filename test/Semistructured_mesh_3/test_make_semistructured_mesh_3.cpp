@@ -395,6 +395,32 @@ TEST(MakeSemistructuredMesh3, RegionChartUnrollsABandAroundAnAxis)
     EXPECT_LT(std::sqrt(CGAL::squared_distance(chart->point((*chart)(p)), p)), 1e-9) << p;
 }
 
+// A stack many times thicker than the triangles of the patches it slides on (4 layers, 0.31 in all, on
+// side walls of edges 0.03): its strips span more than the eight rings of triangles the re-triangulation
+// grows a region by. Refused (grown further, the new triangles next to such tall strips are too poor for
+// checkMesh), the message naming the patch and what helps.
+TEST(MakeSemistructuredMesh3, StripsThickerThanEightRingsOfTheirPatchAreRefusedWithAHint)
+{
+  const std::string spec = "box_cylinder?length=1.5&width=1&height=1&radius=0.1&resolution=48";
+  const auto& brep = brep_of(spec);
+  const std::vector<std::string> walls = SSM::gallery_case_of_spec(spec).viscous_patches;
+  const auto surface = SSM::mesh_surface(brep, P::target_edge_length(0.03));
+  auto stack =
+    SSM::inflate_layers(brep, surface, walls, P::number_of_layers(4, P::first_layer_height(0.05, P::growth_ratio(1.3))));
+  std::vector<bool> viscous(surface.patch_names().size(), false);
+  for(std::size_t p = 0; p < viscous.size(); ++p)
+    viscous[p] = std::find(walls.begin(), walls.end(), surface.patch_names()[p]) != walls.end();
+  const std::string message = message_of(
+    [&] { SSM::internal::Patch_retriangulation::retriangulate_patches_along_layers(brep, surface, viscous, stack); });
+  EXPECT_NE(message.find("within 8 rings"), std::string::npos) << message;
+  EXPECT_NE(message.find("many times thicker than the patch's triangles there"), std::string::npos) << message;
+  // the same layers on triangles four times larger fit
+  const auto coarse = SSM::mesh_surface(brep, P::target_edge_length(0.12));
+  auto fitting =
+    SSM::inflate_layers(brep, coarse, walls, P::number_of_layers(4, P::first_layer_height(0.05, P::growth_ratio(1.3))));
+  EXPECT_NO_THROW(SSM::internal::Patch_retriangulation::retriangulate_patches_along_layers(brep, coarse, viscous, fitting));
+}
+
 // A patch of several faces (the two side walls and the ceiling as one patch
 // `side`, as a CFD user names them): each piece, on its own sheet, is
 // re-triangulated on its own, and the mesh ends valid.
@@ -542,7 +568,8 @@ TEST(MakeSemistructuredMesh3, StagesComposedByHandGiveTheSameMesh)
   expect_same_mesh(mesh, whole.mesh);
 }
 
-// The parallel parts (the prism checks' crossing search, check_mesh()) give
+// The parallel parts (the prism checks' search and certificate, their face
+// skewness and cell measures, check_mesh()) give
 // the same mesh and the same report with one thread as with all of them.
 TEST(MakeSemistructuredMesh3, OneThreadAndAllThreadsGiveTheSameMeshAndReport)
 {
@@ -564,6 +591,12 @@ TEST(MakeSemistructuredMesh3, OneThreadAndAllThreadsGiveTheSameMeshAndReport)
   const auto one = CGAL::make_semistructured_mesh_3(brep, params);
   expect_same_mesh(one.mesh, all.mesh);
   EXPECT_EQ(one.layers.total().prisms_kept, all.layers.total().prisms_kept);
+  // the report's figures measured on all cores: the faces' skewness, the cells' shapes, the certified rounds
+  EXPECT_EQ(one.layers.max_face_skewness, all.layers.max_face_skewness);
+  EXPECT_EQ(one.layers.total().min_split_dihedral_angle, all.layers.total().min_split_dihedral_angle);
+  EXPECT_EQ(one.layers.total().max_prism_skew_angle, all.layers.total().max_prism_skew_angle);
+  EXPECT_EQ(one.layers.number_of_rounds, all.layers.number_of_rounds);
+  EXPECT_EQ(one.layers.number_of_certified_rounds, all.layers.number_of_certified_rounds);
   const SSM::Mesh_check_report one_broken = SSM::check_mesh(broken, list_all);
   ASSERT_EQ(one_broken.defects.size(), all_broken.defects.size());
   for(std::size_t i = 0; i < all_broken.defects.size(); ++i)

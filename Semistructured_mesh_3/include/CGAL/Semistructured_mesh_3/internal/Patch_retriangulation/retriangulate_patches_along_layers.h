@@ -412,7 +412,12 @@ private:
                                 describe_point(position(piece_strip.front().front())) +
                                 ") cannot be re-triangulated within " + std::to_string(rings) +
                                 " rings of triangles of its sheet: " + failure.reason +
-                                " (the strip leaves its patch, or the patch folds too much around it)");
+                                (added == 0 ? std::string(" (the strip leaves its patch, or the patch folds too much "
+                                                          "around it)")
+                                            : std::string(" (the strip leaves its patch, the patch folds too much "
+                                                          "around it, or the layers are many times thicker than "
+                                                          "the patch's triangles there: thinner layers, fewer of "
+                                                          "them, or larger triangles on " + name + " help)")));
         }
       }
     }
@@ -641,15 +646,7 @@ private:
         const auto located = boundary_only.locate(q, type, li);
         if(type != CDT::FACE || located->info().nesting % 2 != 1)
           continue;
-        // local spacing: the mean length of the surface edges at v
-        double spacing = 0;
-        std::size_t count = 0;
-        for(auto w : CGAL::vertices_around_target(mesh.halfedge(v), mesh)) {
-          spacing += std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(v), mesh.point(w))));
-          ++count;
-        }
-        spacing /= double(count);
-        if(distance_to_chain(q, chain.constraints, chain.flat_of, strip_vertices) < 0.5 * spacing)
+        if(distance_to_chain(q, chain.constraints, chain.flat_of, strip_vertices) < 0.5 * spacing_at(v))
           continue;
         inner.push_back(q);
       }
@@ -746,6 +743,19 @@ private:
   // column's foot and top (exact angle and distance comparisons), is dropped
   // and the border runs from the column's top to the first vertex beyond. The
   // patch across the edge slides the same column and drops it too.
+  // The mean length of the surface mesh's edges at `v`.
+  double spacing_at(vertex_descriptor v) const
+  {
+    const Mesh& mesh = surface_.mesh();
+    double spacing = 0;
+    std::size_t count = 0;
+    for(auto w : CGAL::vertices_around_target(mesh.halfedge(v), mesh)) {
+      spacing += std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(v), mesh.point(w))));
+      ++count;
+    }
+    return count == 0 ? 0 : spacing / double(count);
+  }
+
   void skip_vertices_covered_by_columns(Patch_id p, std::size_t sheet, const std::vector<face_descriptor>& region,
                                         const std::set<std::size_t>& column_ends,
                                         const std::map<std::size_t, int>& column_top,
@@ -771,10 +781,17 @@ private:
           if((!outgoing && constraints[i].second != top) || is_stack_vertex(x))
             continue;
           const Point_3& q = position(x);
-          if(CGAL::angle(q, foot_point, top_point) != CGAL::ACUTE ||
-             CGAL::compare_distance_to_point(foot_point, q, top_point) == CGAL::LARGER)
+          if(CGAL::angle(q, foot_point, top_point) != CGAL::ACUTE)
             continue;
           const auto v = surface_vertex.find(x);
+          if(CGAL::compare_distance_to_point(foot_point, q, top_point) == CGAL::LARGER) {
+            // beyond the top: skipped too when it is within half the local spacing of it, else the edge from
+            // the top to it would make a sliver (the other side of the B-rep edge decides alike: the same
+            // column, the same vertex and its spacing in the surface mesh)
+            if(v == surface_vertex.end() || surface_.dimension(v->second) == 0 ||
+               !(std::sqrt(CGAL::to_double(CGAL::squared_distance(q, top_point))) < 0.5 * spacing_at(v->second)))
+              continue;
+          }
           if(v == surface_vertex.end())
             throw Region_too_small{"a column passes a vertex outside the region"};
           if(surface_.dimension(v->second) == 0)
