@@ -432,9 +432,11 @@ SSM::Tagged_surface_mesh<K> extruded_profile(const std::vector<std::array<double
     const std::size_t j = (i + 1) % m;
     const G::Polyline loop =
         G::join_loop({at_low[i], along_y[j], G::reversed(at_high[i]), G::reversed(along_y[i])}, "strip");
-    // u x v is the inward normal of a counterclockwise profile
-    G::add_planar_face(b, {loop}, b.point(low[i]), unit(b.point(low[j]) - b.point(low[i])), Vector_3(0, 1, 0), spacing,
-                       true, b.patch(segment_patch[i]), segment_patch[i]);
+    // u x v is the inward normal of a counterclockwise profile; the origin is a copy (the face adds points
+    // to the builder, which may move the ones it holds)
+    const K::Point_3 origin = b.point(low[i]);
+    G::add_planar_face(b, {loop}, origin, unit(b.point(low[j]) - origin), Vector_3(0, 1, 0), spacing, true,
+                       b.patch(segment_patch[i]), segment_patch[i]);
   }
   const SSM::Patch_id symmetry = b.patch("symmetry");
   G::add_planar_face(b, {G::join_loop(at_low, "end y = 0")}, Point_3(0, 0, 0), Vector_3(1, 0, 0), Vector_3(0, 0, 1),
