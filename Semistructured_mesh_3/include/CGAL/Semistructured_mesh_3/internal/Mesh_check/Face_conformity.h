@@ -5,8 +5,10 @@
 // Face conformity, decided on vertex indices alone: every cell face is shared
 // by exactly two cells (triangle with triangle, quadrilateral with the same
 // quadrilateral, in opposite orientations), or by one cell and one boundary
-// face. All faces are sorted by their vertex sets, so the check is
-// O(n log n) and finds every face a given face could be paired with.
+// face. All faces are sorted by their vertex sets, so the check finds every
+// face a given face could be paired with: bucketed by their least vertex
+// (a counting sort), then each bucket sorted on its own, on all cores where
+// TBB is (the same total order as one sort, whatever the number of threads).
 // Its by-product, the face adjacency, feeds the quality figures.
 
 #ifndef CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_FACE_CONFORMITY_H
@@ -17,9 +19,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <algorithm>
 #include <array>
@@ -107,17 +107,13 @@ public:
   Face_adjacency run(Defect_collector& defects, std::vector<std::string>& warnings)
   {
     collect_records();
-#ifdef CGAL_LINKED_WITH_TBB
-    tbb::parallel_sort(records_.begin(), records_.end()); // a total order: the same result as std::sort
-#else
-    std::sort(records_.begin(), records_.end());
-#endif
+    sort_records();
     group_begin_.clear();
     for(std::size_t i = 0; i < records_.size(); ++i)
       if(i == 0 || records_[i].key != records_[i - 1].key)
         group_begin_.push_back(i);
     group_begin_.push_back(records_.size());
-    handled_.assign(group_begin_.size() - 1, 0);
+    handled_.assign(records_.size(), 0);
 
     find_triangles_on_half_quadrilaterals(defects);
     return match_groups(defects, warnings);
@@ -138,51 +134,104 @@ public:
   }
 
 private:
-  void add_record(const std::array<Vertex_index, 4>& oriented, int n, std::uint32_t element, int local_face,
-                  int source)
+  static Face_record make_record(const std::array<Vertex_index, 4>& oriented, int n, std::uint32_t element,
+                                 int local_face, int source)
   {
     Face_record r;
     r.key = oriented;
-    std::sort(r.key.begin(), r.key.begin() + n);
+    for(int i = 1; i < n; ++i) // an insertion sort of three or four
+      for(int j = i; j > 0 && r.key[std::size_t(j)] < r.key[std::size_t(j - 1)]; --j)
+        std::swap(r.key[std::size_t(j)], r.key[std::size_t(j - 1)]);
     r.element = element;
     r.local_face = std::uint8_t(local_face);
     r.source = std::uint8_t(source);
     r.size = std::uint8_t(n);
-    records_.push_back(r);
+    return r;
   }
 
+  static constexpr std::uint8_t no_source = 255; // a slot of an element that cannot be read
+
+  // Every face of every readable cell and every readable boundary face, in fixed slots (element by
+  // element, on all cores where TBB is); the slots of unreadable elements are marked `no_source`.
   void collect_records()
   {
-    std::size_t total = mesh_.number_of_boundary_faces();
-    total += 4 * mesh_.tetrahedra().size() + 5 * mesh_.pyramids().size() + 5 * mesh_.prisms().size();
     records_.clear();
-    records_.reserve(total);
+    std::size_t total = 0;
     for_each_cell_type([&](auto n) {
       constexpr int N = decltype(n)::value;
+      total += std::size_t(Cell_faces<N>::number_of_faces) * mesh_.template cells<N>().size();
+    });
+    total += mesh_.number_of_boundary_faces();
+    records_.resize(total);
+    std::size_t base = 0;
+    for_each_cell_type([&](auto n) {
+      constexpr int N = decltype(n)::value;
+      constexpr int F = Cell_faces<N>::number_of_faces;
       const auto& cells = mesh_.template cells<N>();
-      for(std::size_t i = 0; i < cells.size(); ++i) {
+      for_each_index(0, cells.size(), [&](std::size_t i) {
         const std::size_t id = numbering_.template id<N>(i);
-        if(!status_.cell_ok(id))
-          continue;
-        for(int f = 0; f < Cell_faces<N>::number_of_faces; ++f) {
+        const bool ok = status_.cell_ok(id);
+        for(int f = 0; f < F; ++f) {
+          Face_record& r = records_[base + std::size_t(F) * i + std::size_t(f)];
+          if(!ok) {
+            r.source = no_source;
+            continue;
+          }
           std::array<Vertex_index, 4> v;
           const int size = cell_face_vertices(cells[i], f, v);
-          add_record(v, size, std::uint32_t(id), f, 0);
+          r = make_record(v, size, std::uint32_t(id), f, 0);
         }
-      }
+      }, true);
+      base += std::size_t(F) * cells.size();
     });
     auto boundary = [&](const auto& faces, int n) {
-      for(std::size_t i = 0; i < faces.size(); ++i) {
-        if(!status_.boundary_ok(n, i))
-          continue;
+      for_each_index(0, faces.size(), [&](std::size_t i) {
+        Face_record& r = records_[base + i];
+        if(!status_.boundary_ok(n, i)) {
+          r.source = no_source;
+          return;
+        }
         std::array<Vertex_index, 4> v{{no_vertex, no_vertex, no_vertex, no_vertex}};
         for(int k = 0; k < n; ++k)
           v[k] = faces[i].vertices[k];
-        add_record(v, n, std::uint32_t(i), 0, n);
-      }
+        r = make_record(v, n, std::uint32_t(i), 0, n);
+      }, true);
+      base += faces.size();
     };
     boundary(mesh_.boundary_triangles(), 3);
     boundary(mesh_.boundary_quadrilaterals(), 4);
+  }
+
+  // The records in the order of Face_record's operator< (the unreadable slots dropped): a counting sort on
+  // the least vertex (key[0]), then each bucket sorted. bucket_begin_[v] is where the keys starting with v begin.
+  void sort_records()
+  {
+    const std::size_t V = mesh_.number_of_vertices();
+    bucket_begin_.assign(V + 1, 0);
+    for(const Face_record& r : records_)
+      if(r.source != no_source)
+        ++bucket_begin_[std::size_t(r.key[0]) + 1];
+    for(std::size_t v = 0; v < V; ++v)
+      bucket_begin_[v + 1] += bucket_begin_[v];
+    std::vector<Face_record> sorted(bucket_begin_[V]);
+    std::vector<std::size_t> next(bucket_begin_.begin(), bucket_begin_.end() - 1);
+    for(const Face_record& r : records_)
+      if(r.source != no_source)
+        sorted[next[r.key[0]]++] = r;
+    records_.swap(sorted);
+    Face_record* const data = records_.data();
+    for_each_index(0, V, [&](std::size_t v) {
+      // most buckets hold a few records: insertion sort
+      Face_record* const first = data + bucket_begin_[v];
+      Face_record* const last = data + bucket_begin_[v + 1];
+      if(last - first > 32) {
+        std::sort(first, last);
+        return;
+      }
+      for(Face_record* i = first + 1; i < last; ++i)
+        for(Face_record* j = i; j > first && *j < *(j - 1); --j)
+          std::swap(*j, *(j - 1));
+    }, true);
   }
 
   void oriented_vertices(const Face_record& r, std::array<Vertex_index, 4>& v) const
@@ -227,15 +276,16 @@ private:
                 : (opposite ? Relative_orientation::opposite : Relative_orientation::different_polygon);
   }
 
+  // The first record of the group with `key` (in the bucket of its least vertex), or -1.
   std::size_t find_group(const std::array<Vertex_index, 4>& key) const
   {
-    auto it = std::lower_bound(records_.begin(), records_.end(), key,
+    const auto begin = records_.begin() + std::ptrdiff_t(bucket_begin_[key[0]]),
+               end = records_.begin() + std::ptrdiff_t(bucket_begin_[std::size_t(key[0]) + 1]);
+    auto it = std::lower_bound(begin, end, key,
                                [](const Face_record& r, const std::array<Vertex_index, 4>& k) { return r.key < k; });
-    if(it == records_.end() || it->key != key)
+    if(it == end || it->key != key)
       return std::size_t(-1);
-    const std::size_t position = std::size_t(it - records_.begin());
-    return std::size_t(std::upper_bound(group_begin_.begin(), group_begin_.end(), position) - group_begin_.begin()) -
-           1;
+    return std::size_t(it - records_.begin());
   }
 
   // A triangle whose three vertices are three of a quadrilateral's four
@@ -255,11 +305,11 @@ private:
         const std::size_t t = find_group(key);
         if(t == std::size_t(-1))
           continue;
-        const Face_record& triangle = records_[group_begin_[t]];
+        const Face_record& triangle = records_[t];
         defects.add(Defect_kind::nonconforming_face, [&] {
           return describe(triangle) + " lies on half of " + describe(quad) + " (a triangle against a quadrilateral)";
         });
-        handled_[g] = 1;
+        handled_[group_begin_[g]] = 1;
         handled_[t] = 1;
       }
     }
@@ -274,9 +324,9 @@ private:
     std::string first_inward;
 
     for(std::size_t g = 0; g + 1 < group_begin_.size(); ++g) {
-      if(handled_[g])
-        continue;
       const std::size_t begin = group_begin_[g], end = group_begin_[g + 1];
+      if(handled_[begin])
+        continue;
       std::size_t number_of_cells = 0;
       while(begin + number_of_cells < end && !records_[begin + number_of_cells].is_boundary())
         ++number_of_cells;
@@ -348,7 +398,8 @@ private:
   Cell_numbering numbering_;
   std::vector<Face_record> records_;
   std::vector<std::size_t> group_begin_;
-  std::vector<char> handled_;
+  std::vector<std::size_t> bucket_begin_;
+  std::vector<char> handled_; // by the first record of a group
 };
 
 /// Checks face conformity and returns the face adjacency.

@@ -44,6 +44,7 @@
 #include <CGAL/Intersections_3/Tetrahedron_3_Tetrahedron_3.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Cell_splits.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Certified_separation.h>
+#include <CGAL/Semistructured_mesh_3/internal/Geometry/Dynamic_box_octree.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Boundary_face_parts.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Cell_validity.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Defect_collector.h>
@@ -135,7 +136,6 @@ private:
     std::uint32_t own_cell; // the cell the face lies on, or no_cell
   };
   static constexpr std::uint32_t no_cell = std::uint32_t(-1);
-  static constexpr std::size_t batch_size = std::size_t(1) << 16;
 
   void check_boundary_faces_against_cells(std::vector<Box>& cell_boxes, Defect_collector& defects)
   {
@@ -148,53 +148,54 @@ private:
     std::vector<Face_part> parts;
     for(const Boundary_face_part& p : boundary_face_parts(mesh_, status_, gt_))
       parts.push_back(Face_part{p.vertices, p.face, p.size, own_cell[p.size - 3][p.face]});
-    std::vector<Box> face_boxes;
-    face_boxes.reserve(parts.size());
-    for(std::size_t i = 0; i < parts.size(); ++i) {
-      const auto& v = parts[i].vertices;
-      face_boxes.push_back(Box(mesh_.point(v[0]).bbox() + mesh_.point(v[1]).bbox() + mesh_.point(v[2]).bbox(),
-                               std::uint32_t(i)));
+    // The face parts in a loose octree; each cell asks it for the parts whose
+    // boxes meet its own, the cells on all cores where TBB is. Each pair's
+    // verdict is its own and the crossings are sorted below, so the report
+    // does not depend on the number of threads.
+    Dynamic_box_octree index;
+    if(!parts.empty()) {
+      std::vector<Box_3> part_boxes(parts.size());
+      Box_3 domain;
+      for(std::size_t i = 0; i < parts.size(); ++i) {
+        const auto& v = parts[i].vertices;
+        part_boxes[i] = Box_3::around<Point>({&mesh_.point(v[0]), &mesh_.point(v[1]), &mesh_.point(v[2])});
+        if(i == 0)
+          domain = part_boxes[i];
+        else
+          domain.extend(part_boxes[i]);
+      }
+      index.reset(domain);
+      for(std::size_t i = 0; i < parts.size(); ++i)
+        index.insert(Dynamic_box_octree::Id(i), part_boxes[i]);
     }
-
     // (cell, boundary face size, boundary face index), each listed once
-    // The candidate pairs in batches, the exact tests of a batch in parallel
-    // where TBB is (each pair's verdict is its own; the crossings are sorted
-    // below, so the report does not depend on the number of threads).
     using Crossing = std::tuple<std::uint32_t, int, std::uint32_t>;
     std::vector<Crossing> crossings;
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> batch; // (face part, cell)
-    const auto test_pairs = [&](std::size_t begin, std::size_t end, std::vector<Crossing>& out) {
-      for(std::size_t k = begin; k < end; ++k) {
-        const Face_part& part = parts[batch[k].first];
-        if(face_part_meets_cell(part, batch[k].second))
-          out.emplace_back(batch[k].second, int(part.size), part.face);
+    const auto test_cell = [&](const Box& cell_box, std::vector<Crossing>& out) {
+      Box_3 query;
+      for(int i = 0; i < 3; ++i) {
+        query.min[std::size_t(i)] = cell_box.min_coord(i);
+        query.max[std::size_t(i)] = cell_box.max_coord(i);
       }
+      const std::uint32_t cell = cell_box.info();
+      index.for_each_overlapping(query, [&](Dynamic_box_octree::Id id) {
+        const Face_part& part = parts[id];
+        if(cell != part.own_cell && face_part_meets_cell(part, cell))
+          out.emplace_back(cell, int(part.size), part.face);
+      });
     };
 #ifdef CGAL_LINKED_WITH_TBB
     tbb::enumerable_thread_specific<std::vector<Crossing>> found;
-    const auto test_batch = [&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch.size(), 256),
-                        [&](const tbb::blocked_range<std::size_t>& r) { test_pairs(r.begin(), r.end(), found.local()); });
-      batch.clear();
-    };
-#else
-    const auto test_batch = [&] {
-      test_pairs(0, batch.size(), crossings);
-      batch.clear();
-    };
-#endif
-    CGAL::box_intersection_d(face_boxes.begin(), face_boxes.end(), cell_boxes.begin(), cell_boxes.end(),
-                             [&](const Box& face_box, const Box& cell_box) {
-                               if(cell_box.info() == parts[face_box.info()].own_cell)
-                                 return;
-                               batch.emplace_back(face_box.info(), cell_box.info());
-                               if(batch.size() == batch_size)
-                                 test_batch();
-                             });
-    test_batch();
-#ifdef CGAL_LINKED_WITH_TBB
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cell_boxes.size(), 256),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for(std::size_t i = r.begin(); i != r.end(); ++i)
+                          test_cell(cell_boxes[i], found.local());
+                      });
     for(const auto& f : found)
       crossings.insert(crossings.end(), f.begin(), f.end());
+#else
+    for(const Box& b : cell_boxes)
+      test_cell(b, crossings);
 #endif
     std::sort(crossings.begin(), crossings.end());
     crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());

@@ -121,7 +121,7 @@ public:
   std::vector<Cell_verdict> run(const std::vector<Layer_cell>& cells, std::size_t number_of_columns,
                                 const Quality_bounds& bounds)
   {
-    prepare(cells);
+    prepare(cells, number_of_columns);
     std::vector<Cell_verdict> verdict = judge_alone(cells, number_of_columns, bounds);
     if(no_crossing_cells(cells, verdict)) {
       ++certified_rounds_;
@@ -134,8 +134,9 @@ public:
   int number_of_certified_rounds() const { return certified_rounds_; }
 
 private:
-  // The splits and boxes of the cells; the octree holds the boundary faces of the domain.
-  void prepare(const std::vector<Layer_cell>& cells)
+  // The splits and boxes of the cells, the cells of each column (in layer order) and the box around them;
+  // the octree holds the boundary faces of the domain.
+  void prepare(const std::vector<Layer_cell>& cells, std::size_t number_of_columns)
   {
     split_.resize(cells.size());
     split_size_.resize(cells.size());
@@ -158,9 +159,11 @@ private:
         extend(points_[c.vertices[std::size_t(k)]]);
     domain_ = domain;
     octree_.reset(domain);
-    for(std::size_t f = 0; f < faces_.size(); ++f)
-      octree_.insert(Dynamic_box_octree::Id(f),
-                     Box_3::around<Point_3>({faces_[f].point[0], faces_[f].point[1], faces_[f].point[2]}));
+    face_boxes_.resize(faces_.size());
+    for(std::size_t f = 0; f < faces_.size(); ++f) {
+      face_boxes_[f] = Box_3::around<Point_3>({faces_[f].point[0], faces_[f].point[1], faces_[f].point[2]});
+      octree_.insert(Dynamic_box_octree::Id(f), face_boxes_[f]);
+    }
     for_each_index(0, cells.size(), [&](std::size_t i) {
       const Layer_cell& c = cells[i];
       split_size_[i] = std::uint8_t(consistent_split(c, split_[i]));
@@ -168,6 +171,41 @@ private:
       for(int k = 1; k < c.size; ++k)
         b.extend(Box_3::around<Point_3>({&points_[c.vertices[std::size_t(k)]]}));
       boxes_[i] = b;
+    }, parallel_);
+    // the cells of each column, in layer order (the order of `cells`)
+    column_start_.assign(number_of_columns + 1, 0);
+    for(const Layer_cell& c : cells)
+      ++column_start_[std::size_t(c.column) + 1];
+    for(std::size_t c = 0; c < number_of_columns; ++c)
+      column_start_[c + 1] += column_start_[c];
+    column_cells_.resize(cells.size());
+    std::vector<std::uint32_t> next(column_start_.begin(), column_start_.end() - 1);
+    for(std::size_t i = 0; i < cells.size(); ++i)
+      column_cells_[next[cells[i].column]++] = std::uint32_t(i);
+    column_boxes_.resize(number_of_columns);
+    for_each_index(0, number_of_columns, [&](std::size_t c) {
+      for(std::uint32_t k = column_start_[c]; k < column_start_[c + 1]; ++k)
+        if(k == column_start_[c])
+          column_boxes_[c] = boxes_[column_cells_[k]];
+        else
+          column_boxes_[c].extend(boxes_[column_cells_[k]]);
+    }, parallel_);
+  }
+
+  // Calls `f(i, near)` for the cells `i` of each column, lowest first, with `near` the ids that `index`
+  // holds around the column (a superset of those around the cell): one query per column, not per cell.
+  // Columns run in parallel; `near` is the column's own.
+  template <class F>
+  void for_each_cell_by_column(const Dynamic_box_octree& index, const F& f) const
+  {
+    for_each_index(0, column_boxes_.size(), [&](std::size_t c) {
+      if(column_start_[c] == column_start_[c + 1])
+        return;
+      static thread_local std::vector<Dynamic_box_octree::Id> near;
+      near.clear();
+      index.for_each_overlapping(column_boxes_[c], [&](Dynamic_box_octree::Id id) { near.push_back(id); });
+      for(std::uint32_t k = column_start_[c]; k < column_start_[c + 1]; ++k)
+        f(std::size_t(column_cells_[k]), near);
     }, parallel_);
   }
 
@@ -178,7 +216,7 @@ private:
   {
     std::vector<Cell_verdict> verdict(cells.size(), Cell_verdict::accepted);
     std::vector<std::uint32_t> tests(cells.size(), 0);
-    for_each_index(0, cells.size(), [&](std::size_t i) {
+    for_each_cell_by_column(octree_, [&](std::size_t i, const std::vector<Dynamic_box_octree::Id>& near) {
       const Layer_cell& c = cells[i];
       if(!is_valid_cell<K>(c, points_)) {
         verdict[i] = Cell_verdict::invalid;
@@ -188,16 +226,15 @@ private:
         verdict[i] = Cell_verdict::quality;
         return;
       }
-      bool crossing = false;
-      octree_.for_each_overlapping(boxes_[i], [&](Dynamic_box_octree::Id id) {
-        if(crossing)
-          return;
-        ++tests[i];
-        crossing = cell_crosses_face(i, faces_[id]);
-      });
-      if(crossing)
-        verdict[i] = Cell_verdict::crossing_boundary;
-    }, parallel_);
+      for(Dynamic_box_octree::Id id : near)
+        if(face_boxes_[id].overlaps(boxes_[i])) {
+          ++tests[i];
+          if(cell_crosses_face(i, faces_[id])) {
+            verdict[i] = Cell_verdict::crossing_boundary;
+            return;
+          }
+        }
+    });
     for(std::uint32_t t : tests)
       exact_tests_ += t;
     std::vector<char> column_rejected(number_of_columns, 0);
@@ -296,30 +333,32 @@ private:
     }
     Dynamic_box_octree index;
     index.reset(domain_);
+    std::vector<Box_3> boundary_box(boundary.size());
     for(std::size_t b = 0; b < boundary.size(); ++b) {
       const auto v = faces[boundary[b]].vertices();
-      index.insert(Dynamic_box_octree::Id(b), Box_3::around<Point_3>({&points_[v[0]], &points_[v[1]], &points_[v[2]]}));
+      boundary_box[b] = Box_3::around<Point_3>({&points_[v[0]], &points_[v[1]], &points_[v[2]]});
+      index.insert(Dynamic_box_octree::Id(b), boundary_box[b]);
     }
     std::atomic<bool> crossing(false);
     std::vector<std::uint32_t> tests(cells.size(), 0);
-    for_each_index(0, cells.size(), [&](std::size_t i) {
+    for_each_cell_by_column(index, [&](std::size_t i, const std::vector<Dynamic_box_octree::Id>& near) {
       if(verdict[i] != Cell_verdict::accepted || crossing.load(std::memory_order_relaxed))
         return;
-      bool found = false;
-      index.for_each_overlapping(boxes_[i], [&](Dynamic_box_octree::Id id) {
+      for(Dynamic_box_octree::Id id : near) {
         const Split_face& f = faces[boundary[id]];
-        if(found || f.cell() == i)
-          return; // a cell's own boundary faces meet it properly: it is valid
+        if(f.cell() == i || !boundary_box[id].overlaps(boxes_[i]))
+          continue; // a cell's own boundary faces meet it properly: it is valid
         ++tests[i];
         Simplex s;
         for(std::uint32_t v : f.vertices())
           s.push_back(v, &points_[v]);
-        for(int t = 0; t < split_size_[i] && !found; ++t)
-          found = !meet_properly(tetrahedron(i, t), s);
-      });
-      if(found)
-        crossing.store(true, std::memory_order_relaxed);
-    }, parallel_);
+        for(int t = 0; t < split_size_[i]; ++t)
+          if(!meet_properly(tetrahedron(i, t), s)) {
+            crossing.store(true, std::memory_order_relaxed);
+            return;
+          }
+      }
+    });
     for(std::uint32_t t : tests)
       exact_tests_ += t;
     return !crossing.load();
@@ -519,6 +558,10 @@ private:
   std::vector<std::array<std::array<Vertex_index, 4>, 3>> split_;
   std::vector<std::uint8_t> split_size_;
   std::vector<Box_3> boxes_;
+  std::vector<Box_3> face_boxes_;             // of faces_
+  std::vector<std::uint32_t> column_start_;   // the cells of column c: column_cells_[column_start_[c] ...]
+  std::vector<std::uint32_t> column_cells_;
+  std::vector<Box_3> column_boxes_;
   std::size_t exact_tests_ = 0;
 };
 
