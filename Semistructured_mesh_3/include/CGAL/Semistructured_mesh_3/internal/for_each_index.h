@@ -12,21 +12,24 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #endif
 
+#include <algorithm>
 #include <cstddef>
 
 namespace CGAL {
 namespace Semistructured_mesh_3 {
 namespace internal {
 
-/// Runs `f(i)` for i in [begin, end), on all cores if TBB is there and `parallel`.
+/// Runs `f(i)` for i in [begin, end), on all cores if TBB is there and `parallel`, in chunks of about
+/// `grain` indices (and on one thread when there are fewer than four chunks).
 template <class F>
-void for_each_index(std::size_t begin, std::size_t end, const F& f, bool parallel)
+void for_each_index(std::size_t begin, std::size_t end, const F& f, bool parallel, std::size_t grain = 64)
 {
 #ifdef CGAL_LINKED_WITH_TBB
-  if(parallel && end - begin > 256) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 64), [&](const tbb::blocked_range<std::size_t>& r) {
+  if(parallel && end - begin > 4 * grain) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, grain), [&](const tbb::blocked_range<std::size_t>& r) {
       for(std::size_t i = r.begin(); i != r.end(); ++i)
         f(i);
     });
@@ -36,6 +39,21 @@ void for_each_index(std::size_t begin, std::size_t end, const F& f, bool paralle
   (void)parallel;
   for(std::size_t i = begin; i < end; ++i)
     f(i);
+}
+
+/// Sorts [first, last) by `<`, on all cores if TBB is there and `parallel`. The order must be total
+/// (no two elements equivalent), so the result is that of std::sort whatever the number of threads.
+template <class RandomAccessIterator>
+void sort_in_parallel(RandomAccessIterator first, RandomAccessIterator last, bool parallel)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(parallel) {
+    tbb::parallel_sort(first, last);
+    return;
+  }
+#endif
+  (void)parallel;
+  std::sort(first, last);
 }
 
 } // namespace internal

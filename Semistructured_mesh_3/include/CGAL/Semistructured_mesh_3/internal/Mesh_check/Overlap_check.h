@@ -53,6 +53,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Finite_volume_geometry.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <algorithm>
 #include <array>
@@ -137,6 +138,41 @@ private:
   };
   static constexpr std::uint32_t no_cell = std::uint32_t(-1);
 
+  // The indices of `boxes` in the Morton order of their centres (21 bits per axis over the boxes' extent;
+  // ties by index): neighbours in space end up near each other.
+  static std::vector<std::uint32_t> morton_order(const std::vector<Box_3>& boxes)
+  {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(boxes.size());
+    if(boxes.empty())
+      return {};
+    Box_3 all = boxes[0];
+    for(const Box_3& b : boxes)
+      all.extend(b);
+    const auto spread = [](std::uint64_t x) { // the 21 low bits of x, two zero bits between each
+      x &= 0x1fffff;
+      x = (x | x << 32) & 0x1f00000000ffffULL;
+      x = (x | x << 16) & 0x1f0000ff0000ffULL;
+      x = (x | x << 8) & 0x100f00f00f00f00fULL;
+      x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+      x = (x | x << 2) & 0x1249249249249249ULL;
+      return x;
+    };
+    for_each_index(0, boxes.size(), [&](std::size_t i) {
+      std::uint64_t key = 0;
+      for(std::size_t k = 0; k < 3; ++k) {
+        const double extent = all.max[k] - all.min[k];
+        const double t = extent > 0 ? (0.5 * (boxes[i].min[k] + boxes[i].max[k]) - all.min[k]) / extent : 0;
+        key |= spread(std::uint64_t((std::min)(1.0, (std::max)(0.0, t)) * 2097151.0)) << k;
+      }
+      keyed[i] = {key, std::uint32_t(i)};
+    }, true);
+    sort_in_parallel(keyed.begin(), keyed.end(), true);
+    std::vector<std::uint32_t> order(boxes.size());
+    for(std::size_t i = 0; i < keyed.size(); ++i)
+      order[i] = keyed[i].second;
+    return order;
+  }
+
   void check_boundary_faces_against_cells(std::vector<Box>& cell_boxes, Defect_collector& defects)
   {
     std::vector<std::uint32_t> own_cell[2];
@@ -153,8 +189,8 @@ private:
     // verdict is its own and the crossings are sorted below, so the report
     // does not depend on the number of threads.
     Dynamic_box_octree index;
+    std::vector<Box_3> part_boxes(parts.size());
     if(!parts.empty()) {
-      std::vector<Box_3> part_boxes(parts.size());
       Box_3 domain;
       for(std::size_t i = 0; i < parts.size(); ++i) {
         const auto& v = parts[i].vertices;
@@ -168,34 +204,52 @@ private:
       for(std::size_t i = 0; i < parts.size(); ++i)
         index.insert(Dynamic_box_octree::Id(i), part_boxes[i]);
     }
+    // The cells in groups of neighbours (consecutive in the Morton order of their boxes' centres), one
+    // query of the octree per group with the box around it; each cell is then tested against the parts
+    // found whose boxes meet its own: the pairs of one query per cell, an eighth of the queries.
+    std::vector<Box_3> boxes(cell_boxes.size());
+    for_each_index(0, cell_boxes.size(), [&](std::size_t i) {
+      for(int k = 0; k < 3; ++k) {
+        boxes[i].min[std::size_t(k)] = cell_boxes[i].min_coord(k);
+        boxes[i].max[std::size_t(k)] = cell_boxes[i].max_coord(k);
+      }
+    }, true);
+    const std::vector<std::uint32_t> order = morton_order(boxes);
+    constexpr std::size_t group = 8;
+    const std::size_t number_of_groups = (order.size() + group - 1) / group;
     // (cell, boundary face size, boundary face index), each listed once
     using Crossing = std::tuple<std::uint32_t, int, std::uint32_t>;
     std::vector<Crossing> crossings;
-    const auto test_cell = [&](const Box& cell_box, std::vector<Crossing>& out) {
-      Box_3 query;
-      for(int i = 0; i < 3; ++i) {
-        query.min[std::size_t(i)] = cell_box.min_coord(i);
-        query.max[std::size_t(i)] = cell_box.max_coord(i);
+    const auto test_group = [&](std::size_t g, std::vector<Crossing>& out) {
+      const std::size_t begin = g * group, end = (std::min)(order.size(), begin + group);
+      Box_3 around = boxes[order[begin]];
+      for(std::size_t k = begin + 1; k < end; ++k)
+        around.extend(boxes[order[k]]);
+      static thread_local std::vector<Dynamic_box_octree::Id> near;
+      near.clear();
+      index.for_each_overlapping(around, [&](Dynamic_box_octree::Id id) { near.push_back(id); });
+      for(std::size_t k = begin; k < end; ++k) {
+        const Box_3& box = boxes[order[k]];
+        const std::uint32_t cell = cell_boxes[order[k]].info();
+        for(Dynamic_box_octree::Id id : near) {
+          const Face_part& part = parts[id];
+          if(cell != part.own_cell && part_boxes[id].overlaps(box) && face_part_meets_cell(part, cell))
+            out.emplace_back(cell, int(part.size), part.face);
+        }
       }
-      const std::uint32_t cell = cell_box.info();
-      index.for_each_overlapping(query, [&](Dynamic_box_octree::Id id) {
-        const Face_part& part = parts[id];
-        if(cell != part.own_cell && face_part_meets_cell(part, cell))
-          out.emplace_back(cell, int(part.size), part.face);
-      });
     };
 #ifdef CGAL_LINKED_WITH_TBB
     tbb::enumerable_thread_specific<std::vector<Crossing>> found;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cell_boxes.size(), 256),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, number_of_groups, 32),
                       [&](const tbb::blocked_range<std::size_t>& r) {
-                        for(std::size_t i = r.begin(); i != r.end(); ++i)
-                          test_cell(cell_boxes[i], found.local());
+                        for(std::size_t g = r.begin(); g != r.end(); ++g)
+                          test_group(g, found.local());
                       });
     for(const auto& f : found)
       crossings.insert(crossings.end(), f.begin(), f.end());
 #else
-    for(const Box& b : cell_boxes)
-      test_cell(b, crossings);
+    for(std::size_t g = 0; g < number_of_groups; ++g)
+      test_group(g, crossings);
 #endif
     std::sort(crossings.begin(), crossings.end());
     crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());

@@ -49,10 +49,6 @@
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
 #include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
-
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -315,12 +311,7 @@ private:
         faces.push_back(own[std::size_t(a++)]);
       }
     }
-#ifdef CGAL_LINKED_WITH_TBB
-    if(parallel_)
-      tbb::parallel_sort(faces.begin(), faces.end()); // a total order: the same result as std::sort
-    else
-#endif
-      std::sort(faces.begin(), faces.end());
+    sort_in_parallel(faces.begin(), faces.end(), parallel_); // a total order
     std::vector<std::size_t> boundary; // indices into faces
     for(std::size_t i = 0, j = 0; i < faces.size(); i = j) {
       while(j < faces.size() && faces[j].same_vertices(faces[i]))

@@ -29,10 +29,6 @@
 #include <CGAL/Semistructured_mesh_3/internal/Layer_stack/collapse_columns.h>
 #include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/parallel_sort.h>
-#endif
-
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -148,12 +144,7 @@ Skew_faces tag_skew_faces(const std::vector<Layer_cell>& cells, const std::vecto
       faces.push_back({key, std::uint64_t(i) * 8 + std::uint64_t(f)});
     }
   }
-#ifdef CGAL_LINKED_WITH_TBB
-  if(parallel)
-    tbb::parallel_sort(faces.begin(), faces.end()); // a total order: the same result as std::sort
-  else
-#endif
-    std::sort(faces.begin(), faces.end());
+  sort_in_parallel(faces.begin(), faces.end(), parallel); // a total order
   // the centre of every cell, once
   std::vector<Vector_3d> centre(cells.size());
   for_each_index(0, cells.size(), [&](std::size_t i) { centre[i] = D::geometry_of(cells[i], points).centre; },
