@@ -226,6 +226,17 @@ private:
   {
     std::size_t faces = 0, severe = 0, highly_skewed = 0;
     double min_cosine = 1, sum_cosine = 0, max_skewness = 0, min_flatness = 1, max_volume_ratio = 1;
+
+    // The figures of every face: its skewness and, for a quadrilateral, its flatness.
+    void add_face(double skewness, const Face_centre_and_area& f, const Vector_3d* q, int n)
+    {
+      ++faces;
+      max_skewness = (std::max)(max_skewness, skewness);
+      if(skewness > 4)
+        ++highly_skewed;
+      if(n == 4)
+        min_flatness = (std::min)(min_flatness, f.area.length() / (fan_area(q, n, f.centre) + root_very_small));
+    }
   };
 
   void measure_faces(Quality_report& report)
@@ -244,18 +255,11 @@ private:
         const Face_centre_and_area f = face_centre_and_area(q.data(), n);
         const Vector_3d &owner = centres_[face.owner], &neighbour = centres_[face.neighbour];
         const double cosine = face_orthogonality(owner, neighbour, f.area);
-        ++block.faces;
         block.min_cosine = (std::min)(block.min_cosine, cosine);
         block.sum_cosine += cosine;
         if(cosine < severe_cosine)
           ++block.severe;
-        const double skewness = interior_face_skewness(owner, neighbour, f, q.data(), n);
-        block.max_skewness = (std::max)(block.max_skewness, skewness);
-        if(skewness > 4)
-          ++block.highly_skewed;
-        if(n == 4)
-          block.min_flatness =
-            (std::min)(block.min_flatness, f.area.length() / (fan_area(q.data(), n, f.centre) + root_very_small));
+        block.add_face(interior_face_skewness(owner, neighbour, f, q.data(), n), f, q.data(), n);
         const double small = (std::min)(volumes_[face.owner], volumes_[face.neighbour]);
         const double large = (std::max)(volumes_[face.owner], volumes_[face.neighbour]);
         block.max_volume_ratio = (std::max)(block.max_volume_ratio,
@@ -290,14 +294,7 @@ private:
         std::array<Vector_3d, 4> q;
         const int n = face_points(face.cell, face.cell_face, q);
         const Face_centre_and_area f = face_centre_and_area(q.data(), n);
-        ++block.faces;
-        const double skewness = boundary_face_skewness(centres_[face.cell], f, q.data(), n);
-        block.max_skewness = (std::max)(block.max_skewness, skewness);
-        if(skewness > 4)
-          ++block.highly_skewed;
-        if(n == 4)
-          block.min_flatness =
-            (std::min)(block.min_flatness, f.area.length() / (fan_area(q.data(), n, f.centre) + root_very_small));
+        block.add_face(boundary_face_skewness(centres_[face.cell], f, q.data(), n), f, q.data(), n);
       }
     }, true, 1);
     for(const Face_block& block : blocks) {
