@@ -8,6 +8,7 @@
 #include <CGAL/Semistructured_mesh_3/check_mesh.h>
 
 #include <chrono>
+#include <iomanip>
 #include <iostream>
 #include <string>
 
@@ -36,6 +37,11 @@ int run_check(const Arguments& args)
   const auto start = std::chrono::steady_clock::now();
   const CGAL::Hybrid_mesh_3<> mesh = SSM::IO::read_gmsh(input);
   const auto read = std::chrono::steady_clock::now();
+  std::cout << "checking " << mesh.number_of_cells() << " cells\n" << std::flush;
+  options.on_phase_end = [](const char* phase, double seconds) {
+    std::cout << "  " << phase << ": " << std::fixed << std::setprecision(2) << seconds << " s\n"
+              << std::defaultfloat << std::flush;
+  };
   const SSM::Mesh_check_report report = SSM::check_mesh(mesh, options);
   const auto checked = std::chrono::steady_clock::now();
 

@@ -403,6 +403,12 @@ void print_summary(const SSM::Semistructured_mesh_result<K>& result)
       row("transition", "last layer height / tetrahedron size on the top faces: min " + fixed(t.min, 2) + ", mean " +
                           fixed(t.mean, 2) + ", max " + fixed(t.max, 2) + " (" + std::to_string(t.count) + " faces)");
   }
+  const auto& f = result.fill;
+  if(f.number_of_tetrahedra > 0) {
+    row("fill", std::to_string(f.number_of_tetrahedra) + " tetrahedra, " + std::to_string(f.number_of_postponements) +
+                  " postponements, " + std::to_string(f.number_of_retreats) + " retreats, " +
+                  std::to_string(f.number_of_pocket_fills) + " pocket fills");
+  }
   row("cells", std::to_string(mesh.prisms().size()) + " prisms, " + std::to_string(mesh.pyramids().size()) +
                  " pyramids, " + std::to_string(mesh.tetrahedra().size()) + " tetrahedra (" +
                  std::to_string(mesh.number_of_vertices()) + " vertices)");

@@ -11,6 +11,7 @@
 #include <CGAL/Semistructured_mesh_3/Quality_report.h>
 
 #include <array>
+#include <functional>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -96,6 +97,10 @@ struct Check_options
   /// At most this many defects of each kind are listed in
   /// `Mesh_check_report::defects`; all of them are counted.
   std::size_t max_defects_listed = 20;
+  /// Called after each phase of the check with its name and its time in
+  /// seconds ("cells", "face conformity", "boundary", "overlaps", "vertices",
+  /// "volume", "quality"), for progress lines; none if empty.
+  std::function<void(const char*, double)> on_phase_end;
 };
 
 /// \ingroup PkgSemistructuredMesh3Check

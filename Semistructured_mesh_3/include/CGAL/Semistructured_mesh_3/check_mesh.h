@@ -25,6 +25,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Vertex_checks.h>
 
 #include <array>
+#include <chrono>
 #include <ostream>
 
 namespace CGAL {
@@ -126,21 +127,33 @@ Mesh_check_report check_mesh(const Hybrid_mesh_3<GT>& mesh, const Check_options&
 {
   Mesh_check_report report;
   internal::Defect_collector defects(report, options.max_defects_listed);
+  auto phase_start = std::chrono::steady_clock::now();
+  const auto phase_end = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    if(options.on_phase_end)
+      options.on_phase_end(name, std::chrono::duration<double>(now - phase_start).count());
+    phase_start = now;
+  };
 
   const std::vector<char> finite = internal::check_finite_coordinates(mesh, defects);
   const internal::Element_status status = internal::check_element_indices(mesh, finite, defects);
   const internal::Cell_validity_table validity = internal::check_cell_validity(mesh, status, defects);
+  phase_end("cells");
   const internal::Face_adjacency adjacency =
     internal::check_face_conformity(mesh, status, defects, report.warnings);
+  phase_end("face conformity");
   internal::check_boundary_closure(mesh, status, defects, report.warnings);
   internal::check_patch_ids(mesh, status, defects);
+  phase_end("boundary");
   internal::Overlap_checker<Hybrid_mesh_3<GT>> overlaps(mesh, status, validity, adjacency);
   if(options.check_overlaps) {
     overlaps.check_cells_against_boundary_faces(defects);
     internal::check_boundary_self_intersection(mesh, status, defects);
+    phase_end("overlaps");
   }
   internal::check_duplicate_vertices(mesh, finite, defects);
   internal::check_unused_vertices(mesh, status, defects);
+  phase_end("vertices");
 
   // The volumes are comparable only if every element could be read.
   if(report.count(Defect_kind::index_out_of_range) == 0 && report.count(Defect_kind::repeated_vertex_in_cell) == 0 &&
@@ -148,17 +161,22 @@ Mesh_check_report check_mesh(const Hybrid_mesh_3<GT>& mesh, const Check_options&
     internal::check_enclosed_volume(mesh, status, adjacency, report, defects);
   else
     report.warnings.push_back("volume cross-check skipped: some elements cannot be read");
+  phase_end("volume");
 
   // Vertex-disjoint cells cannot meet in a mesh that passes the checks above
   // (the degree argument): the test of their pairs only names the cells of a
   // mesh already found faulty, unless it is asked for.
-  if(options.check_overlaps && (options.always_test_cell_pairs || defects.number_of_defects() > 0))
+  if(options.check_overlaps && (options.always_test_cell_pairs || defects.number_of_defects() > 0)) {
     overlaps.check_vertex_disjoint_cells(defects);
+    phase_end("cell pairs");
+  }
 
   if(mesh.number_of_cells() == 0)
     report.warnings.push_back("the mesh has no cells");
-  if(options.compute_quality)
+  if(options.compute_quality) {
     report.quality = internal::compute_mesh_quality(mesh, status, adjacency);
+    phase_end("quality");
+  }
   return report;
 }
 

@@ -12,6 +12,7 @@
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/Semistructured_mesh_default_visitor.h>
 #include <CGAL/Semistructured_mesh_3/internal/Surface_meshing/check_surface_sheets.h>
 #include <CGAL/Semistructured_mesh_3/internal/Surface_meshing/improve_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/internal/Surface_meshing/mesh_brep_surfaces_with_Mesh_3.h>
@@ -229,6 +230,14 @@ std::size_t faces_against_the_reference(const Brep<K>& brep, const Classified_su
 ///     \cgalParamType{`unsigned int`}
 ///     \cgalParamDefault{5}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{visitor}
+///     \cgalParamDescription{progress hooks (\cgal's `CGAL::parameters::visitor`): `on_phase_begin` and
+///       `on_phase_end` around each phase ("Mesh_3 refinement", "crossing test", "missed sheets",
+///       "isotropic remeshing", "angle improvement", "surface checks"), the phases that did not run left out}
+///     \cgalParamType{a class with the member functions `on_phase_begin` and `on_phase_end` of
+///       `Semistructured_mesh_default_visitor`; pass `std::ref(v)` to keep it}
+///     \cgalParamDefault{`Semistructured_mesh_default_visitor()`}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \throws Input_error for a length or tolerance that is not positive and
@@ -272,82 +281,98 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
   using Mesher = std::decay_t<decltype(choose_parameter(get_parameter(np, internal_np::surface_mesher),
                                                         Mesh_3_tag()))>;
   const std::vector<double> surface_lengths = internal::surface_edge_lengths(brep, sizing);
-  Classified_surface_mesh<K> out;
-  std::string mesh_3_failure; // why Mesh_3's mesh was not taken, if it was not
-  if constexpr(std::is_same_v<Mesher, Mesh_3_tag>) {
-    // Mesh_3 can make non-manifold or crossing facets where the model is thinner
-    // than the sizes; remeshing the reference keeps its topology, so it takes over.
-    // CGAL 5.5's Mesh_3 writes its triangulation to dump-bug.* in the working directory before it throws on a
-    // failed check: files of its own, not the user's, removed if they were not there before
-    const std::array<std::filesystem::path, 2> dumps{{"dump-bug.mesh", "dump-bug.binary.cgal"}};
-    std::array<bool, 2> dump_was_there{};
-    for(std::size_t i = 0; i < dumps.size(); ++i) {
-      std::error_code ignored;
-      dump_was_there[i] = std::filesystem::exists(dumps[i], ignored);
-    }
-    try {
+  return internal::with_visitor<Semistructured_mesh_default_visitor>(np, [&](auto& visitor) {
+    using internal::run_phase;
+    Classified_surface_mesh<K> out;
+    std::string mesh_3_failure; // why Mesh_3's mesh was not taken, if it was not
+    if constexpr(std::is_same_v<Mesher, Mesh_3_tag>) {
+      // Mesh_3 can make non-manifold or crossing facets where the model is thinner
+      // than the sizes; remeshing the reference keeps its topology, so it takes over.
+      // CGAL 5.5's Mesh_3 writes its triangulation to dump-bug.* in the working directory before it throws on a
+      // failed check: files of its own, not the user's, removed if they were not there before
+      const std::array<std::filesystem::path, 2> dumps{{"dump-bug.mesh", "dump-bug.binary.cgal"}};
+      std::array<bool, 2> dump_was_there{};
+      for(std::size_t i = 0; i < dumps.size(); ++i) {
+        std::error_code ignored;
+        dump_was_there[i] = std::filesystem::exists(dumps[i], ignored);
+      }
       try {
-        out = internal::Surface_mesher_engine<Mesh_3_tag, K>::run(brep, surface_lengths, sizing, field, iterations);
-        // Its facets can cross where two sides of a wall are closer than the sizes
-        // resolve; remeshing moves each vertex on its own side.
-        if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
-          throw Meshing_error(
-            "surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
-        // A sheet Mesh_3 met only through a facet of the initialisation that the
-        // refinement destroyed: once more with points of its own on it (see the
-        // user manual, "B-rep and surface meshing", section "Every sheet is meshed").
-        const std::vector<bool> short_of_area = internal::short_sheets(brep, out, sizing);
-        if(std::find(short_of_area.begin(), short_of_area.end(), true) != short_of_area.end()) {
-          out = internal::mesh_brep_surfaces_with_Mesh_3(brep, surface_lengths, sizing, short_of_area,
-                                                          internal::point_sizes(field));
-          if(CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
-            throw Meshing_error(
-              "surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
-        }
-        // A sheet Mesh_3 did not mesh is still there for remeshing, which starts from the reference.
-        internal::check_surface_sheets(brep, out, sizing, "surface meshing with Mesh_3");
-      } catch(const CGAL::Failure_exception& e) {
-        // one of Mesh_3's own checks failed (CGAL 5.5 stops, for example, when the refinement point of a
-        // facet falls on a vertex already inserted): remeshing, which starts from the reference, takes over
-        for(std::size_t i = 0; i < dumps.size(); ++i)
-          if(!dump_was_there[i]) {
-            std::error_code ignored;
-            std::filesystem::remove(dumps[i], ignored);
+        try {
+          run_phase(visitor, "Mesh_3 refinement", [&] {
+            out = internal::Surface_mesher_engine<Mesh_3_tag, K>::run(brep, surface_lengths, sizing, field, iterations);
+          });
+          // Its facets can cross where two sides of a wall are closer than the sizes
+          // resolve; remeshing moves each vertex on its own side.
+          const auto throw_if_crossing = [&] {
+            bool crossing = false;
+            run_phase(visitor, "crossing test",
+                      [&] { crossing = CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()); });
+            if(crossing)
+              throw Meshing_error(
+                "surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");
+          };
+          throw_if_crossing();
+          // A sheet Mesh_3 met only through a facet of the initialisation that the
+          // refinement destroyed: once more with points of its own on it (see the
+          // user manual, "B-rep and surface meshing", section "Every sheet is meshed").
+          const std::vector<bool> short_of_area = internal::short_sheets(brep, out, sizing);
+          if(std::find(short_of_area.begin(), short_of_area.end(), true) != short_of_area.end()) {
+            run_phase(visitor, "missed sheets", [&] {
+              out = internal::mesh_brep_surfaces_with_Mesh_3(brep, surface_lengths, sizing, short_of_area,
+                                                              internal::point_sizes(field));
+            });
+            throw_if_crossing();
           }
-        std::string check = e.message();
-        while(!check.empty() && std::isspace(static_cast<unsigned char>(check.back())))
-          check.pop_back();
-        throw Meshing_error("surface meshing with Mesh_3: Mesh_3 stopped on one of its checks (" + check + ")");
+          // A sheet Mesh_3 did not mesh is still there for remeshing, which starts from the reference.
+          internal::check_surface_sheets(brep, out, sizing, "surface meshing with Mesh_3");
+        } catch(const CGAL::Failure_exception& e) {
+          // one of Mesh_3's own checks failed (CGAL 5.5 stops, for example, when the refinement point of a
+          // facet falls on a vertex already inserted): remeshing, which starts from the reference, takes over
+          for(std::size_t i = 0; i < dumps.size(); ++i)
+            if(!dump_was_there[i]) {
+              std::error_code ignored;
+              std::filesystem::remove(dumps[i], ignored);
+            }
+          std::string check = e.message();
+          while(!check.empty() && std::isspace(static_cast<unsigned char>(check.back())))
+            check.pop_back();
+          throw Meshing_error("surface meshing with Mesh_3: Mesh_3 stopped on one of its checks (" + check + ")");
+        }
+      } catch(const Meshing_error& e) {
+        mesh_3_failure = e.what();
+        try {
+          run_phase(visitor, "isotropic remeshing", [&] {
+            out = internal::Surface_mesher_engine<Isotropic_remeshing_tag, K>::run(brep, surface_lengths, sizing,
+                                                                                   field, iterations);
+          });
+        } catch(const Meshing_error& remeshing_failure) {
+          throw Meshing_error(mesh_3_failure + "; isotropic remeshing failed too: " + remeshing_failure.what());
+        }
       }
-    } catch(const Meshing_error& e) {
-      mesh_3_failure = e.what();
-      try {
-        out = internal::Surface_mesher_engine<Isotropic_remeshing_tag, K>::run(brep, surface_lengths, sizing,
-                                                                               field, iterations);
-      } catch(const Meshing_error& remeshing_failure) {
-        throw Meshing_error(mesh_3_failure + "; isotropic remeshing failed too: " + remeshing_failure.what());
-      }
+    } else {
+      run_phase(visitor, std::is_same_v<Mesher, Isotropic_remeshing_tag> ? "isotropic remeshing" : "surface meshing",
+                [&] { out = internal::Surface_mesher_engine<Mesher, K>::run(brep, surface_lengths, sizing, field, iterations); });
     }
-  } else {
-    out = internal::Surface_mesher_engine<Mesher, K>::run(brep, surface_lengths, sizing, field, iterations);
-  }
-  internal::improve_surface_mesh(brep, out, 10);
-  try {
-    internal::check_surface_mesh(brep, out);
-    internal::check_surface_sheets(brep, out, sizing, "surface meshing");
-    // where Mesh_3 gave up the sizes are often too coarse for the model: remeshing can then fold faces over
-    // (closed, manifold, not crossing, yet turned against the reference)
-    if(!mesh_3_failure.empty())
-      if(const std::size_t folded = internal::faces_against_the_reference(brep, out))
-        throw Meshing_error("surface meshing by isotropic remeshing: " + std::to_string(folded) +
-                            " faces turned against the reference surface (the sizes are too coarse for the model "
-                            "there: give smaller sizes)");
-  } catch(const Meshing_error& e) {
-    if(mesh_3_failure.empty())
-      throw;
-    throw Meshing_error(mesh_3_failure + "; isotropic remeshing failed too: " + e.what());
-  }
-  return out;
+    run_phase(visitor, "angle improvement", [&] { internal::improve_surface_mesh(brep, out, 10); });
+    try {
+      run_phase(visitor, "surface checks", [&] {
+        internal::check_surface_mesh(brep, out);
+        internal::check_surface_sheets(brep, out, sizing, "surface meshing");
+        // where Mesh_3 gave up the sizes are often too coarse for the model: remeshing can then fold faces over
+        // (closed, manifold, not crossing, yet turned against the reference)
+        if(!mesh_3_failure.empty())
+          if(const std::size_t folded = internal::faces_against_the_reference(brep, out))
+            throw Meshing_error("surface meshing by isotropic remeshing: " + std::to_string(folded) +
+                                " faces turned against the reference surface (the sizes are too coarse for the model "
+                                "there: give smaller sizes)");
+      });
+    } catch(const Meshing_error& e) {
+      if(mesh_3_failure.empty())
+        throw;
+      throw Meshing_error(mesh_3_failure + "; isotropic remeshing failed too: " + e.what());
+    }
+    return out;
+  });
 }
 
 } // namespace Semistructured_mesh_3

@@ -12,6 +12,7 @@
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Error.h>
+#include <CGAL/Semistructured_mesh_3/Layer_inflation_default_visitor.h>
 #include <CGAL/Semistructured_mesh_3/Layer_stack.h>
 #include <CGAL/Semistructured_mesh_3/Prism_layer_report.h>
 #include <CGAL/Semistructured_mesh_3/internal/Prism_checks/Prism_layer_cleaner.h>
@@ -139,6 +140,13 @@ namespace Semistructured_mesh_3 {
 ///     \cgalParamDescription{check the cells of a layer on all cores (with TBB; the result is the same)}
 ///     \cgalParamType{`bool`} \cgalParamDefault{`true`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{visitor}
+///     \cgalParamDescription{progress hooks (\cgal's `CGAL::parameters::visitor`): after each round of
+///       checks, `on_phase_begin` and `on_phase_end` with a line that says what it found ("round 2: 224448
+///       cells, 12 columns cut") and its time}
+///     \cgalParamType{a class with the member functions of `Layer_inflation_default_visitor`}
+///     \cgalParamDefault{`Layer_inflation_default_visitor()`}
+///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
 /// \returns the report: per viscous patch, the prisms kept, collapsed and
@@ -186,7 +194,9 @@ Prism_layer_report remove_invalid_prisms(Layer_stack<GT>& stack, const Brep<GT>&
     empty.number_of_layers = stack.number_of_layers;
     return empty;
   }
-  return internal::Prism_checks::Prism_layer_cleaner<GT>(stack, brep, surface, settings).run();
+  return internal::with_visitor<Layer_inflation_default_visitor>(np, [&](auto& visitor) {
+    return internal::Prism_checks::Prism_layer_cleaner<GT>(stack, brep, surface, settings).run(visitor);
+  });
 }
 
 } // namespace Semistructured_mesh_3

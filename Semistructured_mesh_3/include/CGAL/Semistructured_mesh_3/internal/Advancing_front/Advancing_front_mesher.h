@@ -176,9 +176,9 @@ private:
       // and every other apex would leave it thinner still.
       if(s_.settings.dihedral_floor[std::size_t(attempt)] > 0 && !c.closes_sharp_fold) {
         const auto& w = s_.front.face(f).v;
-        const auto angles = dihedral_angles(Vector_3d::from_point(s_.points[w[0]]), Vector_3d::from_point(s_.points[w[2]]),
-                                            Vector_3d::from_point(s_.points[w[1]]), Vector_3d::from_point(apex_point));
-        if(*std::min_element(angles.begin(), angles.end()) < s_.settings.dihedral_floor[std::size_t(attempt)]) {
+        const double least = least_dihedral_angle(Vector_3d::from_point(s_.points[w[0]]), Vector_3d::from_point(s_.points[w[2]]),
+                                                  Vector_3d::from_point(s_.points[w[1]]), Vector_3d::from_point(apex_point));
+        if(least < s_.settings.dihedral_floor[std::size_t(attempt)]) {
           continue;
         }
       }

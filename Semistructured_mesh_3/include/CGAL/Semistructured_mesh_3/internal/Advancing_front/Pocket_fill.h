@@ -176,16 +176,17 @@ bool fill_pocket_exhaustively(Fill_state<GT>& s, const std::vector<Face_id>& poc
   const Kernel_point kernel = pocket_kernel_point(s, triangles);
   bool kernel_used = !kernel.found;
   std::vector<Tetrahedron_id> added;
+  // The pocket's faces: every live face on pocket vertices only, in increasing id. Found
+  // once on the whole front; after that a step changes only the faces of its tetrahedron
+  // (all on pocket vertices), so the list is kept up to date from them. A scan of the
+  // whole front at every step made the closure quadratic on large fills.
   std::vector<Face_id> faces;
+  s.front.for_each_face([&](Face_id f) {
+    const auto& v = s.front.face(f).v;
+    if(in_pocket[v[0]] && in_pocket[v[1]] && in_pocket[v[2]])
+      faces.push_back(f);
+  });
   for(std::size_t step = 0; step < max_steps; ++step) {
-    // The pocket's faces now: every live face on pocket vertices only.
-    faces.clear();
-    s.front.for_each_face([&](Face_id f) {
-      const auto& v = s.front.face(f).v;
-      if(v[0] < in_pocket.size() && v[1] < in_pocket.size() && v[2] < in_pocket.size() && in_pocket[v[0]] &&
-         in_pocket[v[1]] && in_pocket[v[2]])
-        faces.push_back(f);
-    });
     if(faces.empty())
       return true;
     double best_quality = -1;
@@ -265,7 +266,20 @@ bool fill_pocket_exhaustively(Fill_state<GT>& s, const std::vector<Face_id>& poc
          Vector_3d::from_point(best_point).z == kernel.point.z)
         kernel_used = true;
     }
-    added.push_back(s.add_tetrahedron({{v[0], v[2], v[1], apex}}));
+    const std::array<Local_vertex, 4> tetrahedron{{v[0], v[2], v[1], apex}};
+    added.push_back(s.add_tetrahedron(tetrahedron));
+    // The faces that closed are dead now (a dead id may have been reused by a new face:
+    // it comes back below); the faces of the tetrahedron that did not close are new.
+    faces.erase(std::remove_if(faces.begin(), faces.end(), [&](Face_id f) { return !s.front.face(f).alive; }),
+                faces.end());
+    for(const auto& k : Tetrahedron_store::face) {
+      const Face_id g = s.front.find_oriented(tetrahedron[std::size_t(k[0])], tetrahedron[std::size_t(k[2])],
+                                              tetrahedron[std::size_t(k[1])]);
+      if(g != no_face)
+        faces.push_back(g);
+    }
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
   }
   for(auto it = added.rbegin(); it != added.rend(); ++it)
     s.remove_tetrahedron(*it);

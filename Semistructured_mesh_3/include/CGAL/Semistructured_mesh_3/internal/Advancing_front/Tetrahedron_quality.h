@@ -52,6 +52,31 @@ inline std::array<double, 6> dihedral_angles(const Vector_3d& p0, const Vector_3
   return angles;
 }
 
+/// The smallest of the six dihedral angles, in degrees: the same value as the least
+/// of `dihedral_angles` (the angle falls as its cosine grows, so the smallest angle
+/// is the arc cosine of the largest cosine, computed the same way), with one arc
+/// cosine instead of six: the fill asks for it for every candidate and every move.
+inline double least_dihedral_angle(const Vector_3d& p0, const Vector_3d& p1, const Vector_3d& p2, const Vector_3d& p3)
+{
+  const Vector_3d* p[4] = {&p0, &p1, &p2, &p3};
+  static const int edge[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+  double largest_cosine = -1;
+  for(int e = 0; e < 6; ++e) {
+    const Vector_3d axis = *p[edge[e][1]] - *p[edge[e][0]];
+    const Vector_3d n1 = axis.cross(*p[edge[e][2]] - *p[edge[e][0]]);
+    const Vector_3d n2 = axis.cross(*p[edge[e][3]] - *p[edge[e][0]]);
+    // As CGAL::approximate_angle: a zero normal gives the angle 0 (cosine 1).
+    const double uu = n1.squared_length(), vv = n2.squared_length();
+    if(!(uu > 0) || !(vv > 0))
+      return 0;
+    const double product = std::sqrt(uu * vv);
+    if(product == 0)
+      return 0;
+    largest_cosine = (std::max)(largest_cosine, (std::min)(1.0, n1.dot(n2) / product));
+  }
+  return std::acos(largest_cosine) * 180. / CGAL_PI;
+}
+
 /// The smallest of the six dihedral angles, in degrees; negative for an
 /// inverted or flat tetrahedron, so that it ranks below every valid shape.
 inline double min_dihedral_angle(const Vector_3d& p0, const Vector_3d& p1, const Vector_3d& p2, const Vector_3d& p3)
@@ -59,8 +84,7 @@ inline double min_dihedral_angle(const Vector_3d& p0, const Vector_3d& p1, const
   const double six_volume = (p1 - p0).dot((p2 - p0).cross(p3 - p0));
   if(!(six_volume > 0))
     return -1;
-  const auto angles = dihedral_angles(p0, p1, p2, p3);
-  return *std::min_element(angles.begin(), angles.end());
+  return least_dihedral_angle(p0, p1, p2, p3);
 }
 
 /// What the optimisation raises: the worst mean ratio (the shape as a whole),

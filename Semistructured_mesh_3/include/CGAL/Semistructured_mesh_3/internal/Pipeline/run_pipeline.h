@@ -71,51 +71,71 @@ layer_transition(const Hybrid_mesh_3<K>& mesh, const std::vector<std::array<Vert
     return std::sqrt(CGAL::to_double(CGAL::squared_distance(mesh.point(a), mesh.point(b))));
   };
   // each top vertex: the height of the highest prism standing under it
-  std::map<Vertex_index, std::pair<int, double>> last_height;
+  const std::size_t n = mesh.number_of_vertices();
+  std::vector<int> last_layer(n, 0);
+  std::vector<double> last_height(n, 0.0);
+  std::vector<char> has_height(n, 0);
   for(const auto& prism : mesh.prisms())
     for(int k = 0; k < 3; ++k) {
       const Vertex_index top = prism.vertices[std::size_t(k + 3)];
-      auto [entry, added] = last_height.emplace(top, std::make_pair(prism.layer, 0.0));
-      if(added || prism.layer >= entry->second.first)
-        entry->second = {prism.layer, distance(top, prism.vertices[std::size_t(k)])};
+      if(!has_height[top] || prism.layer >= last_layer[top]) {
+        has_height[top] = 1;
+        last_layer[top] = prism.layer;
+        last_height[top] = distance(top, prism.vertices[std::size_t(k)]);
+      }
     }
-  std::map<std::array<Vertex_index, 3>, double> tetrahedron_size;
+  // The top faces, sorted by their sorted vertices; each gets the mean edge length of
+  // the first of the fill's tetrahedra on it. Only a face on three top vertices can be one.
+  std::vector<char> on_top(n, 0);
+  std::vector<std::pair<std::array<Vertex_index, 3>, std::size_t>> keys;
+  keys.reserve(tops.size());
+  for(std::size_t i = 0; i < tops.size(); ++i) {
+    std::array<Vertex_index, 3> face = tops[i];
+    std::sort(face.begin(), face.end());
+    keys.emplace_back(face, i);
+    for(Vertex_index v : face)
+      on_top[v] = 1;
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<double> tetrahedron_size(tops.size(), -1.0); // -1: no tetrahedron on it
   const auto& tetrahedra = mesh.tetrahedra();
   for(std::size_t c = first_tetrahedron; c < tetrahedra.size(); ++c) {
     const auto& v = tetrahedra[c].vertices;
+    if(int(on_top[v[0]]) + int(on_top[v[1]]) + int(on_top[v[2]]) + int(on_top[v[3]]) < 3)
+      continue;
     double size = 0;
     for(int i = 0; i < 4; ++i)
       for(int j = i + 1; j < 4; ++j)
         size += distance(v[std::size_t(i)], v[std::size_t(j)]) / 6;
     for(int skip = 0; skip < 4; ++skip) {
       std::array<Vertex_index, 3> face;
-      std::size_t n = 0;
+      std::size_t m = 0;
       for(int i = 0; i < 4; ++i)
         if(i != skip)
-          face[n++] = v[std::size_t(i)];
+          face[m++] = v[std::size_t(i)];
+      if(!on_top[face[0]] || !on_top[face[1]] || !on_top[face[2]])
+        continue;
       std::sort(face.begin(), face.end());
-      tetrahedron_size.emplace(face, size);
+      for(auto it = std::lower_bound(keys.begin(), keys.end(), std::make_pair(face, std::size_t(0)));
+          it != keys.end() && it->first == face; ++it)
+        if(tetrahedron_size[it->second] < 0)
+          tetrahedron_size[it->second] = size;
     }
   }
   double sum = 0;
-  for(const auto& top : tops) {
-    std::array<Vertex_index, 3> face = top;
-    std::sort(face.begin(), face.end());
-    const auto tet = tetrahedron_size.find(face);
-    if(tet == tetrahedron_size.end())
+  for(std::size_t i = 0; i < tops.size(); ++i) {
+    if(tetrahedron_size[i] < 0)
       continue;
     double height = 0;
     int found = 0;
-    for(Vertex_index v : top) {
-      const auto h = last_height.find(v);
-      if(h != last_height.end()) {
-        height += h->second.second;
+    for(Vertex_index v : tops[i])
+      if(has_height[v]) {
+        height += last_height[v];
         ++found;
       }
-    }
     if(found == 0)
       continue;
-    const double ratio = height / found / tet->second;
+    const double ratio = height / found / tetrahedron_size[i];
     t.min = t.count == 0 ? ratio : (std::min)(t.min, ratio);
     t.max = t.count == 0 ? ratio : (std::max)(t.max, ratio);
     sum += ratio;
@@ -273,7 +293,12 @@ Semistructured_mesh_result<K> run_pipeline(const Brep<K>& brep, const NamedParam
     if(tetrahedra_only)
       stage("split", [&] { mesh = split_into_tetrahedra(mesh); });
     stage("check", [&] {
-      result.check = check_mesh(mesh);
+      Check_options check_options;
+      check_options.on_phase_end = [&visitor](const char* phase, double seconds) {
+        visitor.on_phase_begin(phase);
+        visitor.on_phase_end(phase, seconds);
+      };
+      result.check = check_mesh(mesh, check_options);
       if(!result.check.valid())
         throw Meshing_error("the finished mesh is not valid (" + std::to_string(result.check.number_of_defects()) +
                             " defects): " + first_defects(result.check));

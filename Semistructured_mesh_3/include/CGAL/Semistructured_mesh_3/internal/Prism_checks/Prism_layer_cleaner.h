@@ -64,7 +64,9 @@ public:
   {
   }
 
-  Prism_layer_report run()
+  /// Runs the rounds; after each, `visitor.on_phase_end` gets a line saying what it found.
+  template <class Visitor>
+  Prism_layer_report run(Visitor& visitor)
   {
     read_columns();
     const int top = stack_.number_of_layers;
@@ -87,6 +89,7 @@ public:
     std::vector<Layer_cell> cells;
     for(;;) {
       ++report.number_of_rounds;
+      const auto round_start = std::chrono::steady_clock::now();
       cells.clear();
       for(int k = 1; k <= top; ++k)
         for(std::size_t c = 0; c < columns_.size(); ++c) {
@@ -124,6 +127,15 @@ public:
             history.tag_reason[c] = Prism_removal_reason::quality;
           }
         }
+      std::size_t columns_cut = 0;
+      for(std::size_t c = 0; c < columns_.size(); ++c)
+        columns_cut += tag[c] <= top ? 1 : 0;
+      const std::string round = "round " + std::to_string(report.number_of_rounds) + ": " +
+                                std::to_string(cells.size()) + " cells, " + std::to_string(columns_cut) +
+                                " columns cut";
+      visitor.on_phase_begin(round.c_str());
+      visitor.on_phase_end(round.c_str(),
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - round_start).count());
       if(!rejected)
         break;
       std::vector<int> grown = tag;

@@ -64,6 +64,7 @@ public:
 
   void run(unsigned int rounds)
   {
+    unsettled_.assign(mesh_.number_of_vertices() + mesh_.number_of_removed_vertices(), 1);
     for(unsigned int r = 0; r < rounds; ++r) {
       const std::size_t flips = flip_pass();
       const std::size_t moves = smooth_pass();
@@ -83,9 +84,21 @@ private:
   {
     return CGAL::to_double(CGAL::approximate_angle(q, p, r));
   }
+  // The cosine of the angle at p as CGAL::approximate_angle computes it (1, the angle 0, for a zero side).
+  static double cosine_at(const Point_3& p, const Point_3& q, const Point_3& r)
+  {
+    const Vector_3 u = q - p, v = r - p;
+    const double product = std::sqrt(CGAL::to_double(u * u) * CGAL::to_double(v * v));
+    if(product == 0)
+      return 1;
+    return (std::max)(-1.0, (std::min)(1.0, CGAL::to_double(u * v) / product));
+  }
+  // The smallest angle: the arc cosine of the largest cosine, the same value as the least
+  // of the three angle_at(), with one arc cosine instead of three (the passes ask for it
+  // for every edge and vertex, ten rounds over).
   static double min_angle(const Point_3& p, const Point_3& q, const Point_3& r)
   {
-    return (std::min)({angle_at(p, q, r), angle_at(q, r, p), angle_at(r, p, q)});
+    return std::acos((std::max)({cosine_at(p, q, r), cosine_at(q, r, p), cosine_at(r, p, q)})) * 180. / CGAL_PI;
   }
   static Vector_3 unit_normal(const Point_3& p, const Point_3& q, const Point_3& r)
   {
@@ -124,6 +137,8 @@ private:
         continue;
       CGAL::Euler::flip_edge(h, mesh_);
       ++flips;
+      for(vertex_descriptor u : {a, b, c, d}) // their stars changed
+        unsettle(u);
     }
     return flips;
   }
@@ -155,9 +170,14 @@ private:
   {
     std::size_t moves = 0;
     for(auto v : mesh_.vertices()) {
-      Point_3 target;
-      if(!proposal(v, target))
+      // A vertex whose move was refused, with its star unchanged since, would be refused again.
+      if(!unsettled_[std::size_t(v)])
         continue;
+      Point_3 target;
+      if(!proposal(v, target)) {
+        unsettled_[std::size_t(v)] = 0;
+        continue;
+      }
       const Point_3 old = mesh_.point(v);
       double before = 180;
       std::vector<Vector_3> old_normals;
@@ -175,12 +195,22 @@ private:
         after = (std::min)(after, min_angle(p[0], p[1], p[2]));
         valid = valid && close_normals(unit_normal(p[0], p[1], p[2]), old_normals[k++]);
       }
-      if(valid && after > before + 1e-9)
+      if(valid && after > before + 1e-9) {
         ++moves;
-      else
+        for(auto u : CGAL::vertices_around_target(mesh_.halfedge(v), mesh_)) // their stars changed
+          unsettle(u);
+      } else {
         mesh_.point(v) = old;
+        unsettled_[std::size_t(v)] = 0;
+      }
     }
     return moves;
+  }
+
+  void unsettle(vertex_descriptor v)
+  {
+    if(std::size_t(v) < unsettled_.size())
+      unsettled_[std::size_t(v)] = 1;
   }
 
   struct Star_quality
@@ -323,6 +353,8 @@ private:
   Classified_surface_mesh<K>& out_;
   Mesh& mesh_;
   std::vector<bool> is_feature_; // flips create no feature and keep edge indices: computed once
+  // 0 for a vertex whose smoothing move was refused and whose star has not changed since
+  std::vector<char> unsettled_;
 };
 
 /// Improves the smallest angles of `out` (see the file comment), at most `rounds` rounds.
