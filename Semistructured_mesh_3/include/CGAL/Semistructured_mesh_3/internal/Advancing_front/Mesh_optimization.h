@@ -18,8 +18,10 @@
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Flips.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Smoothing.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Vertex_insertion.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -47,8 +49,9 @@ public:
       // Smoothing where it can matter: the interior vertices of tetrahedra below `fair_quality`.
       std::vector<char> listed(s_.points.size(), 0);
       std::vector<Local_vertex> to_smooth;
+      const std::vector<double> quality = qualities();
       for(Tetrahedron_id t = 0; t < s_.tetrahedra.number_of_slots(); ++t)
-        if(s_.tetrahedra[t].alive && flips_.quality(s_.tetrahedra[t].v) < fair_quality)
+        if(quality[t] < fair_quality)
           for(Local_vertex u : s_.tetrahedra[t].v)
             if(!s_.is_input_vertex(u) && !listed[u]) {
               listed[u] = 1;
@@ -98,16 +101,30 @@ private:
     smoothing_.set_measure(Shape_measure::mean_ratio);
   }
 
+  // The quality of each tetrahedron by the flips' measure (infinity for a free slot), measured
+  // on all cores: each is a function of its tetrahedron alone, so the figures do not depend
+  // on the number of threads. The passes scan every tetrahedron several times.
+  std::vector<double> qualities() const
+  {
+    std::vector<double> quality(s_.tetrahedra.number_of_slots(), std::numeric_limits<double>::infinity());
+    for_each_index(
+      0, quality.size(),
+      [&](std::size_t t) {
+        if(s_.tetrahedra[Tetrahedron_id(t)].alive)
+          quality[t] = flips_.quality(s_.tetrahedra[Tetrahedron_id(t)].v);
+      },
+      true, 4096);
+    return quality;
+  }
+
   // The live tetrahedra whose quality, by the flips' measure, is below `bound`, worst first.
   std::vector<std::pair<double, Tetrahedron_id>> tetrahedra_below(double bound) const
   {
+    const std::vector<double> quality = qualities();
     std::vector<std::pair<double, Tetrahedron_id>> found;
-    for(Tetrahedron_id t = 0; t < s_.tetrahedra.number_of_slots(); ++t)
-      if(s_.tetrahedra[t].alive) {
-        const double q = flips_.quality(s_.tetrahedra[t].v);
-        if(q < bound)
-          found.push_back({q, t});
-      }
+    for(Tetrahedron_id t = 0; t < quality.size(); ++t)
+      if(quality[t] < bound)
+        found.push_back({quality[t], t});
     std::sort(found.begin(), found.end());
     return found;
   }
