@@ -25,6 +25,8 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
+#include <utility>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -81,6 +83,35 @@ struct Face_record
     return a.local_face < b.local_face;
   }
 };
+
+/// An allocator that leaves the elements of `resize()` uninitialised (every slot of the
+/// face records is written before it is read): no serial pass zeroing millions of records.
+template <class T>
+struct Uninitialised_allocator : std::allocator<T>
+{
+  template <class U>
+  struct rebind
+  {
+    using other = Uninitialised_allocator<U>;
+  };
+  Uninitialised_allocator() = default;
+  template <class U>
+  Uninitialised_allocator(const Uninitialised_allocator<U>&) noexcept
+  {
+  }
+  template <class U>
+  void construct(U* p) noexcept
+  {
+    ::new(static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new(static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+using Face_records = std::vector<Face_record, Uninitialised_allocator<Face_record>>;
 
 /// The vertices of local face `f` of cell `c`, in the outward order of Cell_faces.
 template <int N>
@@ -204,20 +235,41 @@ private:
 
   // The records in the order of Face_record's operator< (the unreadable slots dropped): a counting sort on
   // the least vertex (key[0]), then each bucket sorted. bucket_begin_[v] is where the keys starting with v begin.
+  // The counting sort runs on all cores in a fixed number of chunks of slots, each writing its records after
+  // those of the chunks before it: the order within a bucket is that of the slots, whatever the threads.
   void sort_records()
   {
     const std::size_t V = mesh_.number_of_vertices();
+    const std::size_t n = records_.size();
+    const std::size_t chunks = n < (std::size_t(1) << 16) ? 1 : 8;
+    const auto chunk_begin = [&](std::size_t c) { return n * c / chunks; };
+    std::vector<std::vector<std::size_t>> place(chunks);
+    for_each_index(0, chunks, [&](std::size_t c) {
+      std::vector<std::size_t>& count = place[c];
+      count.assign(V, 0);
+      for(std::size_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i)
+        if(records_[i].source != no_source)
+          ++count[records_[i].key[0]];
+    }, true, 1);
+    // place[c][v]: where chunk c writes its first record of bucket v
     bucket_begin_.assign(V + 1, 0);
-    for(const Face_record& r : records_)
-      if(r.source != no_source)
-        ++bucket_begin_[std::size_t(r.key[0]) + 1];
-    for(std::size_t v = 0; v < V; ++v)
-      bucket_begin_[v + 1] += bucket_begin_[v];
-    std::vector<Face_record> sorted(bucket_begin_[V]);
-    std::vector<std::size_t> next(bucket_begin_.begin(), bucket_begin_.end() - 1);
-    for(const Face_record& r : records_)
-      if(r.source != no_source)
-        sorted[next[r.key[0]]++] = r;
+    std::size_t total = 0;
+    for(std::size_t v = 0; v < V; ++v) {
+      bucket_begin_[v] = total;
+      for(std::size_t c = 0; c < chunks; ++c) {
+        const std::size_t k = place[c][v];
+        place[c][v] = total;
+        total += k;
+      }
+    }
+    bucket_begin_[V] = total;
+    Face_records sorted(total);
+    for_each_index(0, chunks, [&](std::size_t c) {
+      std::vector<std::size_t>& next = place[c];
+      for(std::size_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i)
+        if(records_[i].source != no_source)
+          sorted[next[records_[i].key[0]]++] = records_[i];
+    }, true, 1);
     records_.swap(sorted);
     Face_record* const data = records_.data();
     for_each_index(0, V, [&](std::size_t v) {
@@ -396,7 +448,7 @@ private:
   const Mesh& mesh_;
   const Element_status& status_;
   Cell_numbering numbering_;
-  std::vector<Face_record> records_;
+  Face_records records_;
   std::vector<std::size_t> group_begin_;
   std::vector<std::size_t> bucket_begin_;
   std::vector<char> handled_; // by the first record of a group
