@@ -35,6 +35,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 
 namespace SSM = CGAL::Semistructured_mesh_3;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -537,7 +538,20 @@ void expect_same_mesh(const CGAL::Hybrid_mesh_3<K>& a, const CGAL::Hybrid_mesh_3
 struct Stage_counter : SSM::Semistructured_mesh_default_visitor
 {
   std::vector<std::string> stages;
+  std::vector<std::pair<std::string, std::string>> phases; // (stage, phase), from on_phase_end
   void on_stage_begin(const char* stage) { stages.push_back(stage); }
+  void on_phase_end(const char* phase, double seconds)
+  {
+    EXPECT_GE(seconds, 0.0) << phase;
+    phases.emplace_back(stages.empty() ? std::string() : stages.back(), phase);
+  }
+  bool has_phase(const std::string& stage, const std::string& prefix) const
+  {
+    for(const auto& p : phases)
+      if(p.first == stage && p.second.compare(0, prefix.size(), prefix) == 0)
+        return true;
+    return false;
+  }
 };
 
 } // namespace
@@ -663,6 +677,14 @@ TEST(MakeSemistructuredMesh3, ChainedParametersAreTheNestedOnes)
   EXPECT_EQ(chained.number_of_layers, 3);
   const std::vector<std::string> expected{"surface", "layers", "prism checks", "patches", "front", "fill", "check"};
   EXPECT_EQ(counter.stages, expected);
+  // the phases of the long stages reach the visitor, each under its stage (the progress lines of ssmesh)
+  for(const char* phase : {"Mesh_3 refinement", "crossing test", "angle improvement", "surface checks"})
+    EXPECT_TRUE(counter.has_phase("surface", phase)) << phase;
+  EXPECT_TRUE(counter.has_phase("prism checks", "round 1: "));
+  EXPECT_TRUE(counter.has_phase("fill", "advancing front"));
+  for(const char* phase : {"cells", "face conformity", "boundary", "overlaps", "vertices", "volume", "quality"})
+    EXPECT_TRUE(counter.has_phase("check", phase)) << phase;
+  EXPECT_FALSE(counter.has_phase("check", "cell pairs")); // only on a faulty mesh or when asked for
 }
 
 // A flat plate on the symmetry plane ahead of it, only the plate inflated, 14
