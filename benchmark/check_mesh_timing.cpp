@@ -2,7 +2,8 @@
 // layers (first height 1e-4, ratio 1.2) under tetrahedra, axis-aligned and
 // rotated off the axes (which makes the thin prisms' bounding boxes large and
 // so the candidate pairs of the overlap tests many). Prints one row per mesh:
-// cells, CPU and wall seconds with and without the overlap tests.
+// cells, CPU and wall seconds with and without the overlap tests, then the wall
+// seconds of each phase of the full check.
 //
 // Usage: check_mesh_timing [largest floor cells along x, default 120]
 #include <CGAL/Semistructured_mesh_3/check_mesh.h>
@@ -14,6 +15,7 @@
 #include <ctime>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 namespace SSM = CGAL::Semistructured_mesh_3;
@@ -34,12 +36,17 @@ struct Timing
 {
   double cpu = 0, wall = 0;
   bool valid = false;
+  std::string phases; // "cells 0.05, face conformity 0.31, ..." (wall seconds)
 };
 
 Timing time_check(const Mesh& mesh, bool check_overlaps)
 {
   SSM::Check_options options;
   options.check_overlaps = check_overlaps;
+  std::ostringstream phases;
+  options.on_phase_end = [&](const char* name, double seconds) {
+    phases << (phases.tellp() > 0 ? ", " : "") << name << ' ' << std::fixed << std::setprecision(2) << seconds;
+  };
   const auto wall_start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
   const SSM::Mesh_check_report report = SSM::check_mesh(mesh, options);
@@ -47,6 +54,7 @@ Timing time_check(const Mesh& mesh, bool check_overlaps)
   t.cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   t.valid = report.valid();
+  t.phases = phases.str();
   return t;
 }
 
@@ -71,7 +79,8 @@ int main(int argc, char** argv)
       const Timing full = time_check(mesh, true), quick = time_check(mesh, false);
       std::cout << std::setw(10) << mesh.number_of_cells() << std::setw(10) << (rotated ? "yes" : "no")
                 << std::setw(14) << std::setprecision(3) << full.cpu << std::setw(14) << full.wall << std::setw(22)
-                << quick.cpu << std::setw(8) << (full.valid && quick.valid ? "yes" : "NO") << '\n';
+                << quick.cpu << std::setw(8) << (full.valid && quick.valid ? "yes" : "NO") << '\n'
+                << "          phases (wall s): " << full.phases << '\n';
     }
   }
   return 0;

@@ -9,6 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -1143,4 +1147,95 @@ TEST(MeshQuality, ReportIsPrintedAsAlignedTables)
   ASSERT_EQ(widths.size(), std::size_t(5)); // header, three types, total
   for(std::size_t w : widths)
     EXPECT_EQ(w, widths[0]);
+}
+
+// The face checks compare quadrilaterals by their cycles: a rotation is the same face, the reversed
+// cycle is the face turned over, and the two other cycles through the same four vertices are other
+// polygons.
+TEST(CheckMesh, QuadrilateralsOnTheSameFourVerticesMatchOnlyAsTheSameCycle)
+{
+  const Mesh base = SSM::make_layered_box_mesh(small_box());
+  ASSERT_FALSE(base.boundary_quadrilaterals().empty());
+  const auto q = base.boundary_quadrilaterals()[0].vertices;
+  for(int shift = 1; shift < 4; ++shift) {
+    Mesh mesh = base;
+    for(int k = 0; k < 4; ++k)
+      mesh.boundary_quadrilaterals()[0].vertices[std::size_t(k)] = q[std::size_t((k + shift) % 4)];
+    const SSM::Mesh_check_report report = SSM::check_mesh(mesh);
+    EXPECT_TRUE(report.valid()) << "rotated by " << shift << ": " << text_of(report);
+    EXPECT_TRUE(report.warnings.empty()) << "rotated by " << shift << ": " << text_of(report);
+  }
+  {
+    Mesh mesh = base;
+    mesh.boundary_quadrilaterals()[0].vertices = {{q[0], q[3], q[2], q[1]}};
+    const SSM::Mesh_check_report report = SSM::check_mesh(mesh);
+    EXPECT_TRUE(report.valid()) << text_of(report); // turned over: a warning (its edges run against its neighbours')
+    EXPECT_TRUE(std::any_of(report.warnings.begin(), report.warnings.end(), [](const std::string& w) {
+      return w.find("1 boundary faces are oriented into the domain") != std::string::npos;
+    })) << text_of(report);
+  }
+  for(const std::array<Vertex_index, 4>& other : {std::array<Vertex_index, 4>{{q[0], q[2], q[1], q[3]}},
+                                                  std::array<Vertex_index, 4>{{q[0], q[1], q[3], q[2]}},
+                                                  std::array<Vertex_index, 4>{{q[1], q[0], q[2], q[3]}}}) {
+    Mesh mesh = base;
+    mesh.boundary_quadrilaterals()[0].vertices = other;
+    const SSM::Mesh_check_report report = SSM::check_mesh(mesh);
+    EXPECT_TRUE(mentions(report, Defect_kind::nonconforming_face,
+                         {"boundary quadrilateral 0", "different quadrilaterals on the same four vertices"}))
+      << text_of(report);
+  }
+}
+
+// The face records, their groups and the cells' boxes and classes are made on all cores in chunks
+// once a mesh has more than 65536 of them: a mesh that large, broken in several ways spread over
+// it, gets the same report, defect by defect, with one thread and with all.
+TEST(CheckMesh, OneThreadAndAllThreadsGiveTheSameReportOnALargeBrokenMesh)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  SSM::Layered_box_options o;
+  o.cells_x = 48;
+  o.cells_y = 24;
+  o.cells_z = 10;
+  o.layers = 6;
+  o.first_layer_height = 0.01;
+  Mesh mesh = SSM::make_layered_box_mesh(o);
+  ASSERT_GT(mesh.number_of_cells(), std::size_t(1) << 16);
+  auto& tetrahedra = mesh.tetrahedra();
+  auto& prisms = mesh.prisms();
+  ASSERT_GT(tetrahedra.size(), std::size_t(1000));
+  ASSERT_GT(prisms.size(), std::size_t(1000));
+  for(std::size_t i = 17; i < tetrahedra.size(); i += tetrahedra.size() / 7) // inverted
+    std::swap(tetrahedra[i].vertices[0], tetrahedra[i].vertices[1]);
+  tetrahedra.push_back(tetrahedra[tetrahedra.size() / 2]); // a face on three cells
+  tetrahedra.erase(tetrahedra.begin() + std::ptrdiff_t(tetrahedra.size() / 3)); // open faces
+  std::swap(prisms[prisms.size() / 4].vertices[3], prisms[prisms.size() / 4].vertices[4]);
+  auto& quadrilaterals = mesh.boundary_quadrilaterals();
+  for(std::size_t i = 5; i < quadrilaterals.size(); i += quadrilaterals.size() / 5) // other polygons
+    std::swap(quadrilaterals[i].vertices[1], quadrilaterals[i].vertices[2]);
+  auto& triangles = mesh.boundary_triangles();
+  for(std::size_t i = 3; i < triangles.size(); i += triangles.size() / 9) // turned into the domain
+    std::swap(triangles[i].vertices[1], triangles[i].vertices[2]);
+
+  SSM::Check_options list_all;
+  list_all.max_defects_listed = 100000;
+  list_all.always_test_cell_pairs = true;
+  const SSM::Mesh_check_report all = SSM::check_mesh(mesh, list_all);
+  tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+  const SSM::Mesh_check_report one = SSM::check_mesh(mesh, list_all);
+  EXPECT_FALSE(all.valid());
+  for(Defect_kind kind : {Defect_kind::inverted_cell, Defect_kind::nonconforming_face, Defect_kind::open_face})
+    EXPECT_GT(all.count(kind), std::size_t(0)) << text_of(all);
+  EXPECT_EQ(all.defect_counts, one.defect_counts);
+  ASSERT_EQ(all.defects.size(), one.defects.size());
+  for(std::size_t i = 0; i < all.defects.size(); ++i) {
+    EXPECT_EQ(all.defects[i].kind, one.defects[i].kind) << i;
+    EXPECT_EQ(all.defects[i].message, one.defects[i].message) << i;
+  }
+  EXPECT_EQ(all.warnings, one.warnings);
+  EXPECT_EQ(all.quality.max_skewness, one.quality.max_skewness);
+  EXPECT_EQ(all.quality.max_non_orthogonality, one.quality.max_non_orthogonality);
+  EXPECT_EQ(all.cell_volume, one.cell_volume);
+#else
+  GTEST_SKIP() << "built without TBB: one thread only";
+#endif
 }

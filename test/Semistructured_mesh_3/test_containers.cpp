@@ -7,6 +7,7 @@
 // surfaces whose defects are known.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Kernel_point.h>
+#include <CGAL/Semistructured_mesh_3/internal/Buffer_allocator.h>
 #include <CGAL/Semistructured_mesh_3/internal/Advancing_front/Open_hash_map.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Dynamic_box_octree.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Soup_topology.h>
@@ -76,6 +77,32 @@ template <class Hash> void compare_with_unordered_map(std::uint32_t seed, std::u
 }
 
 } // namespace
+
+// Large buffers are aligned to huge pages; small ones come from operator new; both keep what is written,
+// through growth (which moves the elements) and copies.
+TEST(BufferAllocator, LargeBuffersAreAlignedToHugePagesAndKeepTheirElements)
+{
+  using Allocator = CGAL::Semistructured_mesh_3::internal::Buffer_allocator<std::uint64_t>;
+  CGAL::Semistructured_mesh_3::internal::Buffer<std::uint64_t> small(1000), large;
+  for(std::size_t i = 0; i < small.size(); ++i)
+    small[i] = i * 3;
+  const std::size_t n = Allocator::huge_page_threshold / sizeof(std::uint64_t) + 12345;
+  large.resize(n);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(large.data()) % Allocator::huge_page, std::uintptr_t(0));
+  for(std::size_t i = 0; i < n; ++i)
+    large[i] = i * i;
+  large.push_back(7); // grows: a new block, the elements moved
+  for(std::size_t i = 0; i < n; i += 997)
+    ASSERT_EQ(large[i], std::uint64_t(i * i)) << i;
+  EXPECT_EQ(large.back(), std::uint64_t(7));
+  const auto copy = large;
+  EXPECT_EQ(copy, large);
+  for(std::size_t i = 0; i < small.size(); ++i)
+    ASSERT_EQ(small[i], std::uint64_t(i * 3));
+  large.clear();
+  large.shrink_to_fit();
+  EXPECT_EQ(large.capacity(), std::size_t(0));
+}
 
 TEST(OpenHashMap, AgreesWithUnorderedMapThroughInsertsErasesAndGrowth)
 {

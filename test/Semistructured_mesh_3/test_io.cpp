@@ -28,6 +28,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <streambuf>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -168,6 +169,65 @@ TEST_P(GmshRoundTrip, StreamRoundTripIsExact)
   std::ostringstream os;
   SIO::write_gmsh(os, mesh, GetParam());
   expect_same_mesh(mesh, read_gmsh_text(os.str()));
+}
+
+namespace {
+
+// A stream buffer that hands out a string a few bytes at a time and cannot seek (like a pipe):
+// tellg() fails on a stream reading it.
+class Unseekable_buffer : public std::streambuf
+{
+public:
+  explicit Unseekable_buffer(std::string data) : data_(std::move(data)) {}
+
+protected:
+  int_type underflow() override
+  {
+    if(position_ >= data_.size())
+      return traits_type::eof();
+    const std::size_t n = (std::min)(std::size_t(7), data_.size() - position_);
+    char* begin = &data_[position_];
+    setg(begin, begin, begin + n);
+    position_ += n;
+    return traits_type::to_int_type(*begin);
+  }
+
+private:
+  std::string data_;
+  std::size_t position_ = 0;
+};
+
+} // namespace
+
+// The reader takes what is left of the stream, whether the stream can tell its size or not.
+TEST_P(GmshRoundTrip, StreamsThatCannotSeekOrStartLaterReadTheSame)
+{
+  const Mesh mesh = make_mixed_mesh();
+  std::ostringstream os;
+  SIO::write_gmsh(os, mesh, GetParam());
+  {
+    Unseekable_buffer buffer(os.str());
+    std::istream is(&buffer);
+    ASSERT_EQ(is.tellg(), std::streampos(-1));
+    is.clear();
+    Mesh read;
+    SIO::read_gmsh(is, read, "pipe");
+    expect_same_mesh(mesh, read);
+  }
+  {
+    std::istringstream is("a prefix the caller has read\n" + os.str());
+    std::string prefix;
+    std::getline(is, prefix);
+    Mesh read;
+    SIO::read_gmsh(is, read, "after a prefix");
+    expect_same_mesh(mesh, read);
+  }
+  {
+    Unseekable_buffer buffer("");
+    std::istream is(&buffer);
+    Mesh read;
+    EXPECT_THROW(SIO::read_gmsh(is, read, "empty pipe"), SSM::Input_error);
+  }
 }
 
 TEST_P(GmshRoundTrip, FileRoundTripThroughWriteMesh)

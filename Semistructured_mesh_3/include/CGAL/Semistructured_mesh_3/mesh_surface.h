@@ -22,6 +22,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Surface_meshing/remesh_brep_surfaces.h>
 #include <CGAL/Semistructured_mesh_3/internal/Sizing/surface_sizing.h>
 #include <CGAL/Semistructured_mesh_3/surface_mesh_quality.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/exceptions.h>
@@ -134,7 +135,7 @@ void check_surface_mesh(const Brep<K>& brep, const Classified_surface_mesh<K>& o
                           std::to_string(CGAL::to_double(mesh.point(mesh.target(h)).z())) + "))");
   if(const std::size_t n = number_of_non_manifold_vertices(mesh))
     throw Meshing_error("surface meshing: " + std::to_string(n) + " non-manifold vertices");
-  if(CGAL::Polygon_mesh_processing::does_self_intersect(mesh))
+  if(CGAL::Polygon_mesh_processing::does_self_intersect<Semistructured_mesh_3::internal::Parallel_if_safe_tag<K>>(mesh))
     throw Meshing_error("surface meshing: faces cross each other (parts of the model thinner than the sizes?)");
   for(std::size_t e = 0; e < brep.number_of_edges(); ++e)
     if(!edge_is_one_chain(brep, out, e))
@@ -305,8 +306,10 @@ Classified_surface_mesh<K> mesh_surface(const Brep<K>& brep,
           // resolve; remeshing moves each vertex on its own side.
           const auto throw_if_crossing = [&] {
             bool crossing = false;
-            run_phase(visitor, "crossing test",
-                      [&] { crossing = CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()); });
+            run_phase(visitor, "crossing test", [&] {
+              namespace PMP = CGAL::Polygon_mesh_processing;
+              crossing = PMP::does_self_intersect<internal::Parallel_if_safe_tag<K>>(out.mesh());
+            });
             if(crossing)
               throw Meshing_error(
                 "surface meshing with Mesh_3: the facets cross each other (a wall thinner than the sizes)");

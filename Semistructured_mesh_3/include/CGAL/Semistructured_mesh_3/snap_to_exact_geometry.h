@@ -13,6 +13,7 @@
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/Exact_geometry_report.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -112,7 +113,7 @@ Exact_geometry_report snap_to_exact_geometry(const Brep<K>& brep, Classified_sur
         ++report.nodes_kept;
       }
   }
-  if(CGAL::Polygon_mesh_processing::does_self_intersect(mesh)) {
+  if(CGAL::Polygon_mesh_processing::does_self_intersect<internal::Parallel_if_safe_tag<K>>(mesh)) {
     for(vertex_descriptor v : mesh.vertices())
       if(moved[std::size_t(v)]) {
         mesh.point(v) = before[std::size_t(v)];

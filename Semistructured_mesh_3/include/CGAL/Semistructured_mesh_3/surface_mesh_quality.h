@@ -13,6 +13,7 @@
 #include <CGAL/Semistructured_mesh_3/Brep.h>
 #include <CGAL/Semistructured_mesh_3/Classified_surface_mesh.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/describe_point.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -212,7 +213,7 @@ Surface_mesh_quality measure_surface_mesh_quality(const Classified_surface_mesh<
   }
   q.closed = CGAL::is_closed(mesh);
   q.manifold = internal::number_of_non_manifold_vertices(mesh) == 0;
-  q.self_intersecting = PMP::does_self_intersect(mesh);
+  q.self_intersecting = PMP::does_self_intersect<Semistructured_mesh_3::internal::Parallel_if_safe_tag<K>>(mesh);
   for(std::size_t e = 0; e < brep.number_of_edges(); ++e) {
     if(internal::edge_is_one_chain(brep, out, e)) {
       ++q.preserved_edges;

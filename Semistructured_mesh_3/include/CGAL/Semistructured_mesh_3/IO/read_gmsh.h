@@ -11,6 +11,7 @@
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/internal/IO/File_cursor.h>
 #include <CGAL/Semistructured_mesh_3/internal/IO/Gmsh_reader.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/read_whole_stream.h>
 
 #include <fstream>
 #include <istream>
@@ -54,12 +55,9 @@ namespace IO {
 template <class GT>
 void read_gmsh(std::istream& is, Hybrid_mesh_3<GT>& mesh, const std::string& source_name = "<stream>")
 {
-  std::ostringstream buffer;
-  if(is.peek() != std::char_traits<char>::eof())
-    buffer << is.rdbuf(); // in bulk, not character by character
+  std::string data = internal::read_whole_stream(is);
   if(is.bad())
     throw Input_error(source_name + ": read error");
-  std::string data = std::move(buffer).str();
   if(data.empty())
     throw Input_error(source_name + ": empty file");
   mesh.clear();

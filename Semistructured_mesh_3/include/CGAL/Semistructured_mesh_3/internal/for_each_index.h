@@ -15,8 +15,11 @@
 #include <tbb/parallel_sort.h>
 #endif
 
+#include <CGAL/tags.h>
+
 #include <algorithm>
 #include <cstddef>
+#include <type_traits>
 
 namespace CGAL {
 namespace Semistructured_mesh_3 {
@@ -43,6 +46,12 @@ void for_each_index(std::size_t begin, std::size_t end, const F& f, bool paralle
 
 /// Sorts [first, last) by `<`, on all cores if TBB is there and `parallel`. The order must be total
 /// (no two elements equivalent), so the result is that of std::sort whatever the number of threads.
+/// The concurrency tag for CGAL's algorithms on the objects of kernel `K`: parallel where TBB is and the
+/// kernel computes in doubles (the objects of a lazy exact kernel are not shared between threads here).
+template <class K>
+using Parallel_if_safe_tag =
+  std::conditional_t<std::is_same_v<typename K::FT, double>, CGAL::Parallel_if_available_tag, CGAL::Sequential_tag>;
+
 template <class RandomAccessIterator>
 void sort_in_parallel(RandomAccessIterator first, RandomAccessIterator last, bool parallel)
 {

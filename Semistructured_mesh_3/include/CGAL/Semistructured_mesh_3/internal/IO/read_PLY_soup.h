@@ -12,6 +12,7 @@
 
 #include <CGAL/Semistructured_mesh_3/internal/IO/Tagged_triangle_soup.h>
 #include <CGAL/Semistructured_mesh_3/internal/IO/Text_line_reader.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/read_whole_stream.h>
 
 #include <cstdint>
 #include <cstring>
@@ -123,9 +124,7 @@ private:
 template <class Point_3>
 void read_PLY_soup(std::istream& in, const std::string& default_patch, Tagged_triangle_soup<Point_3>& soup)
 {
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string content = buffer.str();
+  const std::string content = read_whole_stream(in);
   if(content.find_first_not_of(" \t\r\n") == std::string::npos)
     throw Input_error(soup.source + ": the file is empty");
   const std::size_t header_end = content.find("end_header");

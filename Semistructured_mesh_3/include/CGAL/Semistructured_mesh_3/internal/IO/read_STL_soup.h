@@ -12,6 +12,7 @@
 
 #include <CGAL/Semistructured_mesh_3/internal/IO/Tagged_triangle_soup.h>
 #include <CGAL/Semistructured_mesh_3/internal/IO/Text_line_reader.h>
+#include <CGAL/Semistructured_mesh_3/internal/IO/read_whole_stream.h>
 
 #include <cstdint>
 #include <cstring>
@@ -134,9 +135,7 @@ void read_ASCII_STL_soup(std::istream& in, const std::string& default_patch, Tag
 template <class Point_3>
 void read_STL_soup(std::istream& in, const std::string& default_patch, Tagged_triangle_soup<Point_3>& soup)
 {
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string content = buffer.str();
+  const std::string content = read_whole_stream(in);
   if(content.size() >= 84) {
     const auto* bytes = reinterpret_cast<const unsigned char*>(content.data());
     const std::uint64_t count = std::uint32_t(bytes[80]) | (std::uint32_t(bytes[81]) << 8) |

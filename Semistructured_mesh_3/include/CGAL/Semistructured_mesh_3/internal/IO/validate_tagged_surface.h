@@ -22,6 +22,7 @@
 #include <CGAL/Semistructured_mesh_3/Error.h>
 #include <CGAL/Semistructured_mesh_3/internal/IO/Tagged_triangle_soup.h>
 #include <CGAL/Semistructured_mesh_3/Tagged_surface_mesh.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
@@ -122,7 +123,7 @@ void refuse_self_intersections(const Tagged_surface_mesh<K>& surface, const std:
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
   using face_descriptor = typename Tagged_surface_mesh<K>::face_descriptor;
-  if(!PMP::does_self_intersect(surface.mesh()))
+  if(!PMP::does_self_intersect<Semistructured_mesh_3::internal::Parallel_if_safe_tag<K>>(surface.mesh()))
     return;
   std::vector<std::pair<face_descriptor, face_descriptor>> pairs;
   PMP::self_intersections(surface.mesh(), std::back_inserter(pairs));

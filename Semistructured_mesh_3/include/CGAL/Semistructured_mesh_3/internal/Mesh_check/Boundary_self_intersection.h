@@ -21,10 +21,12 @@
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Simplex_contact.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <mutex>
 #include <tuple>
 #include <vector>
 
@@ -51,9 +53,11 @@ void check_boundary_self_intersection(const Mesh& mesh, const Element_status& st
                         std::uint32_t(i)));
   }
 
-  // Crossing pairs of boundary faces (size, index), each listed once.
+  // Crossing pairs of boundary faces (size, index), each listed once. The pairs are found on all cores
+  // where TBB is (each verdict is the pair's own); sorted below, so the report does not depend on the threads.
   std::vector<std::tuple<int, std::uint32_t, int, std::uint32_t>> crossings;
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
+  std::mutex crossings_mutex; // a crossing is a defect: rare
+  const auto test = [&](const Box& a, const Box& b) {
     const auto& pa = parts[a.info()];
     const auto& pb = parts[b.info()];
     const std::array<Point, 3> points_a{
@@ -65,8 +69,10 @@ void check_boundary_self_intersection(const Mesh& mesh, const Element_status& st
     auto first = std::make_pair(int(pa.size), pa.face), second = std::make_pair(int(pb.size), pb.face);
     if(second < first)
       std::swap(first, second);
+    const std::lock_guard<std::mutex> lock(crossings_mutex);
     crossings.emplace_back(first.first, first.second, second.first, second.second);
-  });
+  };
+  CGAL::box_self_intersection_d<Parallel_if_safe_tag<GT>>(boxes.begin(), boxes.end(), test);
   std::sort(crossings.begin(), crossings.end());
   crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
   for(const auto& [size_a, face_a, size_b, face_b] : crossings)

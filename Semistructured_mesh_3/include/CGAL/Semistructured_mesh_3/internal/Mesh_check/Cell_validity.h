@@ -13,6 +13,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Defect_collector.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <array>
 #include <cstdint>
@@ -47,18 +48,26 @@ Cell_validity_table check_cell_validity(const Mesh& mesh, const Element_status& 
     constexpr int N = decltype(n)::value;
     using Splits = Cell_splits<N>;
     const auto& cells = mesh.template cells<N>();
-    for(std::size_t i = 0; i < cells.size(); ++i) {
-      const std::size_t id = numbering.template id<N>(i);
-      if(!status.cell_measurable(id))
-        continue;
+    const auto classify = [&](std::size_t i) {
       std::array<const typename GT::Point_3*, N> p;
       for(int k = 0; k < N; ++k)
         p[k] = &mesh.point(cells[i].vertices[k]);
-      const Cell_validity_result r = classify_cell<N>(p, gt);
+      return classify_cell<N>(p, gt);
+    };
+    // Each cell on its own, on all cores where TBB is; the defects then reported in order.
+    for_each_index(0, cells.size(), [&](std::size_t i) {
+      const std::size_t id = numbering.template id<N>(i);
+      if(!status.cell_measurable(id))
+        return;
+      const Cell_validity_result r = classify(i);
       table.validity[id] = r.validity;
       table.positive_split[id] = std::int8_t(r.positive_split);
-      if(r.validity == Cell_validity::valid)
+    }, true);
+    for(std::size_t i = 0; i < cells.size(); ++i) {
+      const std::size_t id = numbering.template id<N>(i);
+      if(!status.cell_measurable(id) || table.validity[id] == Cell_validity::valid)
         continue;
+      const Cell_validity_result r = classify(i);
       auto message = [&] {
         std::ostringstream out;
         const int* t = Splits::tetrahedron[r.bad_tetrahedron];

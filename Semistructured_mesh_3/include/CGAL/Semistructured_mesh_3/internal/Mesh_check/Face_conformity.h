@@ -19,6 +19,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Mesh_elements.h>
 
+#include <CGAL/Semistructured_mesh_3/internal/Buffer_allocator.h>
 #include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <algorithm>
@@ -70,12 +71,28 @@ struct Face_record
   std::uint8_t local_face;         // local face of the cell (0 for a boundary face)
   std::uint8_t source;             // 0 cell face, 3 boundary triangle, 4 boundary quadrilateral
   std::uint8_t size;               // 3 or 4
+  // Which cycle through the key's vertices the face is, as the face lists them: for a triangle
+  // the parity of that cycle against (key[0], key[1], key[2]); for a quadrilateral twice the
+  // position in the key of the vertex opposite key[0] (1 to 3: which of the three polygons on
+  // those vertices), plus one if key[0] is followed by the later of its two neighbours.
+  std::uint8_t cycle;
 
   bool is_boundary() const { return source != 0; }
+  // The keys' lexicographic order, on two 64-bit words each (not a call to memcmp per comparison).
+  static std::uint64_t high(const std::array<Vertex_index, 4>& k) { return std::uint64_t(k[0]) << 32 | k[1]; }
+  static std::uint64_t low(const std::array<Vertex_index, 4>& k) { return std::uint64_t(k[2]) << 32 | k[3]; }
+  static bool key_less(const std::array<Vertex_index, 4>& a, const std::array<Vertex_index, 4>& b)
+  {
+    return high(a) != high(b) ? high(a) < high(b) : low(a) < low(b);
+  }
+  static bool same_key(const std::array<Vertex_index, 4>& a, const std::array<Vertex_index, 4>& b)
+  {
+    return high(a) == high(b) && low(a) == low(b);
+  }
   friend bool operator<(const Face_record& a, const Face_record& b)
   {
-    if(a.key != b.key)
-      return a.key < b.key;
+    if(!same_key(a.key, b.key))
+      return key_less(a.key, b.key);
     if(a.source != b.source)
       return a.source < b.source;
     if(a.element != b.element)
@@ -84,34 +101,7 @@ struct Face_record
   }
 };
 
-/// An allocator that leaves the elements of `resize()` uninitialised (every slot of the
-/// face records is written before it is read): no serial pass zeroing millions of records.
-template <class T>
-struct Uninitialised_allocator : std::allocator<T>
-{
-  template <class U>
-  struct rebind
-  {
-    using other = Uninitialised_allocator<U>;
-  };
-  Uninitialised_allocator() = default;
-  template <class U>
-  Uninitialised_allocator(const Uninitialised_allocator<U>&) noexcept
-  {
-  }
-  template <class U>
-  void construct(U* p) noexcept
-  {
-    ::new(static_cast<void*>(p)) U;
-  }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args)
-  {
-    ::new(static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
-
-using Face_records = std::vector<Face_record, Uninitialised_allocator<Face_record>>;
+using Face_records = Buffer<Face_record>;
 
 /// The vertices of local face `f` of cell `c`, in the outward order of Cell_faces.
 template <int N>
@@ -139,11 +129,7 @@ public:
   {
     collect_records();
     sort_records();
-    group_begin_.clear();
-    for(std::size_t i = 0; i < records_.size(); ++i)
-      if(i == 0 || records_[i].key != records_[i - 1].key)
-        group_begin_.push_back(i);
-    group_begin_.push_back(records_.size());
+    find_groups();
     handled_.assign(records_.size(), 0);
 
     find_triangles_on_half_quadrilaterals(defects);
@@ -177,8 +163,59 @@ private:
     r.local_face = std::uint8_t(local_face);
     r.source = std::uint8_t(source);
     r.size = std::uint8_t(n);
+    r.cycle = cycle_of(oriented, n, r.key);
     return r;
   }
+
+  // Face_record::cycle of the face listed as `v` (distinct vertices) with sorted vertices `key`.
+  static std::uint8_t cycle_of(const std::array<Vertex_index, 4>& v, int n, const std::array<Vertex_index, 4>& key)
+  {
+    int first = 0; // where key[0] is in the cycle
+    for(int k = 1; k < n; ++k)
+      if(v[std::size_t(k)] < v[std::size_t(first)])
+        first = k;
+    const Vertex_index next = v[std::size_t((first + 1) % n)], previous = v[std::size_t((first + n - 1) % n)];
+    if(n == 3)
+      return next == key[1] ? 0 : 1;
+    const Vertex_index opposite = v[std::size_t((first + 2) % 4)];
+    const int position = opposite == key[1] ? 1 : (opposite == key[2] ? 2 : 3);
+    return std::uint8_t(2 * position + (next > previous ? 1 : 0));
+  }
+
+  // The work over records or groups is cut into a fixed number of chunks (whatever the number of
+  // threads), each chunk's findings kept apart and taken in chunk order: the results are those of
+  // one pass in order.
+  static std::size_t number_of_chunks(std::size_t n) { return n < (std::size_t(1) << 16) ? 1 : 64; }
+  static std::size_t chunk_begin(std::size_t n, std::size_t chunks, std::size_t c) { return n * c / chunks; }
+
+  // group_begin_: where each run of records with one key begins, and the end.
+  void find_groups()
+  {
+    const std::size_t n = records_.size();
+    const std::size_t chunks = number_of_chunks(n);
+    const auto starts = [&](std::size_t i) {
+      return i == 0 || !Face_record::same_key(records_[i].key, records_[i - 1].key);
+    };
+    std::vector<std::size_t> offset(chunks + 1, 0);
+    for_each_index(0, chunks, [&](std::size_t c) {
+      std::size_t k = 0;
+      for(std::size_t i = chunk_begin(n, chunks, c); i < chunk_begin(n, chunks, c + 1); ++i)
+        k += starts(i) ? 1 : 0;
+      offset[c + 1] = k;
+    }, true, 1);
+    for(std::size_t c = 0; c < chunks; ++c)
+      offset[c + 1] += offset[c];
+    group_begin_.resize(offset[chunks] + 1);
+    for_each_index(0, chunks, [&](std::size_t c) {
+      std::size_t out = offset[c];
+      for(std::size_t i = chunk_begin(n, chunks, c); i < chunk_begin(n, chunks, c + 1); ++i)
+        if(starts(i))
+          group_begin_[out++] = i;
+    }, true, 1);
+    group_begin_[offset[chunks]] = n;
+  }
+
+  std::size_t number_of_groups() const { return group_begin_.size() - 1; }
 
   static constexpr std::uint8_t no_source = 255; // a slot of an element that cannot be read
 
@@ -310,22 +347,11 @@ private:
 
   // Two cycles over the same vertex set: the same cycle, the reversed cycle,
   // or (quadrilaterals only) another polygon on the same four vertices.
-  Relative_orientation compare(const Face_record& a, const Face_record& b) const
+  static Relative_orientation compare(const Face_record& a, const Face_record& b)
   {
-    std::array<Vertex_index, 4> va, vb;
-    oriented_vertices(a, va);
-    oriented_vertices(b, vb);
-    const int n = a.size;
-    int shift = 0;
-    while(shift < n && vb[shift] != va[0])
-      ++shift;
-    bool same = true, opposite = true;
-    for(int k = 0; k < n; ++k) {
-      same = same && vb[(shift + k) % n] == va[k];
-      opposite = opposite && vb[(shift - k + n) % n] == va[k];
-    }
-    return same ? Relative_orientation::same
-                : (opposite ? Relative_orientation::opposite : Relative_orientation::different_polygon);
+    if(a.size == 4 && (a.cycle >> 1) != (b.cycle >> 1))
+      return Relative_orientation::different_polygon;
+    return a.cycle == b.cycle ? Relative_orientation::same : Relative_orientation::opposite;
   }
 
   // The first record of the group with `key` (in the bucket of its least vertex), or -1.
@@ -334,8 +360,10 @@ private:
     const auto begin = records_.begin() + std::ptrdiff_t(bucket_begin_[key[0]]),
                end = records_.begin() + std::ptrdiff_t(bucket_begin_[std::size_t(key[0]) + 1]);
     auto it = std::lower_bound(begin, end, key,
-                               [](const Face_record& r, const std::array<Vertex_index, 4>& k) { return r.key < k; });
-    if(it == end || it->key != key)
+                               [](const Face_record& r, const std::array<Vertex_index, 4>& k) {
+                                 return Face_record::key_less(r.key, k);
+                               });
+    if(it == end || !Face_record::same_key(it->key, key))
       return std::size_t(-1);
     return std::size_t(it - records_.begin());
   }
@@ -345,111 +373,184 @@ private:
   // groups are then reported here and not again as open faces.
   void find_triangles_on_half_quadrilaterals(Defect_collector& defects)
   {
-    for(std::size_t g = 0; g + 1 < group_begin_.size(); ++g) {
-      const Face_record& quad = records_[group_begin_[g]];
-      if(quad.size != 4)
-        continue;
-      for(int skip = 0; skip < 4; ++skip) {
-        std::array<Vertex_index, 4> key{{no_vertex, no_vertex, no_vertex, no_vertex}};
-        for(int k = 0, j = 0; k < 4; ++k)
-          if(k != skip)
-            key[j++] = quad.key[k];
-        const std::size_t t = find_group(key);
-        if(t == std::size_t(-1))
+    const std::size_t groups = number_of_groups(), chunks = number_of_chunks(groups);
+    std::vector<std::vector<std::pair<std::size_t, std::size_t>>> found(chunks); // (quadrilateral group, triangle)
+    for_each_index(0, chunks, [&](std::size_t c) {
+      for(std::size_t g = chunk_begin(groups, chunks, c); g < chunk_begin(groups, chunks, c + 1); ++g) {
+        const Face_record& quad = records_[group_begin_[g]];
+        if(quad.size != 4)
           continue;
-        const Face_record& triangle = records_[t];
+        for(int skip = 0; skip < 4; ++skip) {
+          std::array<Vertex_index, 4> key{{no_vertex, no_vertex, no_vertex, no_vertex}};
+          for(int k = 0, j = 0; k < 4; ++k)
+            if(k != skip)
+              key[std::size_t(j++)] = quad.key[std::size_t(k)];
+          const std::size_t t = find_group(key);
+          if(t != std::size_t(-1))
+            found[c].emplace_back(g, t);
+        }
+      }
+    }, true, 1);
+    for(const auto& chunk : found)
+      for(const auto& [g, t] : chunk) {
+        const Face_record &quad = records_[group_begin_[g]], &triangle = records_[t];
         defects.add(Defect_kind::nonconforming_face, [&] {
           return describe(triangle) + " lies on half of " + describe(quad) + " (a triangle against a quadrilateral)";
         });
         handled_[group_begin_[g]] = 1;
         handled_[t] = 1;
       }
-    }
   }
 
+  // What a group of records with one key is.
+  enum class Verdict : std::uint8_t {
+    interior,                // two cell faces, opposite: an interior face
+    on_boundary,             // one cell face and a boundary face on it
+    orphan,                  // boundary faces and no cell face
+    open,                    // one cell face alone
+    same_orientation,        // two cell faces running the same way
+    different_quadrilaterals, // two cell faces, or a cell face and a boundary face, on the same four vertices
+    crowded                  // more than two faces
+  };
+
+  Verdict verdict(std::size_t g) const
+  {
+    const std::size_t begin = group_begin_[g], end = group_begin_[g + 1];
+    std::size_t number_of_cells = 0;
+    while(begin + number_of_cells < end && !records_[begin + number_of_cells].is_boundary())
+      ++number_of_cells;
+    const std::size_t number_of_boundary = end - begin - number_of_cells;
+    if(number_of_cells == 0)
+      return Verdict::orphan;
+    if(number_of_cells == 1 && number_of_boundary == 0)
+      return Verdict::open;
+    if(number_of_cells + number_of_boundary != 2)
+      return Verdict::crowded;
+    const Relative_orientation relative = compare(records_[begin], records_[begin + 1]);
+    if(relative == Relative_orientation::different_polygon)
+      return Verdict::different_quadrilaterals;
+    if(number_of_cells == 2)
+      return relative == Relative_orientation::opposite ? Verdict::interior : Verdict::same_orientation;
+    return Verdict::on_boundary;
+  }
+
+  // Each group judged on its own, on all cores where TBB is; the faces and the defects taken in the
+  // order of the groups.
   Face_adjacency match_groups(Defect_collector& defects, std::vector<std::string>& warnings)
   {
     Face_adjacency adjacency;
     adjacency.inward[0].assign(mesh_.boundary_triangles().size(), 0);
     adjacency.inward[1].assign(mesh_.boundary_quadrilaterals().size(), 0);
-    std::size_t number_inward = 0;
-    std::string first_inward;
 
-    for(std::size_t g = 0; g + 1 < group_begin_.size(); ++g) {
-      const std::size_t begin = group_begin_[g], end = group_begin_[g + 1];
-      if(handled_[begin])
-        continue;
-      std::size_t number_of_cells = 0;
-      while(begin + number_of_cells < end && !records_[begin + number_of_cells].is_boundary())
-        ++number_of_cells;
-      const std::size_t number_of_boundary = end - begin - number_of_cells;
-      const Face_record& first = records_[begin];
-
-      if(number_of_cells == 0) {
-        for(std::size_t i = begin; i < end; ++i)
-          defects.add(Defect_kind::orphan_boundary_face,
-                      [&] { return describe(records_[i]) + " is no face of any cell"; });
-        continue;
-      }
-      if(number_of_cells == 1 && number_of_boundary == 0) {
-        defects.add(Defect_kind::open_face, [&] {
-          return describe(first) + " is shared by no other cell and has no boundary face on it";
-        });
-        continue;
-      }
-      if(number_of_cells + number_of_boundary == 2) {
-        const Face_record& second = records_[begin + 1];
-        const Relative_orientation relative = compare(first, second);
-        if(number_of_cells == 2) {
-          if(relative == Relative_orientation::opposite) {
-            adjacency.interior.push_back(
-              Interior_face{first.element, second.element, first.local_face, second.local_face});
-            continue;
+    struct Chunk
+    {
+      std::vector<Interior_face> interior;
+      std::vector<Boundary_face_on_cell> boundary;
+      std::vector<std::pair<std::size_t, Verdict>> defective; // (group, verdict)
+      std::size_t number_inward = 0;
+      std::size_t first_inward = std::size_t(-1); // its boundary record
+    };
+    const std::size_t groups = number_of_groups(), chunks = number_of_chunks(groups);
+    std::vector<Chunk> found(chunks);
+    for_each_index(0, chunks, [&](std::size_t c) {
+      Chunk& out = found[c];
+      for(std::size_t g = chunk_begin(groups, chunks, c); g < chunk_begin(groups, chunks, c + 1); ++g) {
+        const std::size_t begin = group_begin_[g];
+        if(handled_[begin])
+          continue;
+        const Verdict v = verdict(g);
+        const Face_record &first = records_[begin], &second = records_[begin + 1 < records_.size() ? begin + 1 : begin];
+        if(v == Verdict::interior) {
+          out.interior.push_back(Interior_face{first.element, second.element, first.local_face, second.local_face});
+        } else if(v == Verdict::on_boundary) {
+          out.boundary.push_back(Boundary_face_on_cell{first.element, first.local_face, second.size, second.element});
+          if(compare(first, second) == Relative_orientation::opposite) {
+            adjacency.inward[second.size - 3][second.element] = 1; // each boundary face is in one group
+            if(out.number_inward++ == 0)
+              out.first_inward = begin + 1;
           }
-          defects.add(Defect_kind::nonconforming_face, [&] {
-            return describe(first) + " and " + describe(second) +
-                   (relative == Relative_orientation::same
-                      ? " have the same orientation: both cells lie on the same side of the face"
-                      : " are different quadrilaterals on the same four vertices");
-          });
-          continue;
+        } else {
+          out.defective.emplace_back(g, v);
         }
-        // one cell face and one boundary face
-        if(relative == Relative_orientation::different_polygon) {
-          defects.add(Defect_kind::nonconforming_face, [&] {
-            return describe(second) + " and " + describe(first) +
-                   " are different quadrilaterals on the same four vertices";
-          });
-          continue;
-        }
-        adjacency.boundary.push_back(Boundary_face_on_cell{first.element, first.local_face, second.size, second.element});
-        if(relative == Relative_orientation::opposite) {
-          adjacency.inward[second.size - 3][second.element] = 1;
-          if(number_inward++ == 0)
-            first_inward = describe(second);
-        }
-        continue;
       }
-      defects.add(Defect_kind::nonconforming_face, [&] {
-        std::ostringstream out;
-        out << describe(first) << " is shared by " << number_of_cells << " cell faces and " << number_of_boundary
-            << " boundary faces (expected 2 cells, or 1 cell and 1 boundary face); another is "
-            << describe(records_[begin + 1]);
-        return out.str();
-      });
+    }, true, 1);
+
+    std::size_t number_interior = 0, number_boundary = 0, number_inward = 0, first_inward = std::size_t(-1);
+    for(const Chunk& chunk : found) {
+      number_interior += chunk.interior.size();
+      number_boundary += chunk.boundary.size();
+      number_inward += chunk.number_inward;
+      if(first_inward == std::size_t(-1))
+        first_inward = chunk.first_inward;
+    }
+    adjacency.interior.reserve(number_interior);
+    adjacency.boundary.reserve(number_boundary);
+    for(Chunk& chunk : found) {
+      adjacency.interior.insert(adjacency.interior.end(), chunk.interior.begin(), chunk.interior.end());
+      adjacency.boundary.insert(adjacency.boundary.end(), chunk.boundary.begin(), chunk.boundary.end());
+      std::vector<Interior_face>().swap(chunk.interior);
+      for(const auto& [g, v] : chunk.defective)
+        report(g, v, defects);
     }
     if(number_inward > 0)
       warnings.push_back(std::to_string(number_inward) +
                          " boundary faces are oriented into the domain (opposite to their cell's face), e.g. " +
-                         first_inward);
+                         describe(records_[first_inward]));
     return adjacency;
+  }
+
+  void report(std::size_t g, Verdict v, Defect_collector& defects) const
+  {
+    const std::size_t begin = group_begin_[g], end = group_begin_[g + 1];
+    const Face_record& first = records_[begin];
+    switch(v) {
+    case Verdict::orphan:
+      for(std::size_t i = begin; i < end; ++i)
+        defects.add(Defect_kind::orphan_boundary_face,
+                    [&] { return describe(records_[i]) + " is no face of any cell"; });
+      return;
+    case Verdict::open:
+      defects.add(Defect_kind::open_face, [&] {
+        return describe(first) + " is shared by no other cell and has no boundary face on it";
+      });
+      return;
+    case Verdict::same_orientation:
+      defects.add(Defect_kind::nonconforming_face, [&] {
+        return describe(first) + " and " + describe(records_[begin + 1]) +
+               " have the same orientation: both cells lie on the same side of the face";
+      });
+      return;
+    case Verdict::different_quadrilaterals:
+      defects.add(Defect_kind::nonconforming_face, [&] {
+        const Face_record& second = records_[begin + 1];
+        const std::string pair = second.is_boundary() ? describe(second) + " and " + describe(first)
+                                                      : describe(first) + " and " + describe(second);
+        return pair + " are different quadrilaterals on the same four vertices";
+      });
+      return;
+    case Verdict::crowded:
+      defects.add(Defect_kind::nonconforming_face, [&] {
+        std::size_t number_of_cells = 0;
+        while(begin + number_of_cells < end && !records_[begin + number_of_cells].is_boundary())
+          ++number_of_cells;
+        std::ostringstream out;
+        out << describe(first) << " is shared by " << number_of_cells << " cell faces and "
+            << (end - begin - number_of_cells)
+            << " boundary faces (expected 2 cells, or 1 cell and 1 boundary face); another is "
+            << describe(records_[begin + 1]);
+        return out.str();
+      });
+      return;
+    default:
+      return;
+    }
   }
 
   const Mesh& mesh_;
   const Element_status& status_;
   Cell_numbering numbering_;
   Face_records records_;
-  std::vector<std::size_t> group_begin_;
+  Buffer<std::size_t> group_begin_;
   std::vector<std::size_t> bucket_begin_;
   std::vector<char> handled_; // by the first record of a group
 };

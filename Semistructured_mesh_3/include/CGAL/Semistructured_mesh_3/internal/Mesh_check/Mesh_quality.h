@@ -12,6 +12,7 @@
 #define CGAL_SEMISTRUCTURED_MESH_3_INTERNAL_MESH_CHECK_MESH_QUALITY_H
 
 #include <CGAL/Semistructured_mesh_3/Quality_report.h>
+#include <CGAL/Semistructured_mesh_3/internal/Buffer_allocator.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Element_indices.h>
 #include <CGAL/Semistructured_mesh_3/internal/Mesh_check/Face_conformity.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Finite_volume_geometry.h>
@@ -310,8 +311,8 @@ private:
   const Element_status& status_;
   const Face_adjacency& adjacency_;
   Cell_numbering numbering_;
-  std::vector<Vector_3d> centres_;
-  std::vector<double> volumes_;
+  Buffer<Vector_3d> centres_;
+  Buffer<double> volumes_;
 };
 
 template <class Mesh>

@@ -42,6 +42,7 @@
 #endif
 #include <CGAL/Intersections_3/Point_3_Triangle_3.h>
 #include <CGAL/Intersections_3/Tetrahedron_3_Tetrahedron_3.h>
+#include <CGAL/Semistructured_mesh_3/internal/Buffer_allocator.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Cell_splits.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Certified_separation.h>
 #include <CGAL/Semistructured_mesh_3/internal/Geometry/Dynamic_box_octree.h>
@@ -85,32 +86,62 @@ public:
   void check_cells_against_boundary_faces(Defect_collector& defects)
   {
     make_cell_boxes();
-    check_boundary_faces_against_cells(cell_boxes_, defects);
+    check_boundary_faces_against_cells(defects);
   }
 
   /// Test 1: vertex-disjoint cells do not meet.
   void check_vertex_disjoint_cells(Defect_collector& defects)
   {
     make_cell_boxes();
-    check_cell_pairs(cell_boxes_, defects);
+    std::vector<Box> boxes; // box_intersection_d reorders them: only their set matters
+    boxes.reserve(cells_.size());
+    for(std::size_t i = 0; i < cells_.size(); ++i)
+      boxes.emplace_back(Bbox_3(boxes_[i].min[0], boxes_[i].min[1], boxes_[i].min[2], boxes_[i].max[0],
+                                boxes_[i].max[1], boxes_[i].max[2]),
+                         cells_[i]);
+    check_cell_pairs(boxes, defects);
   }
 
 private:
+  // cells_: the cells with a positive split whose points can be read, in order; boxes_: their boxes.
+  // Made on all cores in fixed chunks of cell numbers, each chunk's cells after those of the chunks before.
   void make_cell_boxes()
   {
     if(boxes_made_)
       return;
     boxes_made_ = true;
-    cell_boxes_.reserve(numbering_.number_of_cells());
-    for(std::size_t id = 0; id < numbering_.number_of_cells(); ++id) {
-      if(!status_.cell_measurable(id) || validity_.positive_split[id] < 0)
-        continue;
-      const Cell_vertices c = cell_vertices(mesh_, numbering_, id);
-      Bbox_3 bbox = mesh_.point(c[0]).bbox();
-      for(int k = 1; k < c.size; ++k)
-        bbox += mesh_.point(c[k]).bbox();
-      cell_boxes_.push_back(Box(bbox, std::uint32_t(id)));
-    }
+    const std::size_t n = numbering_.number_of_cells();
+    const std::size_t chunks = n < (std::size_t(1) << 16) ? 1 : 64;
+    const auto chunk_begin = [&](std::size_t c) { return n * c / chunks; };
+    const auto listed = [&](std::size_t id) {
+      return status_.cell_measurable(id) && validity_.positive_split[id] >= 0;
+    };
+    std::vector<std::size_t> offset(chunks + 1, 0);
+    for_each_index(0, chunks, [&](std::size_t c) {
+      for(std::size_t id = chunk_begin(c); id < chunk_begin(c + 1); ++id)
+        offset[c + 1] += listed(id) ? 1 : 0;
+    }, true, 1);
+    for(std::size_t c = 0; c < chunks; ++c)
+      offset[c + 1] += offset[c];
+    cells_.resize(offset[chunks]);
+    boxes_.resize(offset[chunks]);
+    for_each_index(0, chunks, [&](std::size_t c) {
+      std::size_t out = offset[c];
+      for(std::size_t id = chunk_begin(c); id < chunk_begin(c + 1); ++id) {
+        if(!listed(id))
+          continue;
+        const Cell_vertices v = cell_vertices(mesh_, numbering_, id);
+        Bbox_3 bbox = mesh_.point(v[0]).bbox(); // contains the point whatever the kernel's number type
+        for(int k = 1; k < v.size; ++k)
+          bbox += mesh_.point(v[k]).bbox();
+        Box_3& box = boxes_[out];
+        for(int i = 0; i < 3; ++i) {
+          box.min[std::size_t(i)] = bbox.min(i);
+          box.max[std::size_t(i)] = bbox.max(i);
+        }
+        cells_[out++] = std::uint32_t(id);
+      }
+    }, true, 1);
   }
 
   void check_cell_pairs(std::vector<Box>& cell_boxes, Defect_collector& defects)
@@ -140,7 +171,8 @@ private:
 
   // The indices of `boxes` in the Morton order of their centres (21 bits per axis over the boxes' extent;
   // ties by index): neighbours in space end up near each other.
-  static std::vector<std::uint32_t> morton_order(const std::vector<Box_3>& boxes)
+  template <class Boxes>
+  static std::vector<std::uint32_t> morton_order(const Boxes& boxes)
   {
     std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(boxes.size());
     if(boxes.empty())
@@ -173,7 +205,7 @@ private:
     return order;
   }
 
-  void check_boundary_faces_against_cells(std::vector<Box>& cell_boxes, Defect_collector& defects)
+  void check_boundary_faces_against_cells(Defect_collector& defects)
   {
     std::vector<std::uint32_t> own_cell[2];
     own_cell[0].assign(mesh_.boundary_triangles().size(), no_cell);
@@ -207,13 +239,7 @@ private:
     // The cells in groups of neighbours (consecutive in the Morton order of their boxes' centres), one
     // query of the octree per group with the box around it; each cell is then tested against the parts
     // found whose boxes meet its own: the pairs of one query per cell, an eighth of the queries.
-    std::vector<Box_3> boxes(cell_boxes.size());
-    for_each_index(0, cell_boxes.size(), [&](std::size_t i) {
-      for(int k = 0; k < 3; ++k) {
-        boxes[i].min[std::size_t(k)] = cell_boxes[i].min_coord(k);
-        boxes[i].max[std::size_t(k)] = cell_boxes[i].max_coord(k);
-      }
-    }, true);
+    const Buffer<Box_3>& boxes = boxes_;
     const std::vector<std::uint32_t> order = morton_order(boxes);
     constexpr std::size_t group = 8;
     const std::size_t number_of_groups = (order.size() + group - 1) / group;
@@ -230,7 +256,7 @@ private:
       index.for_each_overlapping(around, [&](Dynamic_box_octree::Id id) { near.push_back(id); });
       for(std::size_t k = begin; k < end; ++k) {
         const Box_3& box = boxes[order[k]];
-        const std::uint32_t cell = cell_boxes[order[k]].info();
+        const std::uint32_t cell = cells_[order[k]];
         for(Dynamic_box_octree::Id id : near) {
           const Face_part& part = parts[id];
           if(cell != part.own_cell && part_boxes[id].overlaps(box) && face_part_meets_cell(part, cell))
@@ -529,7 +555,8 @@ private:
   Cell_numbering numbering_;
   GT gt_;
   std::vector<std::array<Vertex_index, 4>> tetrahedra_a_, tetrahedra_b_;
-  std::vector<Box> cell_boxes_; // box_intersection_d reorders them: only their set matters
+  Buffer<std::uint32_t> cells_;
+  Buffer<Box_3> boxes_;
   bool boxes_made_ = false;
 };
 

@@ -21,6 +21,7 @@
 #include <CGAL/Semistructured_mesh_3/internal/Sizing/surface_sizing.h>
 #include <CGAL/Semistructured_mesh_3/internal/Surface_meshing/trace_brep_edges.h>
 #include <CGAL/Semistructured_mesh_3/internal/IO/validate_tagged_surface.h>
+#include <CGAL/Semistructured_mesh_3/internal/for_each_index.h>
 
 #include <CGAL/Mesh_3/C3T3_helpers.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
@@ -90,7 +91,7 @@ public:
     bool out_of_budget = false;
     try {
       Classified_surface_mesh<K> out = surface_of(refine(false, vertex_budget, first_run_vertices, out_of_budget));
-      if(!CGAL::Polygon_mesh_processing::does_self_intersect(out.mesh()))
+      if(!CGAL::Polygon_mesh_processing::does_self_intersect<Parallel_if_safe_tag<K>>(out.mesh()))
         return out;
     } catch(const Meshing_error&) {
       if(out_of_budget)
