@@ -65,8 +65,10 @@ struct Box_3
   /// Closed boxes: touching counts as overlapping (conservative for the exact tests after it).
   bool overlaps(const Box_3& o) const
   {
-    return min[0] <= o.max[0] && o.min[0] <= max[0] && min[1] <= o.max[1] && o.min[1] <= max[1] &&
-           min[2] <= o.max[2] && o.min[2] <= max[2];
+    // all six comparisons, no early exit: in the octree's scans the outcome is hard to predict, and a
+    // mispredicted branch costs more than the comparisons saved
+    return bool(int(min[0] <= o.max[0]) & int(o.min[0] <= max[0]) & int(min[1] <= o.max[1]) &
+                int(o.min[1] <= max[1]) & int(min[2] <= o.max[2]) & int(o.min[2] <= max[2]));
   }
 
   double largest_side() const { return (std::max)({max[0] - min[0], max[1] - min[1], max[2] - min[2]}); }
