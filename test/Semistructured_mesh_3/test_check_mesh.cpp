@@ -195,17 +195,19 @@ Mesh single_tetrahedron(const std::array<Point, 4>& p)
   return mesh;
 }
 
-// The layered box with a few cells, quick to check many times.
-SSM::Layered_box_options small_box()
+SSM::Layered_box_options box_options(int cells_x, int cells_y, int cells_z, int layers, double first_layer_height)
 {
   SSM::Layered_box_options o;
-  o.cells_x = 4;
-  o.cells_y = 2;
-  o.cells_z = 2;
-  o.layers = 3;
-  o.first_layer_height = 0.05;
+  o.cells_x = cells_x;
+  o.cells_y = cells_y;
+  o.cells_z = cells_z;
+  o.layers = layers;
+  o.first_layer_height = first_layer_height;
   return o;
 }
+
+// The layered box with a few cells, quick to check many times.
+SSM::Layered_box_options small_box() { return box_options(4, 2, 2, 3, 0.05); }
 
 double signed_volume(const Point& a, const Point& b, const Point& c, const Point& d)
 {
@@ -1192,13 +1194,7 @@ TEST(CheckMesh, QuadrilateralsOnTheSameFourVerticesMatchOnlyAsTheSameCycle)
 TEST(CheckMesh, OneThreadAndAllThreadsGiveTheSameReportOnALargeBrokenMesh)
 {
 #ifdef CGAL_LINKED_WITH_TBB
-  SSM::Layered_box_options o;
-  o.cells_x = 48;
-  o.cells_y = 24;
-  o.cells_z = 10;
-  o.layers = 6;
-  o.first_layer_height = 0.01;
-  Mesh mesh = SSM::make_layered_box_mesh(o);
+  Mesh mesh = SSM::make_layered_box_mesh(box_options(48, 24, 10, 6, 0.01));
   ASSERT_GT(mesh.number_of_cells(), std::size_t(1) << 16);
   auto& tetrahedra = mesh.tetrahedra();
   auto& prisms = mesh.prisms();
