@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <type_traits>
+#include <vector>
 
 namespace CGAL {
 namespace Semistructured_mesh_3 {
@@ -46,6 +47,36 @@ void for_each_index(std::size_t begin, std::size_t end, const F& f, bool paralle
 
 /// Sorts [first, last) by `<`, on all cores if TBB is there and `parallel`. The order must be total
 /// (no two elements equivalent), so the result is that of std::sort whatever the number of threads.
+/// The number of chunks a loop over `n` items is cut into where each chunk's findings are kept apart and
+/// then taken in chunk order: fixed, whatever the number of threads, so the result is that of one pass.
+inline std::size_t number_of_chunks(std::size_t n) { return n < (std::size_t(1) << 16) ? 1 : 64; }
+/// Where chunk `c` of `chunks` over `n` items begins.
+inline std::size_t chunk_begin(std::size_t n, std::size_t chunks, std::size_t c) { return n * c / chunks; }
+
+/// The indices `i` of [0, n) with `keep(i)`, in order: `resize(m)` once the `m` kept ones are counted, then
+/// `write(i, k)` for the `k`-th of them. On all cores where TBB is, in fixed chunks: the same result always.
+template <class Keep, class Resize, class Write>
+void compact_in_order(std::size_t n, const Keep& keep, const Resize& resize, const Write& write)
+{
+  const std::size_t chunks = number_of_chunks(n);
+  std::vector<std::size_t> offset(chunks + 1, 0);
+  for_each_index(0, chunks, [&](std::size_t c) {
+    std::size_t m = 0;
+    for(std::size_t i = chunk_begin(n, chunks, c); i < chunk_begin(n, chunks, c + 1); ++i)
+      m += keep(i) ? 1 : 0;
+    offset[c + 1] = m;
+  }, true, 1);
+  for(std::size_t c = 0; c < chunks; ++c)
+    offset[c + 1] += offset[c];
+  resize(offset[chunks]);
+  for_each_index(0, chunks, [&](std::size_t c) {
+    std::size_t k = offset[c];
+    for(std::size_t i = chunk_begin(n, chunks, c); i < chunk_begin(n, chunks, c + 1); ++i)
+      if(keep(i))
+        write(i, k++);
+  }, true, 1);
+}
+
 /// The concurrency tag for CGAL's algorithms on the objects of kernel `K`: parallel where TBB is and the
 /// kernel computes in doubles (the objects of a lazy exact kernel are not shared between threads here).
 template <class K>

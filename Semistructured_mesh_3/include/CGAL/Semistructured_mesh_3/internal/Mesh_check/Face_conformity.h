@@ -182,37 +182,14 @@ private:
     return std::uint8_t(2 * position + (next > previous ? 1 : 0));
   }
 
-  // The work over records or groups is cut into a fixed number of chunks (whatever the number of
-  // threads), each chunk's findings kept apart and taken in chunk order: the results are those of
-  // one pass in order.
-  static std::size_t number_of_chunks(std::size_t n) { return n < (std::size_t(1) << 16) ? 1 : 64; }
-  static std::size_t chunk_begin(std::size_t n, std::size_t chunks, std::size_t c) { return n * c / chunks; }
-
   // group_begin_: where each run of records with one key begins, and the end.
   void find_groups()
   {
     const std::size_t n = records_.size();
-    const std::size_t chunks = number_of_chunks(n);
-    const auto starts = [&](std::size_t i) {
-      return i == 0 || !Face_record::same_key(records_[i].key, records_[i - 1].key);
-    };
-    std::vector<std::size_t> offset(chunks + 1, 0);
-    for_each_index(0, chunks, [&](std::size_t c) {
-      std::size_t k = 0;
-      for(std::size_t i = chunk_begin(n, chunks, c); i < chunk_begin(n, chunks, c + 1); ++i)
-        k += starts(i) ? 1 : 0;
-      offset[c + 1] = k;
-    }, true, 1);
-    for(std::size_t c = 0; c < chunks; ++c)
-      offset[c + 1] += offset[c];
-    group_begin_.resize(offset[chunks] + 1);
-    for_each_index(0, chunks, [&](std::size_t c) {
-      std::size_t out = offset[c];
-      for(std::size_t i = chunk_begin(n, chunks, c); i < chunk_begin(n, chunks, c + 1); ++i)
-        if(starts(i))
-          group_begin_[out++] = i;
-    }, true, 1);
-    group_begin_[offset[chunks]] = n;
+    compact_in_order(
+      n, [&](std::size_t i) { return i == 0 || !Face_record::same_key(records_[i].key, records_[i - 1].key); },
+      [&](std::size_t m) { group_begin_.resize(m + 1); }, [&](std::size_t i, std::size_t k) { group_begin_[k] = i; });
+    group_begin_.back() = n;
   }
 
   std::size_t number_of_groups() const { return group_begin_.size() - 1; }

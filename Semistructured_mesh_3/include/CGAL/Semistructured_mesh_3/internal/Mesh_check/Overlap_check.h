@@ -110,38 +110,24 @@ private:
     if(boxes_made_)
       return;
     boxes_made_ = true;
-    const std::size_t n = numbering_.number_of_cells();
-    const std::size_t chunks = n < (std::size_t(1) << 16) ? 1 : 64;
-    const auto chunk_begin = [&](std::size_t c) { return n * c / chunks; };
-    const auto listed = [&](std::size_t id) {
-      return status_.cell_measurable(id) && validity_.positive_split[id] >= 0;
-    };
-    std::vector<std::size_t> offset(chunks + 1, 0);
-    for_each_index(0, chunks, [&](std::size_t c) {
-      for(std::size_t id = chunk_begin(c); id < chunk_begin(c + 1); ++id)
-        offset[c + 1] += listed(id) ? 1 : 0;
-    }, true, 1);
-    for(std::size_t c = 0; c < chunks; ++c)
-      offset[c + 1] += offset[c];
-    cells_.resize(offset[chunks]);
-    boxes_.resize(offset[chunks]);
-    for_each_index(0, chunks, [&](std::size_t c) {
-      std::size_t out = offset[c];
-      for(std::size_t id = chunk_begin(c); id < chunk_begin(c + 1); ++id) {
-        if(!listed(id))
-          continue;
+    compact_in_order(
+      numbering_.number_of_cells(),
+      [&](std::size_t id) { return status_.cell_measurable(id) && validity_.positive_split[id] >= 0; },
+      [&](std::size_t m) {
+        cells_.resize(m);
+        boxes_.resize(m);
+      },
+      [&](std::size_t id, std::size_t k) {
         const Cell_vertices v = cell_vertices(mesh_, numbering_, id);
         Bbox_3 bbox = mesh_.point(v[0]).bbox(); // contains the point whatever the kernel's number type
-        for(int k = 1; k < v.size; ++k)
-          bbox += mesh_.point(v[k]).bbox();
-        Box_3& box = boxes_[out];
+        for(int j = 1; j < v.size; ++j)
+          bbox += mesh_.point(v[j]).bbox();
         for(int i = 0; i < 3; ++i) {
-          box.min[std::size_t(i)] = bbox.min(i);
-          box.max[std::size_t(i)] = bbox.max(i);
+          boxes_[k].min[std::size_t(i)] = bbox.min(i);
+          boxes_[k].max[std::size_t(i)] = bbox.max(i);
         }
-        cells_[out++] = std::uint32_t(id);
-      }
-    }, true, 1);
+        cells_[k] = std::uint32_t(id);
+      });
   }
 
   void check_cell_pairs(std::vector<Box>& cell_boxes, Defect_collector& defects)
